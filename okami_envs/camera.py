@@ -1,0 +1,171 @@
+"""Cameras: offscreen RGB, depth and instance segmentation through ``mujoco.Renderer``, plus the
+pinhole parameters needed to go between pixels and world points.
+
+Conventions
+-----------
+* Images are in OpenCV orientation: row 0 is the top of the image.
+* Depth is metres along the camera's optical axis (z-depth), float32.
+* ``T_world_camera`` (4×4) maps points from the camera frame to the world frame, with the camera
+  frame in OpenCV convention (x right, y down, z forward). MuJoCo's own camera frame is x right,
+  y up, z backward; the conversion is a flip of the y and z axes.
+* Intrinsics use integer pixel centres: pixel (u, v) = (fx·x/z + cx, fy·y/z + cy).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+_MJ_TO_CV = np.diag([1.0, -1.0, -1.0])
+
+
+def ensure_headless_gl() -> None:
+    """Use EGL when MuJoCo picked GLFW on a Linux machine without a display.
+
+    MuJoCo chooses its GL backend from ``MUJOCO_GL`` when ``mujoco`` is first imported; importing
+    ``okami_envs`` first sets ``MUJOCO_GL=egl``, but a script that imported ``mujoco`` earlier would get
+    GLFW, which cannot open a context headless."""
+    import os
+    import sys
+
+    from mujoco import gl_context
+
+    if not sys.platform.startswith("linux") or os.environ.get("DISPLAY"):
+        return
+    if gl_context.GLContext is not None and gl_context.GLContext.__module__.startswith("mujoco.glfw"):
+        if "OpenGL" not in sys.modules:
+            os.environ["PYOPENGL_PLATFORM"] = "egl"
+        from mujoco.egl import GLContext
+
+        gl_context.GLContext = GLContext
+
+
+@dataclass(frozen=True)
+class CameraParams:
+    """Pinhole intrinsics and camera-to-world extrinsics of one camera at one resolution."""
+
+    name: str
+    width: int
+    height: int
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    T_world_camera: np.ndarray  # (4, 4), OpenCV camera frame
+
+    @property
+    def K(self) -> np.ndarray:
+        """(3, 3) intrinsic matrix."""
+        return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
+
+    def as_dict(self) -> dict:
+        return {
+            "name": self.name,
+            "width": self.width,
+            "height": self.height,
+            "fx": self.fx,
+            "fy": self.fy,
+            "cx": self.cx,
+            "cy": self.cy,
+            "T_world_camera": self.T_world_camera.tolist(),
+        }
+
+    def project(self, pos_world_m: np.ndarray) -> np.ndarray:
+        """World points (N, 3) → pixel coordinates (N, 2) as (u, v); also returns nothing for depth."""
+        pos_world_m = np.atleast_2d(pos_world_m)
+        T_camera_world = np.linalg.inv(self.T_world_camera)
+        p_cam = pos_world_m @ T_camera_world[:3, :3].T + T_camera_world[:3, 3]
+        u = self.fx * p_cam[:, 0] / p_cam[:, 2] + self.cx
+        v = self.fy * p_cam[:, 1] / p_cam[:, 2] + self.cy
+        return np.stack([u, v], axis=1)
+
+    def backproject(self, depth_m: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+        """Depth image (H, W) → world points (N, 3) for the pixels in ``mask`` (all valid if None)."""
+        v, u = np.nonzero(np.isfinite(depth_m) & (depth_m > 0) if mask is None else mask)
+        z = depth_m[v, u].astype(np.float64)
+        p_cam = np.stack([(u - self.cx) * z / self.fx, (v - self.cy) * z / self.fy, z], axis=1)
+        return p_cam @ self.T_world_camera[:3, :3].T + self.T_world_camera[:3, 3]
+
+
+def camera_params(model: mujoco.MjModel, data: mujoco.MjData, name: str, width: int, height: int) -> CameraParams:
+    """Intrinsics from the camera's vertical field of view, extrinsics from ``data.cam_xpos/xmat``
+    (needs a prior ``mj_forward``)."""
+    cam_id = model.camera(name).id
+    fovy_rad = np.deg2rad(model.cam_fovy[cam_id])
+    fy = 0.5 * height / np.tan(0.5 * fovy_rad)
+    T = np.eye(4)
+    T[:3, :3] = data.cam_xmat[cam_id].reshape(3, 3) @ _MJ_TO_CV
+    T[:3, 3] = data.cam_xpos[cam_id]
+    return CameraParams(name, width, height, fy, fy, (width - 1) / 2.0, (height - 1) / 2.0, T)
+
+
+def look_at_quat(eye_m: np.ndarray, target_m: np.ndarray, up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> np.ndarray:
+    """MuJoCo camera quaternion (w, x, y, z), in the parent frame that ``eye``/``target`` are given in,
+    for a camera at ``eye_m`` looking at ``target_m``."""
+    z_back = eye_m - target_m
+    z_back = z_back / np.linalg.norm(z_back)
+    x = np.cross(up, z_back)
+    x = x / np.linalg.norm(x)
+    y = np.cross(z_back, x)
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.stack([x, y, z_back], axis=1).ravel())
+    return quat
+
+
+class MultiRenderer:
+    """One ``mujoco.Renderer`` per resolution, with reflections off and sites and geom groups ≥ 3 hidden.
+
+    ``geom_to_instance`` maps each geom id to a stable instance id (0 = background)."""
+
+    def __init__(self, model: mujoco.MjModel, geom_to_instance: np.ndarray) -> None:
+        ensure_headless_gl()
+        self._model = model
+        self._renderers: dict[tuple[int, int], mujoco.Renderer] = {}
+        self._option = mujoco.MjvOption()
+        self._option.sitegroup[:] = 0
+        self._option.geomgroup[3:] = 0  # hidden: the robot's collision geoms and marker geoms
+        self._lut = np.concatenate([[0], geom_to_instance]).astype(np.int32)  # index = geom id + 1
+
+    def _renderer(self, width: int, height: int) -> mujoco.Renderer:
+        key = (width, height)
+        if key not in self._renderers:
+            max_w, max_h = self._model.vis.global_.offwidth, self._model.vis.global_.offheight
+            if width > max_w or height > max_h:
+                raise ValueError(f"render size {width}x{height} exceeds the model's offscreen buffer {max_w}x{max_h}")
+            r = mujoco.Renderer(self._model, height=height, width=width)
+            r.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
+            self._renderers[key] = r
+        return self._renderers[key]
+
+    def render(
+        self,
+        data: mujoco.MjData,
+        camera: str,
+        width: int,
+        height: int,
+        depth: bool = False,
+        segmentation: bool = False,
+    ) -> dict[str, np.ndarray]:
+        """Render one camera. Returns ``rgb`` (H, W, 3) uint8 and, if asked, ``depth`` (H, W) float32 metres
+        and ``segmentation`` (H, W) int32 instance ids."""
+        r = self._renderer(width, height)
+        r.update_scene(data, camera=camera, scene_option=self._option)
+        out = {"rgb": r.render().copy()}
+        if depth:
+            r.enable_depth_rendering()
+            out["depth"] = r.render().astype(np.float32)
+            r.disable_depth_rendering()
+        if segmentation:
+            r.enable_segmentation_rendering()
+            seg = r.render()
+            r.disable_segmentation_rendering()
+            geom_ids = np.where(seg[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, seg[..., 0], -1)
+            out["segmentation"] = self._lut[geom_ids + 1]
+        return out
+
+    def close(self) -> None:
+        for r in self._renderers.values():
+            r.close()
+        self._renderers.clear()

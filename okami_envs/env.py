@@ -1,0 +1,357 @@
+"""``OkamiEnv``: the Gymnasium environment shared by all Okami tasks.
+
+Physics: MuJoCo at 2 ms, 25 substeps per 20 Hz control step. The arms are MuJoCo position servos
+whose gains are refreshed every control step from the joint-space inertia (critically damped, see
+:mod:`okami_envs.scene`), with gravity compensation; the hands are the Inspire position actuators,
+stiffened so that a hand closes within 0.3 s. robosuite composes the robot and arena; stepping runs
+straight in MuJoCo, so ``env.step`` costs little more than the physics itself.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from okami_envs import objects, robot as gr1, scene
+from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
+from okami_envs.tasks.base import Placement, Task, quat_to_mat, yaw_quat
+
+OBS_TYPES: tuple[str, ...] = ("state", "pixels", "pixels_agent_pos", "rgbd")
+HEAD_CAMERA: str = "robot0_robotview"
+"""The head camera (robosuite's ``robot0_robotview`` re-aimed: pitch 70° down, vertical fov 75°)."""
+HEAD_CAMERA_KEY: str = "robotview"
+VIDEO_CAMERA: str = "thirdview"
+"""A third-person camera for videos, in front of and to the right of the table."""
+HEAD_PITCH_DEG: float = 70.0
+HEAD_FOVY_DEG: float = 75.0
+
+TABLE_APPEARANCES: dict[str, tuple[float, float, float, float] | None] = {
+    "default": None,
+    "white": (0.92, 0.92, 0.9, 1.0),
+    "dark_wood": (0.35, 0.22, 0.12, 1.0),
+    "gray": (0.5, 0.5, 0.52, 1.0),
+    "green": (0.25, 0.45, 0.3, 1.0),
+}
+
+DISTRACTOR_REGION = Placement(x_range_m=(-0.36, 0.08), y_range_m=(-0.4, 0.4), yaw_range_rad=(-np.pi, np.pi), radius_m=0.0)
+MAX_DISTRACTORS: int = 8
+SETTLE_STEPS: int = 4
+"""Control steps of physics run at reset with the robot holding its ready posture, so objects rest."""
+
+BACKGROUND_ID, TABLE_ID, ROBOT_ID = 0, 1, 2
+
+
+class OkamiEnv(gym.Env):
+    """GR1 + Inspire hands at a table, doing one :class:`~okami_envs.tasks.base.Task`.
+
+    Args:
+        task: the task class.
+        obs_type: one of ``OBS_TYPES``: ``state`` (agent_pos + object poses + task state),
+            ``pixels`` (``{"robotview": HxWx3}``), ``pixels_agent_pos`` (LeRobot's
+            ``{"pixels": {"robotview": ...}, "agent_pos": (26,)}``), ``rgbd`` (pixels_agent_pos plus
+            ``depth`` in metres, ``segmentation`` instance ids and ``camera`` intrinsics/extrinsics).
+        render_mode: None or ``"rgb_array"`` (the third-person video camera).
+        width, height: head-camera resolution in pixels (default 224×224).
+        render_width, render_height: video-camera resolution.
+        distractors: number of clutter objects placed without overlap (0–8).
+        distractor_seed: seed of the distractors' shapes and sizes (fixed for the env's life; their
+            positions and colours are resampled every reset).
+        instance: object variation, one of the task's ``instances``.
+        table: table appearance, one of ``TABLE_APPEARANCES``.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
+    control_freq_hz: int = 20
+
+    def __init__(self, task: type[Task], **kwargs: Any) -> None:
+        valid = {
+            "obs_type": "pixels_agent_pos",
+            "render_mode": None,
+            "width": 224,
+            "height": 224,
+            "render_width": 480,
+            "render_height": 360,
+            "distractors": 0,
+            "distractor_seed": 0,
+            "instance": "default",
+            "table": "default",
+        }
+        unknown = sorted(set(kwargs) - set(valid))
+        if unknown:
+            raise ValueError(f"{task.env_id}: unknown keyword(s) {unknown}; valid: {sorted(valid)}")
+        cfg = {**valid, **kwargs}
+        if cfg["obs_type"] not in OBS_TYPES:
+            raise ValueError(f"obs_type {cfg['obs_type']!r} not in {OBS_TYPES}")
+        if cfg["render_mode"] not in (None, "rgb_array"):
+            raise ValueError(f"render_mode {cfg['render_mode']!r} not in [None, 'rgb_array']")
+        if cfg["table"] not in TABLE_APPEARANCES:
+            raise ValueError(f"unknown table {cfg['table']!r}; valid: {sorted(TABLE_APPEARANCES)}")
+        if not 0 <= int(cfg["distractors"]) <= MAX_DISTRACTORS:
+            raise ValueError(f"distractors={cfg['distractors']} must be in [0, {MAX_DISTRACTORS}]")
+        self.task: Task = task(instance=cfg["instance"])
+        self.obs_type: str = cfg["obs_type"]
+        self.render_mode: str | None = cfg["render_mode"]
+        self.width, self.height = int(cfg["width"]), int(cfg["height"])
+        self.render_width, self.render_height = int(cfg["render_width"]), int(cfg["render_height"])
+        self.n_distractors = int(cfg["distractors"])
+        self.action_names: tuple[str, ...] = gr1.ACTION_NAMES
+
+        # --- build and compile the scene once ---
+        spec = scene.robot_scene_spec(TABLE_APPEARANCES[cfg["table"]])
+        eye = np.array([0.15, -0.95, 1.55])
+        spec.worldbody.add_camera(name=VIDEO_CAMERA, pos=eye, quat=look_at_quat(eye, np.array([-0.3, 0.0, 1.1])), fovy=50)
+        self._exclude_forearm_palm_contacts(spec)
+        self.task.build(spec)
+        self._distractor_specs = self._build_distractors(spec, np.random.default_rng(cfg["distractor_seed"]))
+        spec.visual.global_.offwidth = max(640, self.width, self.render_width)
+        spec.visual.global_.offheight = max(480, self.height, self.render_height)
+        self.model: mujoco.MjModel = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        self.index = scene.RobotIndex.from_model(self.model)
+        scene.scale_hand_gains(self.model, self.index)
+        scene.hide_robot_collision_geoms(self.model, self.index)
+        self.task.bind(self.model)
+        self._substeps = int(round(1.0 / (self.control_freq_hz * self.model.opt.timestep)))
+        self._aim_head_camera()
+        self._hand_dof_idx = gr1.HAND_ACTUATOR_DOF
+        self._hand_joint_qpos = self.model.jnt_qposadr[self.model.actuator_trnid[self.index.hand_actuators, 0]]  # (2, 12)
+
+        # segmentation ids: 0 background, 1 table, 2 robot, then task objects, then distractors
+        self.instance_names: tuple[str, ...] = ("background", "table", "robot") + self.task.object_names + tuple(d["name"] for d in self._distractor_specs)
+        self._object_body_ids = {n: self.model.body(n).id for n in self.instance_names[3:]}
+        self._renderer = MultiRenderer(self.model, self._geom_instance_table())
+        self._object_qpos_adr = {n: self._free_qpos_adr(b) for n, b in self._object_body_ids.items()}
+
+        lo, hi = self.index.arm_limits_rad[:, 0], self.index.arm_limits_rad[:, 1]
+        self.action_space = spaces.Box(
+            low=np.concatenate([lo, np.zeros(12)]).astype(np.float32), high=np.concatenate([hi, np.ones(12)]).astype(np.float32), dtype=np.float32
+        )
+        self.observation_space = self._make_observation_space()
+        self._clip_count = 0
+
+    # ------------------------------------------------------------------------------------------------
+    # construction helpers
+    @staticmethod
+    def _exclude_forearm_palm_contacts(spec: mujoco.MjSpec) -> None:
+        for side, s in (("right", "r"), ("left", "l")):
+            for arm_body in (f"robot0_{s}_lower_arm_pitch", f"robot0_{s}_hand_yaw", f"robot0_{s}_hand_roll", f"robot0_{s}_hand_pitch"):
+                for hand_body in (f"gripper0_{side}_{side}_hand", f"gripper0_{side}_{s}_palm"):
+                    spec.add_exclude(bodyname1=arm_body, bodyname2=hand_body)
+
+    def _build_distractors(self, spec: mujoco.MjSpec, rng: np.random.Generator) -> list[dict]:
+        out = []
+        for i in range(self.n_distractors):
+            kind = str(rng.choice(["box", "cylinder", "sphere"]))
+            half = rng.uniform([0.015, 0.015, 0.015], [0.035, 0.035, 0.05])
+            if kind == "cylinder":
+                half[1] = half[0]
+            if kind == "sphere":
+                half[:] = half[0]
+            name = f"distractor{i}"
+            objects.add_distractor(spec, name, kind, half, (0.5, 0.5, 0.5, 1.0))
+            out.append({"name": name, "kind": kind, "radius_m": float(np.hypot(half[0], half[1]) if kind == "box" else half[0])})
+        return out
+
+    def _aim_head_camera(self) -> None:
+        m, d = self.model, self.data
+        mujoco.mj_forward(m, d)
+        cam = m.camera(HEAD_CAMERA).id
+        eye = d.cam_xpos[cam].copy()
+        pitch = np.deg2rad(HEAD_PITCH_DEG)
+        q_world = look_at_quat(eye, eye + np.array([np.cos(pitch), 0.0, -np.sin(pitch)]))
+        q_parent = d.xquat[m.cam_bodyid[cam]]
+        q_parent_inv = np.zeros(4)
+        mujoco.mju_negQuat(q_parent_inv, q_parent)
+        q_local = np.zeros(4)
+        mujoco.mju_mulQuat(q_local, q_parent_inv, q_world)
+        m.cam_quat[cam] = q_local
+        m.cam_fovy[cam] = HEAD_FOVY_DEG
+
+    def _geom_instance_table(self) -> np.ndarray:
+        m = self.model
+        body_to_inst = np.zeros(m.nbody, dtype=np.int32)
+        body_to_inst[m.body("table").id] = TABLE_ID
+        body_to_inst[self.index.robot_body_ids] = ROBOT_ID
+        for inst, name in enumerate(self.instance_names[3:], start=3):
+            root = m.body(name).id
+            for b in range(m.nbody):
+                if m.body_rootid[b] == root:
+                    body_to_inst[b] = inst
+        return body_to_inst[m.geom_bodyid]
+
+    def _free_qpos_adr(self, body_id: int) -> int | None:
+        j = self.model.body_jntadr[body_id]
+        if j >= 0 and self.model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
+            return int(self.model.jnt_qposadr[j])
+        return None
+
+    def _make_observation_space(self) -> spaces.Space:
+        img = spaces.Box(0, 255, (self.height, self.width, 3), np.uint8)
+        agent_pos = spaces.Box(-np.inf, np.inf, (gr1.ACTION_DIM,), np.float32)
+        if self.obs_type == "state":
+            n = gr1.ACTION_DIM + 7 * (len(self.instance_names) - 3) + len(self.task.extra_state(self.model, self.data))
+            return spaces.Box(-np.inf, np.inf, (n,), np.float32)
+        if self.obs_type == "pixels":
+            return spaces.Dict({HEAD_CAMERA_KEY: img})
+        base = {"pixels": spaces.Dict({HEAD_CAMERA_KEY: img}), "agent_pos": agent_pos}
+        if self.obs_type == "rgbd":
+            base["depth"] = spaces.Dict({HEAD_CAMERA_KEY: spaces.Box(0, np.inf, (self.height, self.width), np.float32)})
+            base["segmentation"] = spaces.Dict({HEAD_CAMERA_KEY: spaces.Box(0, len(self.instance_names) - 1, (self.height, self.width), np.int32)})
+            base["camera"] = spaces.Dict(
+                {
+                    HEAD_CAMERA_KEY: spaces.Dict(
+                        {"K": spaces.Box(0, np.inf, (3, 3), np.float32), "T_world_camera": spaces.Box(-np.inf, np.inf, (4, 4), np.float32)}
+                    )
+                }
+            )
+        return spaces.Dict(base)
+
+    # ------------------------------------------------------------------------------------------------
+    # gym API
+    def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[Any, dict]:
+        super().reset(seed=seed)
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        d.qpos[self.index.arm_qpos] = gr1.READY_ARM_QPOS_RAD
+        self._apply_action(gr1.READY_ACTION)
+        self._place_objects(self.np_random)
+        self.task.reset(m, d, self.np_random)
+        mujoco.mj_forward(m, d)
+        for _ in range(SETTLE_STEPS):
+            self._physics_step()
+        self._clip_count = 0
+        return self._observation(), self._info()
+
+    def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict]:
+        action = self._validate_action(action)
+        self._apply_action(action)
+        self._physics_step()
+        info = self._info()
+        success = bool(info["is_success"])
+        return self._observation(), float(success), success, False, info
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode != "rgb_array":
+            return None
+        return self._renderer.render(self.data, VIDEO_CAMERA, self.render_width, self.render_height)["rgb"]
+
+    def close(self) -> None:
+        self._renderer.close()
+
+    # ------------------------------------------------------------------------------------------------
+    # action
+    def _validate_action(self, action: np.ndarray) -> np.ndarray:
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != (gr1.ACTION_DIM,):
+            raise ValueError(
+                f"action must have shape ({gr1.ACTION_DIM},) = [right arm 7, left arm 7, right hand 6, left hand 6]; got shape {a.shape}"
+            )
+        bad = np.flatnonzero(~np.isfinite(a))
+        if bad.size:
+            i = int(bad[0])
+            raise ValueError(f"action[{i}] ({gr1.ACTION_NAMES[i]}) is {a[i]}; all {gr1.ACTION_DIM} entries must be finite")
+        return a
+
+    def _apply_action(self, a: np.ndarray) -> None:
+        lo, hi = self.index.arm_limits_rad[:, 0], self.index.arm_limits_rad[:, 1]
+        q_target = a[gr1.ARM_SLICE]
+        self._clip_count += int(np.count_nonzero((q_target < lo) | (q_target > hi)))
+        self.data.ctrl[self.index.arm_actuators] = np.clip(q_target, lo, hi)
+        for k, sl in enumerate((gr1.RIGHT_HAND_SLICE, gr1.LEFT_HAND_SLICE)):
+            closure = np.clip(a[sl], 0.0, 1.0)[self._hand_dof_idx]
+            self.data.ctrl[self.index.hand_actuators[k]] = self.index.hand_ctrl_lo[k] + closure * (self.index.hand_ctrl_hi[k] - self.index.hand_ctrl_lo[k])
+
+    def _physics_step(self) -> None:
+        scene.set_arm_servo_gains(self.model, self.data, self.index)
+        mujoco.mj_step(self.model, self.data, nstep=self._substeps)
+
+    # ------------------------------------------------------------------------------------------------
+    # layout
+    def _place_objects(self, rng: np.random.Generator) -> None:
+        placed: list[tuple[np.ndarray, float]] = []
+        for name, region in self.task.placements().items():
+            xy, yaw = self._sample_free(region, region.radius_m, placed, rng, name)
+            self.set_object_pose(name, np.array([xy[0], xy[1], scene.TABLE_TOP_Z_M]), yaw)
+        for dspec in self._distractor_specs:
+            xy, yaw = self._sample_free(DISTRACTOR_REGION, dspec["radius_m"], placed, rng, dspec["name"])
+            self.set_object_pose(dspec["name"], np.array([xy[0], xy[1], scene.TABLE_TOP_Z_M + 0.001]), yaw)
+            gid = self.model.body(dspec["name"]).geomadr[0]
+            self.model.geom_rgba[gid, :3] = rng.uniform(0.1, 0.95, 3)
+
+    @staticmethod
+    def _sample_free(region: Placement, radius_m: float, placed: list, rng: np.random.Generator, name: str) -> tuple[np.ndarray, float]:
+        for _ in range(500):
+            xy, yaw = region.sample(rng)
+            if all(np.linalg.norm(xy - p) > radius_m + r + 0.01 for p, r in placed):
+                placed.append((xy, radius_m))
+                return xy, yaw
+        raise RuntimeError(f"could not place {name!r} without overlap after 500 tries; use fewer distractors")
+
+    def set_object_pose(self, name: str, pos_world_m: np.ndarray, yaw_rad: float) -> None:
+        """Put object ``name``'s body frame at ``pos_world_m`` with yaw ``yaw_rad`` (free or fixed body)."""
+        body = self._object_body_ids[name]
+        adr = self._object_qpos_adr[name]
+        if adr is None:
+            self.model.body_pos[body] = pos_world_m
+            self.model.body_quat[body] = yaw_quat(yaw_rad)
+        else:
+            self.data.qpos[adr : adr + 3] = pos_world_m
+            self.data.qpos[adr + 3 : adr + 7] = yaw_quat(yaw_rad)
+            dof = self.model.jnt_dofadr[self.model.body_jntadr[body]]
+            self.data.qvel[dof : dof + 6] = 0.0
+
+    # ------------------------------------------------------------------------------------------------
+    # ground truth, observation, info
+    def object_pose(self, name: str) -> np.ndarray:
+        """(4, 4) ``T_world_object`` of a task object or distractor."""
+        b = self._object_body_ids[name]
+        T = np.eye(4)
+        T[:3, :3] = self.data.xmat[b].reshape(3, 3)
+        T[:3, 3] = self.data.xpos[b]
+        return T
+
+    def object_poses(self) -> dict[str, np.ndarray]:
+        """Ground-truth ``T_world_object`` (4, 4) of every task object and distractor."""
+        return {n: self.object_pose(n) for n in self._object_body_ids}
+
+    def camera_params(self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None) -> CameraParams:
+        """Intrinsics and ``T_world_camera`` of ``camera`` (default: the head camera at obs resolution)."""
+        return camera_params(self.model, self.data, camera, width or self.width, height or self.height)
+
+    def render_camera(self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None, depth: bool = False, segmentation: bool = False) -> dict[str, np.ndarray]:
+        """Render any camera of the scene; see :meth:`okami_envs.camera.MultiRenderer.render`."""
+        return self._renderer.render(self.data, camera, width or self.width, height or self.height, depth, segmentation)
+
+    def agent_pos(self) -> np.ndarray:
+        """(26,) measured robot state in action layout: arm joint angles [rad], hand closures [0, 1]."""
+        q_hand = self.data.qpos[self._hand_joint_qpos]  # (2, 12)
+        frac = (q_hand - self.index.hand_ctrl_lo) / (self.index.hand_ctrl_hi - self.index.hand_ctrl_lo)
+        closure = np.stack([np.bincount(self._hand_dof_idx, weights=f) / np.bincount(self._hand_dof_idx) for f in frac])
+        return np.concatenate([self.data.qpos[self.index.arm_qpos], closure.ravel()]).astype(np.float32)
+
+    def _observation(self) -> Any:
+        if self.obs_type == "state":
+            poses = []
+            for b in self._object_body_ids.values():
+                poses += [self.data.xpos[b], self.data.xquat[b]]
+            return np.concatenate([self.agent_pos(), *poses, self.task.extra_state(self.model, self.data)]).astype(np.float32)
+        rgbd = self.obs_type == "rgbd"
+        frame = self.render_camera(depth=rgbd, segmentation=rgbd)
+        if self.obs_type == "pixels":
+            return {HEAD_CAMERA_KEY: frame["rgb"]}
+        obs = {"pixels": {HEAD_CAMERA_KEY: frame["rgb"]}, "agent_pos": self.agent_pos()}
+        if rgbd:
+            cam = self.camera_params()
+            obs["depth"] = {HEAD_CAMERA_KEY: frame["depth"]}
+            obs["segmentation"] = {HEAD_CAMERA_KEY: frame["segmentation"]}
+            obs["camera"] = {HEAD_CAMERA_KEY: {"K": cam.K.astype(np.float32), "T_world_camera": cam.T_world_camera.astype(np.float32)}}
+        return obs
+
+    def _info(self) -> dict[str, Any]:
+        info: dict[str, Any] = {"is_success": bool(self.task.success(self.model, self.data)), "n_clipped_arm_targets": self._clip_count}
+        info.update(self.task.metrics(self.model, self.data))
+        return info

@@ -1,0 +1,191 @@
+"""Procedural object models, added straight to an ``MjSpec``.
+
+Every builder takes sizes in metres and returns the root ``MjsBody``. Body frames: origin at the centre
+of the object's footprint on its support surface (z = 0 is the bottom), +z up, +x the object's front.
+Geom names are prefixed with the object name so that the renderer's segmentation can be mapped back
+to objects.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+BOX = mujoco.mjtGeom.mjGEOM_BOX
+CYL = mujoco.mjtGeom.mjGEOM_CYLINDER
+SPHERE = mujoco.mjtGeom.mjGEOM_SPHERE
+CAPSULE = mujoco.mjtGeom.mjGEOM_CAPSULE
+
+Rgba = tuple[float, float, float, float]
+
+
+def _yaw_quat(yaw_rad: float) -> list[float]:
+    return [float(np.cos(yaw_rad / 2)), 0.0, 0.0, float(np.sin(yaw_rad / 2))]
+
+
+def _ring(
+    body: mujoco.MjsBody,
+    name: str,
+    radius_m: float,
+    wall_m: float,
+    z_lo_m: float,
+    z_hi_m: float,
+    rgba: Rgba,
+    n_segments: int = 16,
+    **geom_kw,
+) -> None:
+    """A thin-walled tube between heights ``z_lo_m`` and ``z_hi_m`` made of box segments, centred on
+    the body's z axis with outer radius ``radius_m``."""
+    r_mid = radius_m - wall_m / 2
+    half_chord = r_mid * np.tan(np.pi / n_segments) + 1e-4
+    for k in range(n_segments):
+        a = 2 * np.pi * k / n_segments
+        body.add_geom(
+            name=f"{name}_wall{k}",
+            type=BOX,
+            size=[wall_m / 2, half_chord, (z_hi_m - z_lo_m) / 2],
+            pos=[r_mid * np.cos(a), r_mid * np.sin(a), (z_lo_m + z_hi_m) / 2],
+            quat=_yaw_quat(a),
+            rgba=list(rgba),
+            **geom_kw,
+        )
+
+
+@dataclass(frozen=True)
+class BowlSize:
+    radius_m: float = 0.075
+    height_m: float = 0.05
+    wall_m: float = 0.006
+
+
+def add_bowl(spec: mujoco.MjSpec, name: str, size: BowlSize, rgba: Rgba, mass_kg: float = 0.25) -> mujoco.MjsBody:
+    """An open cylindrical bowl (flat bottom, thin walls) on a free joint."""
+    body = spec.worldbody.add_body(name=name)
+    body.add_freejoint(name=f"{name}_joint")
+    body.add_geom(name=f"{name}_bottom", type=CYL, size=[size.radius_m, size.wall_m / 2, 0], pos=[0, 0, size.wall_m / 2], rgba=list(rgba))
+    _ring(body, name, size.radius_m, size.wall_m, size.wall_m + 0.001, size.height_m, rgba, n_segments=20)
+    _set_mass(body, mass_kg)
+    return body
+
+
+@dataclass(frozen=True)
+class BottleSize:
+    radius_m: float = 0.022
+    height_m: float = 0.12
+    wall_m: float = 0.004
+    opening_radius_m: float = 0.011  # radius of the hole in the lid
+
+
+def add_salt_bottle(spec: mujoco.MjSpec, name: str, size: BottleSize, rgba: Rgba, lid_rgba: Rgba, mass_kg: float = 0.12) -> mujoco.MjsBody:
+    """A hollow bottle: bottom disc, tube wall, and a lid with a round opening (an annulus of boxes),
+    so that loose grains inside pour out when it is tilted. A site ``{name}_lid`` marks the lid centre."""
+    body = spec.worldbody.add_body(name=name)
+    body.add_freejoint(name=f"{name}_joint")
+    grip = dict(friction=[1.5, 0.01, 0.001], condim=4)
+    body.add_geom(name=f"{name}_bottom", type=CYL, size=[size.radius_m, size.wall_m / 2, 0], pos=[0, 0, size.wall_m / 2], rgba=list(rgba), **grip)
+    _ring(body, name, size.radius_m, size.wall_m, size.wall_m + 0.001, size.height_m - size.wall_m, rgba, n_segments=12, **grip)
+    # Lid: an annulus from the opening to the outer radius, approximated by radial boxes.
+    n = 10
+    lid_w = size.radius_m - size.opening_radius_m
+    r_mid = size.opening_radius_m + lid_w / 2
+    for k in range(n):
+        a = 2 * np.pi * k / n
+        body.add_geom(
+            name=f"{name}_lid{k}",
+            type=BOX,
+            size=[lid_w / 2, r_mid * np.tan(np.pi / n) + 1e-3, size.wall_m / 2],
+            pos=[r_mid * np.cos(a), r_mid * np.sin(a), size.height_m - size.wall_m / 2],
+            quat=_yaw_quat(a),
+            rgba=list(lid_rgba),
+        )
+    body.add_site(name=f"{name}_lid", pos=[0, 0, size.height_m], size=[0.005, 0, 0], group=3)
+    _set_mass(body, mass_kg)
+    return body
+
+
+GRAIN_RADIUS_M: float = 0.0045
+
+
+def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[mujoco.MjsBody]:
+    """``n`` loose salt grains: small free spheres (placed inside their container at reset)."""
+    grains = []
+    for i in range(n):
+        b = spec.worldbody.add_body(name=f"{prefix}{i}", pos=[0, 0, -1.0 - 0.02 * i])
+        b.add_freejoint(name=f"{prefix}{i}_joint")
+        b.add_geom(name=f"{prefix}{i}_geom", type=SPHERE, size=[GRAIN_RADIUS_M, 0, 0], mass=0.001, rgba=list(rgba), friction=[0.3, 0.005, 0.0001])
+        grains.append(b)
+    return grains
+
+
+@dataclass(frozen=True)
+class CabinetSize:
+    width_m: float = 0.32  # along the cabinet's y
+    depth_m: float = 0.26  # along the cabinet's x (front is +x... see add_cabinet)
+    height_m: float = 0.22
+    wall_m: float = 0.012
+
+
+def add_cabinet(spec: mujoco.MjSpec, name: str, size: CabinetSize, rgba: Rgba, drawer_rgba: Rgba, handle_rgba: Rgba) -> mujoco.MjsBody:
+    """A fixed cabinet with one drawer on a slide joint ``{name}_drawer_slide`` (metres, 0 = closed,
+    positive = open). The cabinet's front faces its local +x; the drawer opens along +x. A site
+    ``{name}_drawer_front`` marks the centre of the drawer's front face (the push point)."""
+    body = spec.worldbody.add_body(name=name)
+    w, d, h, t = size.width_m / 2, size.depth_m / 2, size.height_m, size.wall_m
+    rgba_l = list(rgba)
+    body.add_geom(name=f"{name}_top", type=BOX, size=[d, w, t / 2], pos=[0, 0, h - t / 2], rgba=rgba_l)
+    body.add_geom(name=f"{name}_base", type=BOX, size=[d, w, t / 2], pos=[0, 0, t / 2], rgba=rgba_l)
+    body.add_geom(name=f"{name}_back", type=BOX, size=[t / 2, w, h / 2], pos=[-d + t / 2, 0, h / 2], rgba=rgba_l)
+    for s, side in ((-1, "right"), (1, "left")):
+        body.add_geom(name=f"{name}_{side}", type=BOX, size=[d, t / 2, h / 2], pos=[0, s * (w - t / 2), h / 2], rgba=rgba_l)
+    # The drawer: a box open at the top, front flush with the cabinet front when closed.
+    gap = 0.003
+    dw, dd, dh = w - t - gap, d - t / 2 - gap, (h - 2 * t - 2 * gap) / 2
+    drawer = body.add_body(name=f"{name}_drawer", pos=[t / 2, 0, t + gap + dh])
+    drawer.add_joint(
+        name=f"{name}_drawer_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0], range=[0.0, 0.9 * size.depth_m], damping=5.0, frictionloss=0.5, armature=0.05
+    )
+    dr = list(drawer_rgba)
+    drawer.add_geom(name=f"{name}_drawer_front", type=BOX, size=[t / 2, dw + gap, dh + gap], pos=[dd - t / 2, 0, 0], rgba=dr)
+    drawer.add_geom(name=f"{name}_drawer_rear", type=BOX, size=[t / 2, dw, dh], pos=[-dd + t / 2, 0, 0], rgba=dr)
+    drawer.add_geom(name=f"{name}_drawer_floor", type=BOX, size=[dd, dw, t / 4], pos=[0, 0, -dh + t / 4], rgba=dr)
+    for s, side in ((-1, "right"), (1, "left")):
+        drawer.add_geom(name=f"{name}_drawer_{side}", type=BOX, size=[dd, t / 4, dh], pos=[0, s * (dw - t / 4), 0], rgba=dr)
+    drawer.add_geom(
+        name=f"{name}_drawer_handle", type=CAPSULE, size=[0.008, 0.05, 0], pos=[dd + 0.02, 0, 0.0], quat=[0.7071068, 0.7071068, 0, 0], rgba=list(handle_rgba)
+    )
+    spec.add_exclude(bodyname1=name, bodyname2=f"{name}_drawer")  # the slide joint keeps it in place
+    drawer.add_site(name=f"{name}_drawer_front", pos=[dd, 0, 0], size=[0.005, 0, 0], group=3)
+    drawer.add_geom(name=f"{name}_drawer_mass", type=BOX, size=[0.01, 0.01, 0.01], mass=0.5, contype=0, conaffinity=0, group=3, rgba=[0, 0, 0, 0])
+    return body
+
+
+def add_distractor(spec: mujoco.MjSpec, name: str, kind: str, half_extent_m: np.ndarray, rgba: Rgba) -> mujoco.MjsBody:
+    """A clutter object on a free joint: ``kind`` in {'box', 'cylinder', 'sphere'}. ``half_extent_m`` is
+    (hx, hy, hz); cylinders use hx as radius, spheres hx as radius."""
+    body = spec.worldbody.add_body(name=name)
+    body.add_freejoint(name=f"{name}_joint")
+    hx, hy, hz = (float(v) for v in half_extent_m)
+    if kind == "box":
+        body.add_geom(name=f"{name}_geom", type=BOX, size=[hx, hy, hz], pos=[0, 0, hz], rgba=list(rgba), density=300)
+    elif kind == "cylinder":
+        body.add_geom(name=f"{name}_geom", type=CYL, size=[hx, hz, 0], pos=[0, 0, hz], rgba=list(rgba), density=300)
+    elif kind == "sphere":
+        body.add_geom(name=f"{name}_geom", type=SPHERE, size=[hx, 0, 0], pos=[0, 0, hx], rgba=list(rgba), density=300)
+    else:
+        raise ValueError(f"unknown distractor kind {kind!r}; valid: 'box', 'cylinder', 'sphere'")
+    return body
+
+
+def _set_mass(body: mujoco.MjsBody, mass_kg: float) -> None:
+    """Give every geom of ``body`` the same density so that the body weighs ``mass_kg``."""
+    geoms = body.geoms
+    vol = 0.0
+    for g in geoms:
+        if g.type == BOX:
+            vol += 8 * g.size[0] * g.size[1] * g.size[2]
+        elif g.type == CYL:
+            vol += np.pi * g.size[0] ** 2 * 2 * g.size[1]
+    for g in geoms:
+        g.density = mass_kg / vol

@@ -1,0 +1,98 @@
+"""What every task provides to :class:`okami_envs.env.OkamiEnv`.
+
+A task file owns its scene (objects added to the ``MjSpec``), its placement ranges, its success check
+and metrics, and its interaction points (where a hand must go: grasp or push points). Later it also
+owns the human demonstration script for the task.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import mujoco
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Placement:
+    """Uniform placement region of one object, world frame.
+
+    The object's footprint centre is drawn uniformly from ``x_range_m × y_range_m`` and its yaw about
+    world z from ``yaw_range_rad`` (yaw 0 = the object's +x pointing along world +x, away from the
+    robot). ``radius_m`` is the footprint radius used to keep objects from overlapping."""
+
+    x_range_m: tuple[float, float]
+    y_range_m: tuple[float, float]
+    yaw_range_rad: tuple[float, float]
+    radius_m: float
+
+    def sample(self, rng: np.random.Generator) -> tuple[np.ndarray, float]:
+        xy = np.array([rng.uniform(*self.x_range_m), rng.uniform(*self.y_range_m)])
+        return xy, float(rng.uniform(*self.yaw_range_rad))
+
+
+def yaw_quat(yaw_rad: float) -> np.ndarray:
+    """Quaternion (w, x, y, z) of a rotation about world z."""
+    return np.array([np.cos(yaw_rad / 2), 0.0, 0.0, np.sin(yaw_rad / 2)])
+
+
+def quat_to_mat(quat_wxyz: np.ndarray) -> np.ndarray:
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, np.asarray(quat_wxyz, dtype=np.float64))
+    return mat.reshape(3, 3)
+
+
+class Task(ABC):
+    """Base class of the Okami tasks. Subclasses set the class attributes and implement the hooks."""
+
+    name: ClassVar[str]
+    env_id: ClassVar[str]
+    max_episode_steps: ClassVar[int]
+    instances: ClassVar[dict[str, dict[str, Any]]]
+    """Object variations selectable with ``instance=``: name → parameters. Must contain 'default'."""
+
+    def __init__(self, instance: str = "default") -> None:
+        if instance not in self.instances:
+            raise ValueError(f"unknown instance {instance!r} for {self.env_id}; valid: {sorted(self.instances)}")
+        self.instance = instance
+        self.params: dict[str, Any] = self.instances[instance]
+
+    # --- scene -----------------------------------------------------------------------------------
+    @property
+    @abstractmethod
+    def object_names(self) -> tuple[str, ...]:
+        """Names of the task objects (root body names), in segmentation-id order."""
+
+    @abstractmethod
+    def build(self, spec: mujoco.MjSpec) -> None:
+        """Add the task's objects to ``spec``."""
+
+    @abstractmethod
+    def placements(self) -> dict[str, Placement]:
+        """Placement region of each task object that is randomised at reset."""
+
+    def bind(self, model: mujoco.MjModel) -> None:
+        """Look up ids in the compiled model. Called once after compile."""
+        self.model = model
+
+    def reset(self, model: mujoco.MjModel, data: mujoco.MjData, rng: np.random.Generator) -> None:
+        """Task-specific state after objects are placed (e.g. the drawer's opening, grains in the bottle)."""
+
+    # --- scoring ---------------------------------------------------------------------------------
+    @abstractmethod
+    def success(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
+        """The task's success check on the current sim state."""
+
+    def metrics(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:
+        """Task metrics reported in ``info`` every step (floats or bools)."""
+        return {}
+
+    @abstractmethod
+    def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
+        """World points (metres) a hand must reach to do the task, keyed 'object/what' (e.g. a grasp point)."""
+
+    def extra_state(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+        """Task state beyond object poses for the ``state`` observation (e.g. a joint position)."""
+        return np.zeros(0)

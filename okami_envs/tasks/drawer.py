@@ -1,0 +1,78 @@
+"""Close-the-drawer (``OkamiDrawer-v0``): a cabinet stands on the table with its drawer open by
+10–16 cm; the robot pushes it shut.
+
+Success: the drawer is within 1 cm of closed (slide joint ≤ 0.01 m).
+Metrics: ``drawer_open_m`` (current opening), ``okami_drawer_criterion`` (the OKAMI release's looser
+check: within 6 cm of closed).
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import mujoco
+import numpy as np
+
+from okami_envs import objects
+from okami_envs.tasks.base import Placement, Task
+
+CLOSED_TOL_M: float = 0.01
+OKAMI_CLOSED_TOL_M: float = 0.06
+OPEN_RANGE_M: tuple[float, float] = (0.10, 0.16)
+
+
+class DrawerTask(Task):
+    name = "drawer"
+    env_id = "OkamiDrawer-v0"
+    max_episode_steps = 200  # 10 s at 20 Hz
+    instances: ClassVar[dict[str, dict[str, Any]]] = {
+        "default": {"size": objects.CabinetSize(0.30, 0.22, 0.18), "body": (0.82, 0.78, 0.7, 1), "drawer": (0.55, 0.38, 0.22, 1)},
+        "small_white": {"size": objects.CabinetSize(0.26, 0.20, 0.16), "body": (0.95, 0.95, 0.95, 1), "drawer": (0.3, 0.5, 0.75, 1)},
+        "wide_dark": {"size": objects.CabinetSize(0.38, 0.24, 0.20), "body": (0.25, 0.22, 0.2, 1), "drawer": (0.7, 0.25, 0.2, 1)},
+        "tall_green": {"size": objects.CabinetSize(0.30, 0.22, 0.22), "body": (0.35, 0.55, 0.35, 1), "drawer": (0.9, 0.85, 0.5, 1)},
+    }
+    object_names = ("cabinet",)
+
+    def build(self, spec: mujoco.MjSpec) -> None:
+        p = self.params
+        objects.add_cabinet(spec, "cabinet", p["size"], p["body"], p["drawer"], (0.15, 0.15, 0.15, 1))
+
+    def placements(self) -> dict[str, Placement]:
+        """The cabinet's front faces the robot (yaw π ± 15°); the closed drawer front lies 22–32 cm
+        ahead of the table's front edge (x ∈ [-0.18, -0.08] m), the cabinet centre ±15 cm sideways."""
+        d = self.params["size"].depth_m
+        return {"cabinet": Placement(x_range_m=(-0.18 + d / 2, -0.08 + d / 2), y_range_m=(-0.15, 0.15), yaw_range_rad=(np.pi - 0.26, np.pi + 0.26), radius_m=0.5 * np.hypot(self.params["size"].width_m, d) + 0.08)}
+
+    def bind(self, model: mujoco.MjModel) -> None:
+        super().bind(model)
+        j = model.joint("cabinet_drawer_slide").id
+        self._slide_qpos = int(model.jnt_qposadr[j])
+        self._slide_dof = int(model.jnt_dofadr[j])
+        self._front_site = model.site("cabinet_drawer_front").id
+        self._cabinet_body = model.body("cabinet").id
+
+    def reset(self, model: mujoco.MjModel, data: mujoco.MjData, rng: np.random.Generator) -> None:
+        data.qpos[self._slide_qpos] = rng.uniform(*OPEN_RANGE_M)
+        data.qvel[self._slide_dof] = 0.0
+
+    def drawer_open_m(self, data: mujoco.MjData) -> float:
+        return float(data.qpos[self._slide_qpos])
+
+    def set_drawer_open_m(self, data: mujoco.MjData, open_m: float) -> None:
+        data.qpos[self._slide_qpos] = open_m
+
+    def success(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
+        return self.drawer_open_m(data) <= CLOSED_TOL_M
+
+    def metrics(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:
+        o = self.drawer_open_m(data)
+        return {"drawer_open_m": o, "okami_drawer_criterion": bool(o <= OKAMI_CLOSED_TOL_M)}
+
+    def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
+        """The drawer front's centre now, and where it will be once closed."""
+        front = data.site_xpos[self._front_site].copy()
+        axis = data.xmat[self._cabinet_body].reshape(3, 3)[:, 0]
+        return {"cabinet/push_start": front, "cabinet/push_end": front - axis * self.drawer_open_m(data)}
+
+    def extra_state(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+        return np.array([data.qpos[self._slide_qpos]]) if hasattr(self, "_slide_qpos") else np.zeros(1)

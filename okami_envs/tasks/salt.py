@@ -1,0 +1,140 @@
+"""Sprinkle-salt (``OkamiSalt-v0``): a hollow salt bottle holding 20 loose grains and a bowl stand on
+the table; the robot picks the bottle up, carries it over the bowl and tilts it.
+
+Success: at least 3 grains inside the bowl (within its inner radius, between its floor and rim + 2 cm).
+Metrics: ``grains_in_bowl``, ``grains_spilled`` (off the bottle, not in the bowl),
+``okami_pour_criterion`` (the OKAMI release's geometric check: the bottle's lid within 6 cm of the
+bowl centre in xy and the bottle pointing down, i.e. its axis below horizontal).
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import mujoco
+import numpy as np
+
+from okami_envs import objects
+from okami_envs.tasks.base import Placement, Task
+
+N_GRAINS: int = 20
+MIN_GRAINS_IN_BOWL: int = 3
+OKAMI_LID_XY_TOL_M: float = 0.06
+
+
+class SaltTask(Task):
+    name = "salt"
+    env_id = "OkamiSalt-v0"
+    max_episode_steps = 300  # 15 s at 20 Hz
+    instances: ClassVar[dict[str, dict[str, Any]]] = {
+        "default": {
+            "bottle": objects.BottleSize(0.022, 0.12),
+            "bowl": objects.BowlSize(0.075, 0.05),
+            "bottle_rgba": (0.95, 0.95, 0.92, 1),
+            "lid_rgba": (0.8, 0.1, 0.1, 1),
+            "bowl_rgba": (0.2, 0.35, 0.8, 1),
+        },
+        "slim_bottle_small_bowl": {
+            "bottle": objects.BottleSize(0.019, 0.13, opening_radius_m=0.010),
+            "bowl": objects.BowlSize(0.065, 0.045),
+            "bottle_rgba": (0.3, 0.6, 0.3, 1),
+            "lid_rgba": (0.9, 0.9, 0.9, 1),
+            "bowl_rgba": (0.85, 0.5, 0.15, 1),
+        },
+        "stout_bottle_wide_bowl": {
+            "bottle": objects.BottleSize(0.025, 0.11),
+            "bowl": objects.BowlSize(0.09, 0.055),
+            "bottle_rgba": (0.15, 0.15, 0.5, 1),
+            "lid_rgba": (0.95, 0.8, 0.1, 1),
+            "bowl_rgba": (0.9, 0.9, 0.85, 1),
+        },
+        "tall_bottle_deep_bowl": {
+            "bottle": objects.BottleSize(0.021, 0.14),
+            "bowl": objects.BowlSize(0.07, 0.07),
+            "bottle_rgba": (0.7, 0.3, 0.6, 1),
+            "lid_rgba": (0.2, 0.2, 0.2, 1),
+            "bowl_rgba": (0.4, 0.75, 0.75, 1),
+        },
+    }
+    object_names = ("bottle", "bowl")
+
+    def build(self, spec: mujoco.MjSpec) -> None:
+        p = self.params
+        objects.add_salt_bottle(spec, "bottle", p["bottle"], p["bottle_rgba"], p["lid_rgba"])
+        objects.add_bowl(spec, "bowl", p["bowl"], p["bowl_rgba"])
+        objects.add_grains(spec, "grain", N_GRAINS, (0.97, 0.97, 0.97, 1))
+
+    def placements(self) -> dict[str, Placement]:
+        """Bottle on the robot's right, bowl centre-left; both ±7–9 cm in x, ±10–12 cm in y, any yaw."""
+        bottle, bowl = self.params["bottle"], self.params["bowl"]
+        return {
+            "bottle": Placement((-0.32, -0.18), (-0.30, -0.10), (-np.pi, np.pi), bottle.radius_m + 0.03),
+            "bowl": Placement((-0.30, -0.14), (-0.06, 0.18), (-np.pi, np.pi), bowl.radius_m + 0.01),
+        }
+
+    def bind(self, model: mujoco.MjModel) -> None:
+        super().bind(model)
+        self._bottle = model.body("bottle").id
+        self._bowl = model.body("bowl").id
+        self._lid_site = model.site("bottle_lid").id
+        self._grain_bodies = np.array([model.body(f"grain{i}").id for i in range(N_GRAINS)])
+        self._grain_qpos = np.array([model.jnt_qposadr[model.body_jntadr[b]] for b in self._grain_bodies])
+
+    def reset(self, model: mujoco.MjModel, data: mujoco.MjData, rng: np.random.Generator) -> None:
+        """Fill the bottle: grains stacked in layers of 4 inside the tube, just touching nothing."""
+        b = self.params["bottle"]
+        adr = model.jnt_qposadr[model.body_jntadr[self._bottle]]
+        base = data.qpos[adr : adr + 3]
+        r_ring = max(b.radius_m - b.wall_m - objects.GRAIN_RADIUS_M - 0.002, 0.0)
+        dz = 2 * objects.GRAIN_RADIUS_M + 0.001
+        for i, qa in enumerate(self._grain_qpos):
+            layer, k = divmod(i, 4)
+            a = np.pi / 2 * k + (np.pi / 4) * (layer % 2)
+            data.qpos[qa : qa + 3] = base + [r_ring * np.cos(a), r_ring * np.sin(a), b.wall_m + objects.GRAIN_RADIUS_M + 0.001 + dz * layer]
+            data.qpos[qa + 3 : qa + 7] = [1, 0, 0, 0]
+
+    # --- scoring ---
+    def grains_in_bowl(self, data: mujoco.MjData) -> int:
+        bowl = self.params["bowl"]
+        p = data.xpos[self._grain_bodies]
+        c = data.xpos[self._bowl]
+        z_axis = data.xmat[self._bowl].reshape(3, 3)[:, 2]
+        rel = p - c
+        h = rel @ z_axis
+        r = np.linalg.norm(rel - np.outer(h, z_axis), axis=1)
+        inside = (r < bowl.radius_m - bowl.wall_m) & (h > -0.005) & (h < bowl.height_m + 0.02)
+        return int(np.count_nonzero(inside))
+
+    def grains_in_bottle(self, data: mujoco.MjData) -> int:
+        b = self.params["bottle"]
+        rel = data.xpos[self._grain_bodies] - data.xpos[self._bottle]
+        R = data.xmat[self._bottle].reshape(3, 3)
+        local = rel @ R
+        inside = (np.hypot(local[:, 0], local[:, 1]) < b.radius_m) & (local[:, 2] > -0.005) & (local[:, 2] < b.height_m + 0.005)
+        return int(np.count_nonzero(inside))
+
+    def success(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
+        return self.grains_in_bowl(data) >= MIN_GRAINS_IN_BOWL
+
+    def okami_pour_criterion(self, data: mujoco.MjData) -> bool:
+        lid = data.site_xpos[self._lid_site]
+        bowl = data.xpos[self._bowl]
+        axis_z = data.xmat[self._bottle].reshape(3, 3)[2, 2]  # world-z component of the bottle's axis
+        return bool(np.linalg.norm(lid[:2] - bowl[:2]) < OKAMI_LID_XY_TOL_M and axis_z < 0.0)
+
+    def metrics(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:
+        n_bowl = self.grains_in_bowl(data)
+        return {
+            "grains_in_bowl": n_bowl,
+            "grains_spilled": N_GRAINS - n_bowl - self.grains_in_bottle(data),
+            "okami_pour_criterion": self.okami_pour_criterion(data),
+        }
+
+    def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
+        """The bottle's grasp point (its axis at 45% height) and the pour point 15 cm above the bowl."""
+        b = self.params["bottle"]
+        R = data.xmat[self._bottle].reshape(3, 3)
+        return {
+            "bottle/grasp": data.xpos[self._bottle] + R[:, 2] * 0.45 * b.height_m,
+            "bowl/pour": data.xpos[self._bowl] + np.array([0.0, 0.0, 0.15]),
+        }
