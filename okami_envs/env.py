@@ -114,6 +114,7 @@ class OkamiEnv(gym.Env):
         self.index = scene.RobotIndex.from_model(self.model)
         scene.scale_hand_gains(self.model, self.index)
         scene.hide_robot_collision_geoms(self.model, self.index)
+        objects.catch_grains(self.model, self.index.robot_body_ids)
         self.task.bind(self.model)
         self._substeps = int(round(1.0 / (self.control_freq_hz * self.model.opt.timestep)))
         self._aim_head_camera()

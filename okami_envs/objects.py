@@ -75,17 +75,44 @@ class BottleSize:
     radius_m: float = 0.022
     height_m: float = 0.12
     wall_m: float = 0.004
-    opening_radius_m: float = 0.011  # radius of the hole in the lid
+    opening_radius_m: float = 0.0145  # radius of the hole in the lid (grains are 4.5 mm spheres)
+
+
+# Collision bits for the salt bottle. The hand must see a solid, thick-walled bottle (a thin box wall is
+# easily penetrated by a finger, which then ejects the grains), while the grains must see a hollow one.
+# So the bottle has a solid outer cylinder that collides with everything but grains, and thin inner
+# parts that collide with grains only:  collide(a, b) = (a.contype & b.conaffinity) or (b.contype & a.conaffinity).
+# Grains never touch the robot (a palm pressed into the shell would otherwise hold them inside); every
+# other surface (table, bowl, clutter) gets GRAIN_BIT in its conaffinity, see ``catch_grains``.
+GRAIN_BIT = 2
+SOLID_SHELL = {"contype": 4, "conaffinity": 1}
+GRAIN_ONLY = {"contype": GRAIN_BIT, "conaffinity": GRAIN_BIT}
+GRAIN = {"contype": GRAIN_BIT, "conaffinity": GRAIN_BIT}
+
+
+def catch_grains(model: mujoco.MjModel, robot_body_ids: np.ndarray) -> None:
+    """Let grains land on every colliding geom that is not part of the robot (done after compile)."""
+    ids = np.flatnonzero((model.geom_contype & 1).astype(bool) & ~np.isin(model.geom_bodyid, robot_body_ids))
+    model.geom_conaffinity[ids] |= GRAIN_BIT
+    # MuJoCo's broad phase filters on per-body masks (the OR over each body's geoms) computed at compile
+    # time; keep them in step.
+    model.body_conaffinity[np.unique(model.geom_bodyid[ids])] |= GRAIN_BIT
 
 
 def add_salt_bottle(spec: mujoco.MjSpec, name: str, size: BottleSize, rgba: Rgba, lid_rgba: Rgba, mass_kg: float = 0.12) -> mujoco.MjsBody:
     """A hollow bottle: bottom disc, tube wall, and a lid with a round opening (an annulus of boxes),
-    so that loose grains inside pour out when it is tilted. A site ``{name}_lid`` marks the lid centre."""
+    so that loose grains inside pour out when it is tilted. A site ``{name}_lid`` marks the lid centre.
+
+    Contacts: to hands, table and bowl the bottle is a solid cylinder (``{name}_shell``, not drawn);
+    to grains it is the hollow tube (see ``SOLID_SHELL`` / ``GRAIN_ONLY``)."""
     body = spec.worldbody.add_body(name=name)
     body.add_freejoint(name=f"{name}_joint")
-    grip = dict(friction=[1.5, 0.01, 0.001], condim=4)
-    body.add_geom(name=f"{name}_bottom", type=CYL, size=[size.radius_m, size.wall_m / 2, 0], pos=[0, 0, size.wall_m / 2], rgba=list(rgba), **grip)
-    _ring(body, name, size.radius_m, size.wall_m, size.wall_m + 0.001, size.height_m - size.wall_m, rgba, n_segments=12, **grip)
+    body.add_geom(
+        name=f"{name}_shell", type=CYL, size=[size.radius_m, size.height_m / 2, 0], pos=[0, 0, size.height_m / 2],
+        friction=[1.5, 0.01, 0.001], condim=4, group=3, rgba=[0, 0, 0, 0], density=0.0, **SOLID_SHELL,
+    )
+    body.add_geom(name=f"{name}_bottom", type=CYL, size=[size.radius_m, size.wall_m / 2, 0], pos=[0, 0, size.wall_m / 2], rgba=list(rgba), **GRAIN_ONLY)
+    _ring(body, name, size.radius_m, size.wall_m, size.wall_m + 0.001, size.height_m - size.wall_m, rgba, n_segments=12, **GRAIN_ONLY)
     # Lid: an annulus from the opening to the outer radius, approximated by radial boxes.
     n = 10
     lid_w = size.radius_m - size.opening_radius_m
@@ -99,6 +126,7 @@ def add_salt_bottle(spec: mujoco.MjSpec, name: str, size: BottleSize, rgba: Rgba
             pos=[r_mid * np.cos(a), r_mid * np.sin(a), size.height_m - size.wall_m / 2],
             quat=_yaw_quat(a),
             rgba=list(lid_rgba),
+            **GRAIN_ONLY,
         )
     body.add_site(name=f"{name}_lid", pos=[0, 0, size.height_m], size=[0.005, 0, 0], group=3)
     _set_mass(body, mass_kg)
@@ -114,7 +142,7 @@ def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[muj
     for i in range(n):
         b = spec.worldbody.add_body(name=f"{prefix}{i}", pos=[0, 0, -1.0 - 0.02 * i])
         b.add_freejoint(name=f"{prefix}{i}_joint")
-        b.add_geom(name=f"{prefix}{i}_geom", type=SPHERE, size=[GRAIN_RADIUS_M, 0, 0], mass=0.001, rgba=list(rgba), friction=[0.3, 0.005, 0.0001])
+        b.add_geom(name=f"{prefix}{i}_geom", type=SPHERE, size=[GRAIN_RADIUS_M, 0, 0], mass=0.001, rgba=list(rgba), friction=[0.3, 0.005, 0.0001], **GRAIN)
         grains.append(b)
     return grains
 
@@ -180,7 +208,7 @@ def add_distractor(spec: mujoco.MjSpec, name: str, kind: str, half_extent_m: np.
 
 def _set_mass(body: mujoco.MjsBody, mass_kg: float) -> None:
     """Give every geom of ``body`` the same density so that the body weighs ``mass_kg``."""
-    geoms = body.geoms
+    geoms = [g for g in body.geoms if g.density != 0.0]
     vol = 0.0
     for g in geoms:
         if g.type == BOX:

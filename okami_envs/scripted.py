@@ -6,6 +6,7 @@ tasks' physics, not a method. The OKAMI expert, which reads only a human demo, l
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import mujoco
@@ -28,11 +29,13 @@ def min_jerk(s: np.ndarray | float) -> np.ndarray | float:
 @dataclass
 class Segment:
     """Move hand sites from where they are to ``targets_m`` in ``steps`` control steps, with the hand
-    closure ramped to ``closure``."""
+    closure ramped to ``closure``. With ``path`` (progress s ∈ [0, 1] → site targets) the sites follow
+    that path instead of a straight line (e.g. a rotation about a fixed point)."""
 
     targets_m: dict[str, np.ndarray]
     steps: int
     closure: np.ndarray = field(default_factory=lambda: OPEN.copy())
+    path: Callable[[float], dict[str, np.ndarray]] | None = None
 
 
 class WaypointScript:
@@ -71,7 +74,10 @@ class WaypointScript:
                 self._start_closure = self._closure[hand].copy()
             self._t += 1
             s = min_jerk(self._t / seg.steps)
-            targets = {n: (1 - s) * self._start[n] + s * seg.targets_m[n] for n in seg.targets_m}
+            if seg.path is not None:
+                targets = seg.path(float(s))
+            else:
+                targets = {n: (1 - s) * self._start[n] + s * seg.targets_m[n] for n in seg.targets_m}
             res = ik.solve_points_ik(m, d, self.side, targets, q_init_rad=self._q[arm], iters=30, scratch=self._scratch)
             self.max_ik_err_m = max(self.max_ik_err_m, res.err_m)
             self._q[arm] = res.qpos_arm_rad
@@ -80,6 +86,45 @@ class WaypointScript:
                 self._seg += 1
                 self._t = 0
         return np.concatenate([self._q, self._closure]).astype(np.float32)
+
+
+class HandFrame:
+    """A hand's pose as three site targets (wrist, knuckle, pinky base), so that point IK fixes the full
+    6-DoF pose. Directions are world-frame unit vectors: ``fingers`` (wrist → knuckle), ``normal`` (out of
+    the palm, the side the fingers close towards); the index finger sits on the ``fingers × normal``
+    side of a right hand and the ``normal × fingers`` side of a left hand (read off the model).
+
+    Site offsets are read from the model in the wrist site's frame with the hand open."""
+
+    def __init__(self, env, side: str) -> None:
+        m, d = env.model, env.data
+        s = side[0]
+        self.side = side
+        self.sites = (ik.WRIST_SITES[side], ik.KNUCKLE_SITES[side], ik.PINKY_SITES[side])
+        w = m.site(self.sites[0]).id
+        R = d.site_xmat[w].reshape(3, 3)
+        local = {n: R.T @ (d.site_xpos[m.site(n).id] - d.site_xpos[w]) for n in self.sites[1:] + (f"gripper0_{side}_site_{s}_index_proximal",)}
+        k = local[self.sites[1]]
+        f = k / np.linalg.norm(k)
+        across = local[f"gripper0_{side}_site_{s}_index_proximal"] - local[self.sites[2]]  # pinky → index
+        n = np.cross(across, f) if side == "right" else np.cross(f, across)
+        n -= f * (n @ f)
+        n /= np.linalg.norm(n)
+        self._H_local = np.stack([f, n, np.cross(f, n)], axis=1)  # columns: fingers, normal, f×n
+        self._offsets = {name: local[name] for name in self.sites[1:]}
+
+    def targets(self, point_m: np.ndarray, fingers: np.ndarray, normal: np.ndarray, at_fn_m: tuple[float, float] = (0.06, 0.0)) -> dict[str, np.ndarray]:
+        """Site targets that put the hand point ``at_fn_m`` = (along the fingers from the wrist, out of the
+        palm plane) at ``point_m``, with the hand's fingers and palm normal along the given directions.
+        (0.115, 0.048) is where the axis of a 4–5 cm cylinder sits in a power grasp."""
+        f = fingers / np.linalg.norm(fingers)
+        n = normal - f * (normal @ f)
+        n /= np.linalg.norm(n)
+        R = np.stack([f, n, np.cross(f, n)], axis=1) @ self._H_local.T  # world ← wrist-site frame
+        p_wrist = point_m - R @ (self._H_local @ np.array([at_fn_m[0], at_fn_m[1], 0.0]))
+        out = {self.sites[0]: p_wrist}
+        out.update({name: p_wrist + R @ off for name, off in self._offsets.items()})
+        return out
 
 
 def drawer_script(env, approach_deg: float = 35.0) -> WaypointScript:
@@ -117,6 +162,104 @@ def drawer_script(env, approach_deg: float = 35.0) -> WaypointScript:
             Segment(pose(back + 0.08 * up), 15, FIST),
         ],
     )
+
+
+POWER_GRASP_AT_FN_M: tuple[float, float] = (0.105, 0.05)
+"""Where a 4–5 cm bottle's axis sits in the hand for the power grasp: 10.5 cm along the fingers from
+the wrist, 5 cm out of the palm plane (tuned: lifts the bottle in every tried layout)."""
+POWER_PRESHAPE: np.ndarray = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
+"""Open fingers, thumb rotated to oppose them."""
+POWER_GRASP: np.ndarray = np.array([1.0, 1.0, 1.0, 1.0, 0.5, 1.0])
+
+
+def rotation_about(axis: np.ndarray, angle_rad: float) -> np.ndarray:
+    """3×3 rotation matrix about a unit ``axis``."""
+    axis = axis / np.linalg.norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle_rad) * K + (1 - np.cos(angle_rad)) * K @ K
+
+
+class SaltScript(WaypointScript):
+    """Pick the bottle up with a power grasp (right hand), carry the lid over the bowl, tilt the bottle
+    to ``pour_deg`` from upright about the lid and hold it there. The pour is planned once the bottle is
+    lifted, from its measured pose in the hand (the grasp leaves it 20–35° tilted)."""
+
+    def __init__(self, env, pour_deg: float = 130.0, lift_m: float = 0.15) -> None:
+        m, d = env.model, env.data
+        self.hand = HandFrame(env, "right")
+        self.pour_rad = np.deg2rad(pour_deg)
+        grasp = env.task.interaction_points(m, d)["bottle/grasp"]
+        shoulder = d.xpos[m.body("robot0_r_upper_arm_pitch").id]
+        a = grasp - shoulder
+        a[2] = 0.0
+        self.approach = a / np.linalg.norm(a)  # palm normal: from the shoulder towards the bottle
+        up = np.array([0.0, 0.0, 1.0])
+        self.fingers = np.cross(up, self.approach)
+        self.lift_point = grasp + lift_m * up
+        T = lambda p: self.hand.targets(p, self.fingers, self.approach, POWER_GRASP_AT_FN_M)  # noqa: E731
+        super().__init__(
+            "right",
+            [
+                Segment(T(grasp - 0.12 * self.approach + 0.12 * up), 30, POWER_PRESHAPE),
+                Segment(T(grasp - 0.12 * self.approach), 15, POWER_PRESHAPE),
+                Segment(T(grasp), 20, POWER_PRESHAPE),
+                Segment(T(grasp), 25, POWER_GRASP),
+                Segment(T(self.lift_point), 25, POWER_GRASP),
+                Segment(T(self.lift_point), 5, POWER_GRASP),
+            ],
+        )
+        self._planned_pour = False
+        self._env = env
+
+    def act(self, env) -> np.ndarray:
+        if self.done and not self._planned_pour:
+            self._plan_pour(env)
+        return super().act(env)
+
+    def _plan_pour(self, env) -> None:
+        """Choose the pour pose (where over the bowl the lid goes, which way the bottle tips) whose IK
+        solution lands closest, then rotate the bottle about its lid into it."""
+        m, d = env.model, env.data
+        self._planned_pour = True
+        bottle = m.body("bottle").id
+        lid0 = d.site_xpos[m.site("bottle_lid").id].copy()
+        u0 = d.xmat[bottle].reshape(3, 3)[:, 2].copy()
+        bowl = env.task.params["bowl"]
+        bowl_c = d.xpos[m.body("bowl").id].copy()
+        shoulder = d.xpos[m.body("robot0_r_upper_arm_pitch").id]
+        to_bowl = bowl_c - shoulder
+        to_bowl[2] = 0.0
+        to_bowl /= np.linalg.norm(to_bowl)
+        up = np.array([0.0, 0.0, 1.0])
+        lever = lid0 - self.lift_point  # hand point → lid, world frame, at the lift pose
+        best = None
+        for tip in (self.approach, to_bowl, _unit(self.approach + to_bowl), _unit(to_bowl - 0.5 * self.approach)):
+            u_goal = np.cos(self.pour_rad) * up + np.sin(self.pour_rad) * tip
+            axis = np.cross(u0, u_goal)
+            angle = float(np.arccos(np.clip(u0 @ u_goal, -1, 1)))
+            for shift in (0.0, 0.4):
+                lid_goal = bowl_c - shift * (bowl.radius_m - bowl.wall_m) * to_bowl + np.array([0.0, 0.0, bowl.height_m + 0.04])
+                R = rotation_about(axis, angle)
+                t = self.hand.targets(lid_goal - R @ lever, R @ self.fingers, R @ self.approach, POWER_GRASP_AT_FN_M)
+                err = ik.solve_points_ik(m, d, "right", t, iters=200).err_m
+                if best is None or err < best[0]:
+                    best = (err, axis, angle, lid_goal)
+        _, axis, angle, lid_goal = best
+
+        def pose(lid: np.ndarray, s: float) -> dict[str, np.ndarray]:
+            R = rotation_about(axis, s * angle)
+            return self.hand.targets(lid - R @ lever, R @ self.fingers, R @ self.approach, POWER_GRASP_AT_FN_M)
+
+        above = lid_goal + np.array([0.0, 0.0, 0.06])
+        self.segments += [
+            Segment(pose(above, 0.0), 30, POWER_GRASP),
+            Segment({}, 40, POWER_GRASP, path=lambda s: pose(above + s * (lid_goal - above), s)),
+            Segment(pose(lid_goal, 1.0), 40, POWER_GRASP),
+        ]
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v)
 
 
 def run_script(env, script: WaypointScript, video: bool = False, max_steps: int = 1000) -> tuple[bool, dict, list[np.ndarray]]:

@@ -1,7 +1,8 @@
 """Sprinkle-salt (``OkamiSalt-v0``): a hollow salt bottle holding 20 loose grains and a bowl stand on
 the table; the robot picks the bottle up, carries it over the bowl and tilts it.
 
-Success: at least 3 grains inside the bowl (within its inner radius, between its floor and rim + 2 cm).
+Success: at least 3 grains inside the bowl (within its inner radius, between its floor and its rim,
+and not inside the bottle).
 Metrics: ``grains_in_bowl``, ``grains_spilled`` (off the bottle, not in the bowl),
 ``okami_pour_criterion`` (the OKAMI release's geometric check: the bottle's lid within 6 cm of the
 bowl centre in xy and the bottle pointing down, i.e. its axis below horizontal).
@@ -35,7 +36,7 @@ class SaltTask(Task):
             "bowl_rgba": (0.2, 0.35, 0.8, 1),
         },
         "slim_bottle_small_bowl": {
-            "bottle": objects.BottleSize(0.019, 0.13, opening_radius_m=0.010),
+            "bottle": objects.BottleSize(0.019, 0.13, opening_radius_m=0.0125),
             "bowl": objects.BowlSize(0.065, 0.045),
             "bottle_rgba": (0.3, 0.6, 0.3, 1),
             "lid_rgba": (0.9, 0.9, 0.9, 1),
@@ -102,16 +103,18 @@ class SaltTask(Task):
         rel = p - c
         h = rel @ z_axis
         r = np.linalg.norm(rel - np.outer(h, z_axis), axis=1)
-        inside = (r < bowl.radius_m - bowl.wall_m) & (h > -0.005) & (h < bowl.height_m + 0.02)
-        return int(np.count_nonzero(inside))
+        inside = (r < bowl.radius_m - bowl.wall_m) & (h > -0.005) & (h < bowl.height_m + 0.005)
+        return int(np.count_nonzero(inside & ~self._in_bottle(data)))
 
     def grains_in_bottle(self, data: mujoco.MjData) -> int:
+        return int(np.count_nonzero(self._in_bottle(data)))
+
+    def _in_bottle(self, data: mujoco.MjData) -> np.ndarray:
         b = self.params["bottle"]
         rel = data.xpos[self._grain_bodies] - data.xpos[self._bottle]
         R = data.xmat[self._bottle].reshape(3, 3)
         local = rel @ R
-        inside = (np.hypot(local[:, 0], local[:, 1]) < b.radius_m) & (local[:, 2] > -0.005) & (local[:, 2] < b.height_m + 0.005)
-        return int(np.count_nonzero(inside))
+        return (np.hypot(local[:, 0], local[:, 1]) < b.radius_m) & (local[:, 2] > -0.005) & (local[:, 2] < b.height_m + 0.005)
 
     def success(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
         return self.grains_in_bowl(data) >= MIN_GRAINS_IN_BOWL
