@@ -26,12 +26,11 @@ def make_env(task: str, **kwargs):
 
 
 def register_envs() -> None:
-    """Register every task id with Gymnasium (idempotent)."""
-    import gymnasium as gym
+    """Register every task id with Gymnasium (idempotent). Also runs, without importing this package,
+    right after ``gymnasium`` is imported (see :mod:`okami_envs._autoregister`)."""
+    from okami_envs._autoregister import register_ids
 
-    for name, cls in TASKS.items():
-        if cls.env_id not in gym.registry:
-            gym.register(id=cls.env_id, entry_point=f"okami_envs:_make_{name}", max_episode_steps=cls.max_episode_steps)
+    register_ids()
 
 
 def _make_salt(**kwargs):

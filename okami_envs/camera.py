@@ -13,6 +13,8 @@ Conventions
 
 from __future__ import annotations
 
+import atexit
+import weakref
 from dataclasses import dataclass
 
 import mujoco
@@ -114,6 +116,16 @@ def look_at_quat(eye_m: np.ndarray, target_m: np.ndarray, up: np.ndarray = np.ar
     return quat
 
 
+_LIVE_RENDERERS: "weakref.WeakSet[MultiRenderer]" = weakref.WeakSet()
+
+
+@atexit.register
+def _close_live_renderers() -> None:
+    """Free GL contexts before the interpreter tears EGL down (otherwise each one logs an EGLError)."""
+    for r in list(_LIVE_RENDERERS):
+        r.close()
+
+
 class MultiRenderer:
     """One ``mujoco.Renderer`` per resolution, with reflections off and sites and geom groups ≥ 3 hidden.
 
@@ -127,6 +139,7 @@ class MultiRenderer:
         self._option.sitegroup[:] = 0
         self._option.geomgroup[3:] = 0  # hidden: the robot's collision geoms and marker geoms
         self._lut = np.concatenate([[0], geom_to_instance]).astype(np.int32)  # index = geom id + 1
+        _LIVE_RENDERERS.add(self)
 
     def _renderer(self, width: int, height: int) -> mujoco.Renderer:
         key = (width, height)
@@ -147,12 +160,13 @@ class MultiRenderer:
         height: int,
         depth: bool = False,
         segmentation: bool = False,
+        rgb: bool = True,
     ) -> dict[str, np.ndarray]:
-        """Render one camera. Returns ``rgb`` (H, W, 3) uint8 and, if asked, ``depth`` (H, W) float32 metres
-        and ``segmentation`` (H, W) int32 instance ids."""
+        """Render one camera. Returns, as asked, ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) float32 metres
+        and ``segmentation`` (H, W) int32 instance ids (each is a separate render pass)."""
         r = self._renderer(width, height)
         r.update_scene(data, camera=camera, scene_option=self._option)
-        out = {"rgb": r.render().copy()}
+        out = {"rgb": r.render().copy()} if rgb else {}
         if depth:
             r.enable_depth_rendering()
             out["depth"] = r.render().astype(np.float32)

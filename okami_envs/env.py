@@ -323,9 +323,11 @@ class OkamiEnv(gym.Env):
         """Intrinsics and ``T_world_camera`` of ``camera`` (default: the head camera at obs resolution)."""
         return camera_params(self.model, self.data, camera, width or self.width, height or self.height)
 
-    def render_camera(self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None, depth: bool = False, segmentation: bool = False) -> dict[str, np.ndarray]:
+    def render_camera(
+        self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None, depth: bool = False, segmentation: bool = False, rgb: bool = True
+    ) -> dict[str, np.ndarray]:
         """Render any camera of the scene; see :meth:`okami_envs.camera.MultiRenderer.render`."""
-        return self._renderer.render(self.data, camera, width or self.width, height or self.height, depth, segmentation)
+        return self._renderer.render(self.data, camera, width or self.width, height or self.height, depth, segmentation, rgb)
 
     def agent_pos(self) -> np.ndarray:
         """(26,) measured robot state in action layout: arm joint angles [rad], hand closures [0, 1]."""

@@ -25,10 +25,22 @@ TABLE_TOP_Z_M: float = float(TABLE_OFFSET_M[2])
 SIM_TIMESTEP_S: float = 0.002
 
 
-def _quiet_robosuite() -> None:
-    import logging
+_ROBOSUITE_NOISE = ("private macro", "setup_macros", "robosuite_models", "mink-based")
 
-    logging.getLogger("robosuite_logs").setLevel(logging.ERROR)
+
+def _quiet_robosuite() -> None:
+    """Drop robosuite's import-time warnings that do not apply here (no private macro file, no
+    robosuite_models, no mink IK: this suite uses neither)."""
+    import logging
+    import warnings
+
+    warnings.filterwarnings("ignore", message=r"invalid escape sequence", category=SyntaxWarning)  # robosuite's ASCII logo
+    logger = logging.getLogger("robosuite_logs")
+    if not any(getattr(f, "_okami", False) for f in logger.filters):
+        noise = logging.Filter()
+        noise.filter = lambda record: not any(s in record.getMessage() for s in _ROBOSUITE_NOISE)  # type: ignore[method-assign]
+        noise._okami = True  # type: ignore[attr-defined]
+        logger.addFilter(noise)
 
 
 def robot_scene_xml(table_rgba: tuple[float, float, float, float] | None = None) -> str:

@@ -1,0 +1,192 @@
+"""OkamiEnv: Gymnasium API, determinism, input validation, control behaviour, resets."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import okami_envs
+from okami_envs import robot as gr1
+from okami_envs._autoregister import ENV_IDS as AUTO_IDS
+from okami_envs.env import OBS_TYPES
+from okami_envs.tasks import TASKS
+
+ENV_IDS = ("OkamiSalt-v0", "OkamiDrawer-v0")
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+@pytest.mark.parametrize("obs_type", OBS_TYPES)
+def test_check_env(env_id, obs_type):
+    env = gym.make(env_id, obs_type=obs_type, render_mode="rgb_array", width=96, height=96)
+    check_env(env.unwrapped, skip_render_check=False)
+    obs, info = env.reset(seed=3)
+    assert env.observation_space.contains(obs)
+    assert "is_success" in info and info["is_success"] is False
+    env.close()
+
+
+def test_pixels_agent_pos_follows_lerobot_convention(salt_env):
+    env = okami_envs.make_env("salt", obs_type="pixels_agent_pos", width=64, height=48)
+    obs, _ = env.reset(seed=0)
+    assert set(obs) == {"pixels", "agent_pos"}
+    assert obs["pixels"]["robotview"].shape == (48, 64, 3) and obs["pixels"]["robotview"].dtype == np.uint8
+    assert obs["agent_pos"].shape == (26,) and obs["agent_pos"].dtype == np.float32
+    np.testing.assert_allclose(obs["agent_pos"][:14], gr1.READY_ARM_QPOS_RAD, atol=2e-3)
+    env.close()
+
+
+def test_registration_without_import_and_episode_limits():
+    code = "import gymnasium as gym; e = gym.make('OkamiDrawer-v0', obs_type='state'); print(e.spec.max_episode_steps, e.observation_space.shape)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out[0] == "200"
+    for task in TASKS.values():
+        assert AUTO_IDS[task.env_id][1] == task.max_episode_steps
+        assert gym.spec(task.env_id).max_episode_steps == task.max_episode_steps
+
+
+def test_time_limit_truncates():
+    env = gym.make("OkamiDrawer-v0", obs_type="state", max_episode_steps=3)
+    env.reset(seed=0)
+    flags = [env.step(gr1.READY_ACTION)[3] for _ in range(3)]
+    assert flags == [False, False, True]
+    env.close()
+
+
+@pytest.mark.parametrize("task", ["salt", "drawer"])
+def test_same_seed_same_first_obs_and_rollout(rgbd_envs, task):
+    env = rgbd_envs[task]
+    rng = np.random.default_rng(0)
+    actions = [np.clip(gr1.READY_ACTION + rng.normal(0, 0.1, 26), env.action_space.low, env.action_space.high) for _ in range(15)]
+
+    def rollout(seed):
+        obs, _ = env.reset(seed=seed)
+        first = (obs["pixels"]["robotview"].copy(), obs["agent_pos"].copy())
+        traj = [env.step(a)[0]["agent_pos"] for a in actions]
+        return first, np.array(traj), {n: T.copy() for n, T in env.object_poses().items()}
+
+    (img_a, pos_a), traj_a, poses_a = rollout(11)
+    (img_b, pos_b), traj_b, poses_b = rollout(11)
+    np.testing.assert_array_equal(img_a, img_b)
+    np.testing.assert_array_equal(pos_a, pos_b)
+    np.testing.assert_array_equal(traj_a, traj_b)
+    for n in poses_a:
+        np.testing.assert_array_equal(poses_a[n], poses_b[n])
+    env.reset(seed=12)
+    assert any(not np.allclose(env.object_pose(n), poses_a[n]) for n in poses_a), "a different seed must move the objects"
+
+
+def test_bad_action_shape_and_values_raise(drawer_env):
+    env = drawer_env
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"shape \(26,\).*got shape \(25,\)"):
+        env.step(np.zeros(25))
+    bad = gr1.READY_ACTION.copy()
+    bad[16] = np.nan
+    with pytest.raises(ValueError, match=r"action\[16\] \(right_hand/middle\)"):
+        env.step(bad)
+    bad[16] = np.inf
+    with pytest.raises(ValueError, match="finite"):
+        env.step(bad)
+
+
+def test_out_of_limit_arm_targets_are_clipped_and_counted(drawer_env):
+    env = drawer_env
+    env.reset(seed=0)
+    a = gr1.READY_ACTION.copy()
+    a[1] = 5.0  # right shoulder roll, limit [-3, 0]
+    a[10] = -9.0  # left elbow, limit [-3, 0]
+    _, _, _, _, info = env.step(a)
+    assert info["n_clipped_arm_targets"] == 2
+    assert env.data.ctrl[env.index.arm_actuators[1]] == pytest.approx(env.index.arm_limits_rad[1, 1])
+    _, _, _, _, info = env.step(gr1.READY_ACTION)
+    assert info["n_clipped_arm_targets"] == 2  # cumulative over the episode
+    env.reset(seed=0)
+    assert env._info()["n_clipped_arm_targets"] == 0
+
+
+def test_unknown_kwargs_and_instances_list_valid_choices():
+    with pytest.raises(ValueError, match=r"unknown keyword\(s\) \['colour'\]; valid: .*'distractors'"):
+        okami_envs.make_env("salt", colour="red")
+    with pytest.raises(ValueError, match=r"unknown instance 'huge'.*'default'"):
+        okami_envs.make_env("drawer", instance="huge")
+    with pytest.raises(ValueError, match=r"obs_type"):
+        okami_envs.make_env("drawer", obs_type="depth")
+    with pytest.raises(ValueError, match=r"unknown table 'glass'"):
+        okami_envs.make_env("drawer", table="glass")
+    with pytest.raises(ValueError, match=r"unknown task 'cook'"):
+        okami_envs.make_env("cook")
+
+
+def test_hand_closes_within_0_3_s(drawer_env):
+    env = drawer_env
+    env.reset(seed=0)
+    a = gr1.READY_ACTION.copy()
+    a[14:26] = 1.0
+    for _ in range(int(0.3 * env.control_freq_hz)):  # 6 control steps
+        env.step(a)
+    closure = env.agent_pos()[14:]
+    assert np.all(closure[[0, 1, 2, 3, 5, 6, 7, 8, 9, 11]] > 0.9), closure  # fingers and thumb rotation
+    assert np.all(closure[[4, 10]] > 0.8), closure  # thumb bend stops on the closed fingers
+    a[14:26] = 0.0
+    for _ in range(6):
+        env.step(a)
+    assert np.all(env.agent_pos()[14:] < 0.1)
+
+
+def test_arm_tracking_is_critically_damped(drawer_env):
+    """A 0.3 rad step in free space: no more than 5% overshoot, within 0.01 rad after 0.25 s."""
+    env = drawer_env
+    env.reset(seed=0)
+    target = gr1.READY_ACTION.copy()
+    target[0] -= 0.3  # right shoulder pitch: raise the arm forward, away from everything
+    target[7] -= 0.3
+    errs = []
+    for _ in range(10):
+        env.step(target)
+        errs.append(env.agent_pos()[[0, 7]] - target[[0, 7]])
+    errs = np.array(errs)
+    assert np.all(np.abs(errs[4:]) < 0.01), errs
+    assert np.all(errs > -0.015), ("overshoot", errs)  # starts at +0.3; never more than 5% past the target
+
+
+def test_reset_recompiles_nothing_and_memory_stays_flat(drawer_env):
+    env = drawer_env
+    model_before = env.model
+    env.reset(seed=0)
+
+    def rss_mb():
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * 4096 / 2**20
+
+    for s in range(20):
+        env.reset(seed=s)
+    start = rss_mb()
+    for s in range(200):
+        env.reset(seed=s)
+    assert env.model is model_before
+    assert rss_mb() - start < 30.0
+
+
+def test_control_frequency_divides_the_sim_rate(drawer_env):
+    assert drawer_env._substeps * drawer_env.model.opt.timestep == pytest.approx(1.0 / 20)
+
+
+def test_distractors_and_variations(tmp_path):
+    env = okami_envs.make_env("salt", obs_type="rgbd", distractors=4, instance="stout_bottle_wide_bowl", table="dark_wood", width=128, height=128)
+    obs, _ = env.reset(seed=5)
+    assert env.instance_names[-4:] == ("distractor0", "distractor1", "distractor2", "distractor3")
+    xy = np.array([T[:2, 3] for T in env.object_poses().values()])
+    d = np.linalg.norm(xy[:, None] - xy[None], axis=-1) + np.eye(len(xy))
+    assert d.min() > 0.03, "objects overlap"
+    assert env.task.params["bowl"].radius_m == pytest.approx(0.09)
+    colours_a = env.model.geom_rgba[env.model.body("distractor0").geomadr[0]].copy()
+    env.reset(seed=6)
+    assert not np.allclose(colours_a, env.model.geom_rgba[env.model.body("distractor0").geomadr[0]])
+    with pytest.raises(ValueError, match=r"distractors=9 must be in \[0, 8\]"):
+        okami_envs.make_env("salt", distractors=9)
+    env.close()

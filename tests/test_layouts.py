@@ -1,0 +1,38 @@
+"""Layout randomisation: over 200 seeded layouts per task every task object is seen by the head camera
+and the point a hand must reach (grasp or push point) is reachable by IK."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from okami_envs import ik
+
+N_LAYOUTS = 200
+MIN_PIXELS = 150  # at 224×224
+
+
+@pytest.mark.parametrize("task", ["salt", "drawer"])
+def test_200_layouts_visible_and_reachable(envs, task):
+    env = envs[task]
+    min_pixels = {n: np.inf for n in env.task.object_names}
+    worst_ik = 0.0
+    xy = {n: [] for n in env.task.object_names}
+    for seed in range(N_LAYOUTS):
+        env.reset(seed=seed)
+        seg = env.render_camera(rgb=False, segmentation=True)["segmentation"]
+        for n in env.task.object_names:
+            px = int(np.count_nonzero(seg == env.instance_names.index(n)))
+            min_pixels[n] = min(min_pixels[n], px)
+            xy[n].append(env.object_pose(n)[:2, 3])
+        for name, p in env.task.interaction_points(env.model, env.data).items():
+            side = "right" if p[1] < 0 else "left"
+            res = ik.solve_points_ik(env.model, env.data, side, {ik.KNUCKLE_SITES[side]: p}, iters=100)
+            worst_ik = max(worst_ik, res.err_m)
+            assert res.err_m < 0.01, f"seed {seed}: {name} at {p.round(3)} unreachable ({res.err_m:.3f} m)"
+    for n, px in min_pixels.items():
+        assert px > MIN_PIXELS, f"{n}: only {px} pixels in some layout"
+    # the layouts really are spread out: ≥ 8 cm in x and ≥ 18 cm in y for every object
+    for n, pts in xy.items():
+        pts = np.array(pts)
+        assert np.ptp(pts[:, 0]) > 0.08 and np.ptp(pts[:, 1]) > 0.18, (n, np.ptp(pts, axis=0))

@@ -1,0 +1,88 @@
+"""Success checks and metrics, both ways, by setting the sim state directly."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from okami_envs import robot as gr1
+from okami_envs.tasks import drawer as drawer_task
+from okami_envs.tasks import salt as salt_task
+
+
+def test_drawer_success_both_ways(drawer_env):
+    env = drawer_env
+    _, info = env.reset(seed=0)
+    assert not info["is_success"] and drawer_task.OPEN_RANGE_M[0] <= info["drawer_open_m"] <= drawer_task.OPEN_RANGE_M[1]
+    for open_m, ok in ((0.005, True), (0.0095, True), (0.02, False), (0.05, False)):
+        env.task.set_drawer_open_m(env.data, open_m)
+        mujoco.mj_forward(env.model, env.data)
+        info = env._info()
+        assert info["is_success"] is ok, open_m
+        assert info["okami_drawer_criterion"] is (open_m <= 0.06)
+    # success ends the episode
+    env.task.set_drawer_open_m(env.data, 0.0)
+    _, reward, terminated, _, info = env.step(gr1.READY_ACTION)
+    assert terminated and info["is_success"] and reward == 1.0
+
+
+def test_drawer_interaction_points_follow_the_drawer(drawer_env):
+    env = drawer_env
+    env.reset(seed=4)
+    pts = env.task.interaction_points(env.model, env.data)
+    travel = np.linalg.norm(pts["cabinet/push_start"] - pts["cabinet/push_end"])
+    assert travel == np.float64(env.task.drawer_open_m(env.data)) or abs(travel - env.task.drawer_open_m(env.data)) < 1e-9
+
+
+def _put_grains(env, n_in_bowl: int, where: str = "bowl"):
+    m, d = env.model, env.data
+    bowl = d.xpos[m.body("bowl").id]
+    for i, qa in enumerate(env.task._grain_qpos[:n_in_bowl]):
+        a = 2 * np.pi * i / max(n_in_bowl, 1)
+        offset = [0.03 * np.cos(a), 0.03 * np.sin(a), 0.012] if where == "bowl" else [0.03 * np.cos(a), 0.03 * np.sin(a), 0.2]
+        d.qpos[qa : qa + 3] = bowl + offset
+    mujoco.mj_forward(m, d)
+
+
+def test_salt_success_both_ways(salt_env):
+    env = salt_env
+    _, info = env.reset(seed=0)
+    assert not info["is_success"] and info["grains_in_bowl"] == 0 and env.task.grains_in_bottle(env.data) == salt_task.N_GRAINS
+    env.reset(seed=0)
+    _put_grains(env, 2)
+    info = env._info()
+    assert info["grains_in_bowl"] == 2 and not info["is_success"]
+    env.reset(seed=0)
+    _put_grains(env, 3)
+    info = env._info()
+    assert info["grains_in_bowl"] == 3 and info["is_success"]
+    env.reset(seed=0)
+    _put_grains(env, 5, where="above")  # 20 cm above the bowl is not in it
+    assert env._info()["grains_in_bowl"] == 0
+
+
+def test_salt_grains_stay_in_the_upright_bottle(salt_env):
+    env = salt_env
+    env.reset(seed=2)
+    for _ in range(20):
+        env.step(gr1.READY_ACTION)
+    assert env.task.grains_in_bottle(env.data) == salt_task.N_GRAINS
+    assert env._info()["grains_spilled"] == 0
+
+
+def test_okami_pour_criterion(salt_env):
+    env = salt_env
+    m, d = env.model, env.data
+    env.reset(seed=0)
+    assert not env._info()["okami_pour_criterion"]
+    adr = m.jnt_qposadr[m.body_jntadr[m.body("bottle").id]]
+    bowl = d.xpos[m.body("bowl").id].copy()
+    h = env.task.params["bottle"].height_m
+    # bottle upside down with its lid 3 cm from the bowl centre in xy
+    d.qpos[adr : adr + 3] = bowl + np.array([0.03, 0.0, 0.1 + h])
+    d.qpos[adr + 3 : adr + 7] = [0.0, 1.0, 0.0, 0.0]
+    mujoco.mj_forward(m, d)
+    assert env._info()["okami_pour_criterion"]
+    d.qpos[adr : adr + 3] = bowl + np.array([0.09, 0.0, 0.1 + h])  # 9 cm away: fails
+    mujoco.mj_forward(m, d)
+    assert not env._info()["okami_pour_criterion"]
