@@ -3,20 +3,18 @@ SHELL := /bin/bash
 PY ?= python3
 export UV_PYTHON_DOWNLOADS := never
 export MUJOCO_GL := egl
-UV := $(shell command -v uv 2>/dev/null || echo "$(PY) -m uv")
+UV := $(PY) -m uv
 
 .PHONY: setup demo test test-all bench clean
 
 setup:  ## create .venv from uv.lock (bootstraps uv with pip if missing)
-	@command -v uv >/dev/null 2>&1 || $(PY) -m uv --version >/dev/null 2>&1 || $(PY) -m pip install --quiet uv
-	@UV_PYTHON="$$(cat .python-version)"; \
-	  if ! $(UV) python find "$$UV_PYTHON" >/dev/null 2>&1; then UV_PYTHON="$$($(PY) -c 'import sys; print(sys.executable)')"; fi; \
-	  $(UV) sync --frozen --python "$$UV_PYTHON"
+	@$(UV) --version >/dev/null 2>&1 || $(PY) -m pip install --quiet uv
+	$(UV) sync --frozen
 
 demo: setup  ## the main job on the bundled default
 	.venv/bin/okami-demo --task drawer --out out/demo
 
-test: setup  ## fast tier plus one small end-to-end case (what CI runs)
+test: setup  ## fast tier plus small end-to-end cases (what CI runs)
 	.venv/bin/python -m pytest -m "not slow" -q
 
 test-all: setup  ## every test, slow end-to-end ones included

@@ -117,11 +117,12 @@ def look_at_quat(eye_m: np.ndarray, target_m: np.ndarray, up: np.ndarray = np.ar
 
 
 _LIVE_RENDERERS: "weakref.WeakSet[MultiRenderer]" = weakref.WeakSet()
+_ATEXIT_REGISTERED = False
 
 
-@atexit.register
 def _close_live_renderers() -> None:
-    """Free GL contexts before the interpreter tears EGL down (otherwise each one logs an EGLError)."""
+    """Free GL contexts before the interpreter tears EGL down (otherwise each one logs an EGLError).
+    Registered after the GL backend is imported, so that it runs before the backend's own exit hook."""
     for r in list(_LIVE_RENDERERS):
         r.close()
 
@@ -148,6 +149,10 @@ class MultiRenderer:
             if width > max_w or height > max_h:
                 raise ValueError(f"render size {width}x{height} exceeds the model's offscreen buffer {max_w}x{max_h}")
             r = mujoco.Renderer(self._model, height=height, width=width)
+            global _ATEXIT_REGISTERED
+            if not _ATEXIT_REGISTERED:
+                atexit.register(_close_live_renderers)
+                _ATEXIT_REGISTERED = True
             r.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
             self._renderers[key] = r
         return self._renderers[key]
@@ -181,5 +186,9 @@ class MultiRenderer:
 
     def close(self) -> None:
         for r in self._renderers.values():
-            r.close()
+            try:
+                r.close()
+            except Exception:  # GL already torn down (interpreter exit): nothing left to free
+                r._gl_context = None
+                r._mjr_context = None
         self._renderers.clear()

@@ -39,7 +39,7 @@ TABLE_APPEARANCES: dict[str, tuple[float, float, float, float] | None] = {
 
 DISTRACTOR_REGION = Placement(x_range_m=(-0.36, 0.08), y_range_m=(-0.4, 0.4), yaw_range_rad=(-np.pi, np.pi), radius_m=0.0)
 MAX_DISTRACTORS: int = 8
-SETTLE_STEPS: int = 4
+SETTLE_STEPS: int = 2
 """Control steps of physics run at reset with the robot holding its ready posture, so objects rest."""
 
 BACKGROUND_ID, TABLE_ID, ROBOT_ID = 0, 1, 2
