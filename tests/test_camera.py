@@ -67,3 +67,23 @@ def test_camera_frame_convention(drawer_env):
     assert R[2, 2] < -0.8  # optical axis points down
     assert R[1, 0] < -0.9  # image x (right) is world -y (the robot's right)
     np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-9)
+
+
+def test_head_camera_sees_both_hands_at_ready_and_the_whole_workspace(drawer_rgbd):
+    """Both palms project inside the image at the ready posture, and so do the corners of the union of
+    all placement regions (every task), at table height."""
+    from okami_envs import ik
+    from okami_envs.tasks import TASKS
+
+    env = drawer_rgbd
+    env.reset(seed=0)
+    cam = env.camera_params()
+    for side in ("right", "left"):
+        u, v = cam.project(env.data.site_xpos[env.model.site(ik.KNUCKLE_SITES[side]).id])[0]
+        assert 0 <= u < cam.width and 0 <= v < cam.height, (side, u, v)
+    for task in TASKS.values():
+        for region in task().placements().values():
+            for x in region.x_range_m:
+                for y in region.y_range_m:
+                    u, v = cam.project(np.array([x, y, 1.0]))[0]
+                    assert 0 <= u < cam.width and 0 <= v < cam.height, (task.name, x, y, u, v)

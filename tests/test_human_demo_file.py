@@ -1,0 +1,148 @@
+"""The human demo file: round trip, the OKAMI release adapter, and clear errors on bad files."""
+
+from __future__ import annotations
+
+import json
+
+import h5py
+import numpy as np
+import pytest
+
+from okami_envs.human import DemoFileError, HumanDemo, read_demo, read_ground_truth, skeleton, write_demo
+from okami_envs.human.okami_release import hand_keypoints_from_joints, joints_from_smplh_traj, load_okami_release
+
+
+def _demo(T=5, H=12, W=16, masks=True) -> HumanDemo:
+    rng = np.random.default_rng(0)
+    joints = np.tile(np.eye(4), (T, 52, 1, 1))
+    joints[..., :3, 3] = rng.normal(0, 0.3, (T, 52, 3))
+    Tc = np.eye(4)
+    Tc[:3, 3] = [1.0, 0.0, 1.5]
+    return HumanDemo(
+        rgb=rng.integers(0, 255, (T, H, W, 3), dtype=np.uint8),
+        depth_m=rng.uniform(0.5, 2.0, (T, H, W)).astype(np.float32),
+        fx=200.0, fy=201.0, cx=7.5, cy=5.5, T_world_camera=Tc, fps=30.0,
+        joints_T_world=joints, hand_keypoints=hand_keypoints_from_joints(joints),
+        instance_ids=rng.integers(0, 3, (T, H, W)).astype(np.int32) if masks else None,
+        id_to_name={0: "background", 1: "bowl", 2: "bottle"} if masks else None,
+        meta={"source": "synthetic", "task": "salt"},
+    )
+
+
+@pytest.mark.parametrize("units", ["mm", "m"])
+def test_round_trip(tmp_path, units):
+    demo = _demo()
+    path = write_demo(tmp_path / "d.hdf5", demo, ground_truth={"boundaries": [0, 3], "steps": [{"target": "bottle"}], "arr": np.arange(4)}, depth_units=units)
+    back = read_demo(path)
+    np.testing.assert_array_equal(back.rgb, demo.rgb)
+    np.testing.assert_allclose(back.depth_m, demo.depth_m, atol=6e-4 if units == "mm" else 0)
+    np.testing.assert_allclose(back.joints_T_world, demo.joints_T_world, atol=1e-6)
+    np.testing.assert_allclose(back.hand_keypoints, demo.hand_keypoints, atol=1e-6)
+    np.testing.assert_array_equal(back.instance_ids, demo.instance_ids)
+    assert back.id_to_name == demo.id_to_name and back.meta == demo.meta
+    assert (back.fx, back.fy, back.cx, back.cy, back.fps) == (200.0, 201.0, 7.5, 5.5, 30.0)
+    np.testing.assert_allclose(back.T_world_camera, demo.T_world_camera)
+    gt = read_ground_truth(path)
+    assert gt["boundaries"] == [0, 3] and gt["steps"][0]["target"] == "bottle"
+    np.testing.assert_array_equal(gt["arr"], np.arange(4))
+    with h5py.File(path) as f:  # the OKAMI release's layout
+        assert f["data/human_demo/obs/agentview_rgb"].shape == (5, 12, 16, 3)
+        assert "front_camera" in json.loads(f["data"].attrs["data_config"])["intrinsics"]
+    assert not (tmp_path / "d.hdf5.partial").exists()
+
+
+def test_real_recording_has_no_masks_or_ground_truth(tmp_path):
+    path = write_demo(tmp_path / "real.hdf5", _demo(masks=False))
+    demo = read_demo(path)
+    assert demo.instance_ids is None and demo.id_to_name is None
+    with pytest.raises(DemoFileError, match="no /ground_truth group"):
+        read_ground_truth(path)
+
+
+def test_accessors_follow_the_skeleton_orders():
+    demo = _demo()
+    np.testing.assert_array_equal(demo.joint("right_wrist"), demo.joints_T_world[:, 21])
+    np.testing.assert_array_equal(demo.hand("right"), demo.hand_keypoints[:, 1])
+    assert skeleton.N_SMPLH_JOINTS == 52 and skeleton.SMPLH_JOINTS[37] == "right_index1"
+    assert skeleton.MANO_KEYPOINTS[4] == "thumb_tip" and skeleton.MANO_KEYPOINTS[20] == "pinky_tip"
+
+
+def _corrupt(tmp_path, edit):
+    path = write_demo(tmp_path / "bad.hdf5", _demo())
+    with h5py.File(path, "a") as f:
+        edit(f)
+    return path
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda f: f.__delitem__("data/human_demo/human_motion"), r"bad\.hdf5: missing dataset data/human_demo/human_motion/joints_T_world"),
+        (lambda f: f["data/human_demo/obs"].__delitem__("agentview_rgb"), r"missing dataset data/human_demo/obs/agentview_rgb; found \['agentview_depth'\]"),
+        (lambda f: (f["data/human_demo/obs"].__delitem__("agentview_rgb"), f.create_dataset("data/human_demo/obs/agentview_rgb", data=np.zeros((5, 12, 16, 3), np.float32))),
+         r"agentview_rgb has dtype float32; expected \(T, H, W, 3\) uint8"),
+        (lambda f: (f["data/human_demo/obs"].__delitem__("agentview_depth"), f.create_dataset("data/human_demo/obs/agentview_depth", data=np.zeros((5, 12, 15), np.uint16)).attrs.__setitem__("units", "mm")),
+         r"agentview_depth has shape \(5, 12, 15\); expected \(T, H, W\) = \(5, 12, 16\)"),
+        (lambda f: f["data/human_demo/obs/agentview_depth"].attrs.__delitem__("units"), r"agentview_depth has no 'units' attribute; expected 'm'"),
+        (lambda f: f["data/human_demo/obs/agentview_depth"].attrs.__setitem__("units", "cm"), r"units 'cm'; expected 'm' or 'mm'"),
+        (lambda f: (f["data/human_demo/human_motion"].__delitem__("hand_keypoints"), f.create_dataset("data/human_demo/human_motion/hand_keypoints", data=np.zeros((5, 2, 20, 3)))),
+         r"hand_keypoints has shape \(5, 2, 20, 3\); expected \(T, 2, 21, 3\)"),
+        (lambda f: f["data"].attrs.__delitem__("data_config"), r"no 'data_config'"),
+        (lambda f: f["data"].attrs.__setitem__("data_config", json.dumps({"intrinsics": {}})), r"intrinsics\.front_camera"),
+        (lambda f: f["data/human_demo/masks"].attrs.__delitem__("id_to_name"), r"masks has no 'id_to_name'"),
+    ],
+)
+def test_bad_files_name_the_file_field_and_expectation(tmp_path, edit, message):
+    path = _corrupt(tmp_path, edit)
+    with pytest.raises(DemoFileError, match=message):
+        read_demo(path)
+
+
+def test_not_a_file_and_not_hdf5(tmp_path):
+    with pytest.raises(DemoFileError, match="no such file"):
+        read_demo(tmp_path / "nope.hdf5")
+    (tmp_path / "x.hdf5").write_text("hello")
+    with pytest.raises(DemoFileError, match="not an hdf5 file"):
+        read_demo(tmp_path / "x.hdf5")
+
+
+def test_writer_rejects_inconsistent_arrays(tmp_path):
+    demo = _demo()
+    demo.hand_keypoints = demo.hand_keypoints[:-1]
+    with pytest.raises(DemoFileError, match=r"hand_keypoints must have shape \(5, 2, 21, 3\)"):
+        write_demo(tmp_path / "w.hdf5", demo)
+
+
+def test_okami_release_adapter(tmp_path):
+    """A file in the release's layout (uint16 depth without a units attribute) + a smplh_traj list."""
+    demo = _demo(masks=False)
+    rel = tmp_path / "release.hdf5"
+    with h5py.File(rel, "w") as f:
+        f.create_dataset("data/human_demo/obs/agentview_rgb", data=demo.rgb)
+        f.create_dataset("data/human_demo/obs/agentview_depth", data=(demo.depth_m * 1000).astype(np.uint16))
+        f["data"].attrs["data_config"] = json.dumps({"intrinsics": {"front_camera": {"fx": 1.0, "fy": 2.0, "cx": 3.0, "cy": 4.0}},
+                                                     "extrinsics": {"front_camera": {"translation": [0, 0, 1], "rotation": np.eye(3).tolist()}}})
+    rng = np.random.default_rng(1)
+    frames = []
+    for t in range(demo.n_frames):
+        body = np.tile(np.eye(4), (52, 1, 1))
+        body[:, :3, 3] = rng.normal(0, 0.3, (52, 3))
+        fingers = np.tile(np.eye(4), (15, 1, 1))
+        fingers[:, :3, 3] = rng.normal(0, 0.05, (15, 3))
+        frames.append({"body": body, "left_fingers": fingers, "right_fingers": fingers})
+    loaded = load_okami_release(rel, frames)
+    assert loaded.fx == 1.0 and loaded.depth_m.dtype == np.float32
+    np.testing.assert_allclose(loaded.depth_m, demo.depth_m, atol=1e-3)
+    wrist = frames[2]["body"][skeleton.SMPLH_JOINTS.index("right_wrist")]
+    np.testing.assert_allclose(loaded.joint("right_index1")[2], wrist @ frames[2]["right_fingers"][0])
+    # MANO keypoint 5 (index_1) is SMPL-H index1; the tip lies beyond index3 along index2 → index3
+    kp = loaded.hand("right")[2]
+    idx1, idx2, idx3 = (loaded.joint(f"right_index{k}")[2, :3, 3] for k in (1, 2, 3))
+    np.testing.assert_allclose(kp[5], idx1)
+    np.testing.assert_allclose(kp[8], idx3 + 0.8 * (idx3 - idx2))
+    out = write_demo(tmp_path / "converted.hdf5", loaded)
+    assert read_demo(out).meta["source"] == "okami_release"
+    with pytest.raises(DemoFileError, match="5 frames but the smplh_traj has 4"):
+        load_okami_release(rel, frames[:4])
+    with pytest.raises(DemoFileError, match="frame 0 lacks"):
+        joints_from_smplh_traj([{"body": np.eye(4)}])
