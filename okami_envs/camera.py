@@ -171,18 +171,36 @@ class MultiRenderer:
         and ``segmentation`` (H, W) int32 instance ids (each is a separate render pass)."""
         r = self._renderer(width, height)
         r.update_scene(data, camera=camera, scene_option=self._option)
-        out = {"rgb": r.render().copy()} if rgb else {}
-        if depth:
-            r.enable_depth_rendering()
-            out["depth"] = r.render().astype(np.float32)
-            r.disable_depth_rendering()
+        out: dict[str, np.ndarray] = {}
+        if rgb:
+            out["rgb"] = r.render().copy()
+            if depth and not segmentation:
+                out["depth"] = self._read_depth_m(r)  # same frame: no second pass
         if segmentation:
             r.enable_segmentation_rendering()
             seg = r.render()
             r.disable_segmentation_rendering()
+            if depth and "depth" not in out:
+                out["depth"] = self._read_depth_m(r)
             geom_ids = np.where(seg[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, seg[..., 0], -1)
             out["segmentation"] = self._lut[geom_ids + 1]
+        if depth and "depth" not in out:
+            r.enable_depth_rendering()
+            out["depth"] = r.render().astype(np.float32)
+            r.disable_depth_rendering()
         return out
+
+    def _read_depth_m(self, r: mujoco.Renderer) -> np.ndarray:
+        """Metric z-depth of the frame ``r`` has just rendered, read from its depth buffer without a new
+        render pass (``mujoco.Renderer`` only offers depth through a full extra pass). Same
+        reverse-Z conversion as ``mujoco.Renderer.render``."""
+        buf = np.empty((r.height, r.width), dtype=np.float32)
+        mujoco.mjr_readPixels(None, buf, r._rect, r._mjr_context)
+        extent = self._model.stat.extent
+        zfar, znear = np.float32(self._model.vis.map.zfar * extent), np.float32(self._model.vis.map.znear * extent)
+        c = np.float32(-0.5) * (-(zfar + znear) / (zfar - znear)) - np.float32(0.5)
+        d = np.float32(-0.5) * (-(np.float32(2) * zfar * znear) / (zfar - znear))
+        return np.flipud(d / (buf.astype(np.float64) + c)).astype(np.float32)
 
     def close(self) -> None:
         for r in self._renderers.values():

@@ -107,6 +107,7 @@ class OkamiEnv(gym.Env):
         self._exclude_forearm_palm_contacts(spec)
         self.task.build(spec)
         self._distractor_specs = self._build_distractors(spec, np.random.default_rng(cfg["distractor_seed"]))
+        spec.visual.quality.offsamples = 0  # no MSAA: llvmpipe renders 1.7× faster (92 → 54 ms at 224², measured)
         spec.visual.global_.offwidth = max(640, self.width, self.render_width)
         spec.visual.global_.offheight = max(480, self.height, self.render_height)
         self.model: mujoco.MjModel = spec.compile()

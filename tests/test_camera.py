@@ -87,3 +87,14 @@ def test_head_camera_sees_both_hands_at_ready_and_the_whole_workspace(drawer_rgb
                 for y in region.y_range_m:
                     u, v = cam.project(np.array([x, y, 1.0]))[0]
                     assert 0 <= u < cam.width and 0 <= v < cam.height, (task.name, x, y, u, v)
+
+
+def test_single_pass_depth_matches_mujocos_depth_pass(drawer_rgbd):
+    """Depth read from the RGB frame's buffer equals MuJoCo's own depth-only pass."""
+    env = drawer_rgbd
+    env.reset(seed=2)
+    ours = env.render_camera(depth=True)["depth"]
+    theirs = env.render_camera(depth=True, rgb=False)["depth"]  # falls back to Renderer's depth pass
+    near = theirs < 3.0
+    assert near.mean() > 0.5
+    assert np.abs(ours[near] - theirs[near]).max() < 2e-3
