@@ -166,11 +166,21 @@ class MultiRenderer:
         depth: bool = False,
         segmentation: bool = False,
         rgb: bool = True,
+        extra: list[tuple[mujoco.MjModel, mujoco.MjData, int]] = (),
     ) -> dict[str, np.ndarray]:
         """Render one camera. Returns, as asked, ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) float32 metres
-        and ``segmentation`` (H, W) int32 instance ids (each is a separate render pass)."""
+        and ``segmentation`` (H, W) int32 instance ids (RGB + depth one pass, segmentation another).
+
+        ``extra`` adds the geoms of other (kinematic, never stepped) models to the same picture, each
+        with its own instance id — how the human demonstrator is drawn into a task scene."""
         r = self._renderer(width, height)
         r.update_scene(data, camera=camera, scene_option=self._option)
+        for m2, d2, inst in extra:
+            n0 = r.scene.ngeom
+            mujoco.mjv_addGeoms(m2, d2, self._option, mujoco.MjvPerturb(), mujoco.mjtCatBit.mjCAT_ALL, r.scene)
+            for i in range(n0, r.scene.ngeom):  # tag them: objtype UNKNOWN, objid = instance id
+                r.scene.geoms[i].objtype = mujoco.mjtObj.mjOBJ_UNKNOWN
+                r.scene.geoms[i].objid = inst
         out: dict[str, np.ndarray] = {}
         if rgb:
             out["rgb"] = r.render().copy()
@@ -183,7 +193,11 @@ class MultiRenderer:
             if depth and "depth" not in out:
                 out["depth"] = self._read_depth_m(r)
             geom_ids = np.where(seg[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, seg[..., 0], -1)
-            out["segmentation"] = self._lut[geom_ids + 1]
+            ids = self._lut[geom_ids + 1]
+            if extra:
+                tagged = seg[..., 1] == mujoco.mjtObj.mjOBJ_UNKNOWN
+                ids[tagged] = seg[..., 0][tagged]
+            out["segmentation"] = ids
         if depth and "depth" not in out:
             r.enable_depth_rendering()
             out["depth"] = r.render().astype(np.float32)

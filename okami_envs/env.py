@@ -16,9 +16,9 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from okami_envs import objects, robot as gr1, scene
+from okami_envs import layout, objects, robot as gr1, scene
 from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
-from okami_envs.tasks.base import Placement, Task, quat_to_mat, yaw_quat
+from okami_envs.tasks.base import Task
 
 OBS_TYPES: tuple[str, ...] = ("state", "pixels", "pixels_agent_pos", "rgbd")
 HEAD_CAMERA: str = "robot0_robotview"
@@ -37,7 +37,6 @@ TABLE_APPEARANCES: dict[str, tuple[float, float, float, float] | None] = {
     "green": (0.25, 0.45, 0.3, 1.0),
 }
 
-DISTRACTOR_REGION = Placement(x_range_m=(-0.36, 0.08), y_range_m=(-0.4, 0.4), yaw_range_rad=(-np.pi, np.pi), radius_m=0.0)
 MAX_DISTRACTORS: int = 8
 SETTLE_STEPS: int = 2
 """Control steps of physics run at reset with the robot holding its ready posture, so objects rest."""
@@ -126,7 +125,6 @@ class OkamiEnv(gym.Env):
         self.instance_names: tuple[str, ...] = ("background", "table", "robot") + self.task.object_names + tuple(d["name"] for d in self._distractor_specs)
         self._object_body_ids = {n: self.model.body(n).id for n in self.instance_names[3:]}
         self._renderer = MultiRenderer(self.model, self._geom_instance_table())
-        self._object_qpos_adr = {n: self._free_qpos_adr(b) for n, b in self._object_body_ids.items()}
 
         lo, hi = self.index.arm_limits_rad[:, 0], self.index.arm_limits_rad[:, 1]
         self.action_space = spaces.Box(
@@ -184,12 +182,6 @@ class OkamiEnv(gym.Env):
                 if m.body_rootid[b] == root:
                     body_to_inst[b] = inst
         return body_to_inst[m.geom_bodyid]
-
-    def _free_qpos_adr(self, body_id: int) -> int | None:
-        j = self.model.body_jntadr[body_id]
-        if j >= 0 and self.model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
-            return int(self.model.jnt_qposadr[j])
-        return None
 
     def _make_observation_space(self) -> spaces.Space:
         img = spaces.Box(0, 255, (self.height, self.width, 3), np.uint8)
@@ -274,37 +266,15 @@ class OkamiEnv(gym.Env):
     # ------------------------------------------------------------------------------------------------
     # layout
     def _place_objects(self, rng: np.random.Generator) -> None:
-        placed: list[tuple[np.ndarray, float]] = []
-        for name, region in self.task.placements().items():
-            xy, yaw = self._sample_free(region, region.radius_m, placed, rng, name)
-            self.set_object_pose(name, np.array([xy[0], xy[1], scene.TABLE_TOP_Z_M]), yaw)
+        for name, pos, yaw in layout.sample_layout(self.task, self._distractor_specs, rng, scene.TABLE_TOP_Z_M):
+            self.set_object_pose(name, pos, yaw)
         for dspec in self._distractor_specs:
-            xy, yaw = self._sample_free(DISTRACTOR_REGION, dspec["radius_m"], placed, rng, dspec["name"])
-            self.set_object_pose(dspec["name"], np.array([xy[0], xy[1], scene.TABLE_TOP_Z_M + 0.001]), yaw)
             gid = self.model.body(dspec["name"]).geomadr[0]
             self.model.geom_rgba[gid, :3] = rng.uniform(0.1, 0.95, 3)
 
-    @staticmethod
-    def _sample_free(region: Placement, radius_m: float, placed: list, rng: np.random.Generator, name: str) -> tuple[np.ndarray, float]:
-        for _ in range(500):
-            xy, yaw = region.sample(rng)
-            if all(np.linalg.norm(xy - p) > radius_m + r + 0.01 for p, r in placed):
-                placed.append((xy, radius_m))
-                return xy, yaw
-        raise RuntimeError(f"could not place {name!r} without overlap after 500 tries; use fewer distractors")
-
     def set_object_pose(self, name: str, pos_world_m: np.ndarray, yaw_rad: float) -> None:
         """Put object ``name``'s body frame at ``pos_world_m`` with yaw ``yaw_rad`` (free or fixed body)."""
-        body = self._object_body_ids[name]
-        adr = self._object_qpos_adr[name]
-        if adr is None:
-            self.model.body_pos[body] = pos_world_m
-            self.model.body_quat[body] = yaw_quat(yaw_rad)
-        else:
-            self.data.qpos[adr : adr + 3] = pos_world_m
-            self.data.qpos[adr + 3 : adr + 7] = yaw_quat(yaw_rad)
-            dof = self.model.jnt_dofadr[self.model.body_jntadr[body]]
-            self.data.qvel[dof : dof + 6] = 0.0
+        layout.set_body_pose(self.model, self.data, name, pos_world_m, yaw_rad)
 
     # ------------------------------------------------------------------------------------------------
     # ground truth, observation, info

@@ -43,11 +43,13 @@ def _quiet_robosuite() -> None:
         logger.addFilter(noise)
 
 
-def robot_scene_xml(table_rgba: tuple[float, float, float, float] | None = None) -> str:
-    """The MJCF of the GR1ArmsOnly robot with Inspire hands in robosuite's table arena, no objects.
+def scene_xml(table_rgba: tuple[float, float, float, float] | None = None, with_robot: bool = True) -> str:
+    """The MJCF of robosuite's table arena with (by default) the GR1ArmsOnly robot and Inspire hands,
+    no objects.
 
     Args:
         table_rgba: optional table-top colour.
+        with_robot: False for the human-demonstration scenes (the person stands where the robot would).
     """
     _quiet_robosuite()
     from robosuite.models.arenas import TableArena
@@ -70,16 +72,14 @@ def robot_scene_xml(table_rgba: tuple[float, float, float, float] | None = None)
             if geom.get("name") == "table_visual":
                 geom.set("rgba", " ".join(str(c) for c in table_rgba))
                 geom.attrib.pop("material", None)
-    task = ManipulationTask(mujoco_arena=arena, mujoco_robots=[robot], mujoco_objects=[])
+    task = ManipulationTask(mujoco_arena=arena, mujoco_robots=[robot] if with_robot else [], mujoco_objects=[])
     return task.get_xml()
 
 
-def robot_scene_spec(table_rgba: tuple[float, float, float, float] | None = None) -> mujoco.MjSpec:
-    """The robot scene as an editable ``MjSpec`` with the suite's physics options applied:
-    2 ms timestep, Euler integrator, multi-CCD contacts, gravity compensation on the arms and hands,
-    and the arm motors turned into position servos (gains are set at run time, see
-    :func:`set_arm_servo_gains`)."""
-    spec = mujoco.MjSpec.from_string(robot_scene_xml(table_rgba))
+def table_scene_spec(table_rgba: tuple[float, float, float, float] | None = None, with_robot: bool = False) -> mujoco.MjSpec:
+    """The table arena (with the robot if asked) as an editable ``MjSpec`` with the suite's physics
+    options: 2 ms timestep, Euler integrator, multi-CCD contacts."""
+    spec = mujoco.MjSpec.from_string(scene_xml(table_rgba, with_robot=with_robot))
     spec.option.timestep = SIM_TIMESTEP_S
     # Semi-implicit Euler: the servos' ω·dt = 0.063 is far inside its stability range, and it costs
     # half of implicit-fast per step on the 170-DoF salt scene (0.46 vs 1.0 ms, measured).
@@ -87,6 +87,14 @@ def robot_scene_spec(table_rgba: tuple[float, float, float, float] | None = None
     # Flat cylinders (bottle and bowl bottoms) get a single contact point on a box without multi-CCD
     # and rock and sink ~1 cm into the table.
     spec.option.enableflags |= mujoco.mjtEnableBit.mjENBL_MULTICCD
+    return spec
+
+
+def robot_scene_spec(table_rgba: tuple[float, float, float, float] | None = None) -> mujoco.MjSpec:
+    """The robot scene as an editable ``MjSpec`` with the suite's physics options (see
+    :func:`table_scene_spec`), gravity compensation on the arms and hands, and the arm motors turned
+    into position servos (gains are set at run time, see :func:`set_arm_servo_gains`)."""
+    spec = table_scene_spec(table_rgba, with_robot=True)
     for body in spec.bodies:
         if body.name.startswith(("robot0_", "gripper0_")) and body.name not in ("robot0_base",):
             body.gravcomp = 1.0

@@ -1,0 +1,92 @@
+"""The scene a human demonstration is recorded in: the task's own table and objects, no robot, a person
+standing where the robot stands, and a static RGB-D camera on a tripod across the table.
+
+The person lives in a separate kinematic MuJoCo model (never stepped, so the body costs no physics)
+and is drawn into the task scene's pictures (see ``MultiRenderer.render(extra=…)``).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from okami_envs import layout, objects, scene
+from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
+from okami_envs.human import body_model
+from okami_envs.tasks.base import Task
+
+DEMO_CAMERA: str = "demo_camera"
+DEMO_FPS: int = 30
+DEMO_WIDTH, DEMO_HEIGHT = 320, 240
+CAMERA_EYE_M = np.array([1.1, 0.3, 1.45])
+CAMERA_TARGET_M = np.array([-0.6, 0.0, 1.09])
+CAMERA_FOVY_DEG: float = 62.0
+STAND_POS_M = np.array([-0.62, 0.0, 0.0])
+"""Where the person's feet are: 22 cm behind the table's front edge, facing +x, like the robot."""
+BACKGROUND_ID, TABLE_ID, PERSON_ID = 0, 1, 2
+
+
+class DemoScene:
+    """A task scene for recording human demonstrations.
+
+    Args:
+        task: the task class; ``instance`` selects its object variation.
+        shape: the person's body size.
+    """
+
+    def __init__(self, task: type[Task], shape: body_model.BodyShape, instance: str = "default", width: int = DEMO_WIDTH, height: int = DEMO_HEIGHT) -> None:
+        self.task = task(instance=instance)
+        self.width, self.height = width, height
+        spec = scene.table_scene_spec()
+        spec.worldbody.add_camera(name=DEMO_CAMERA, pos=CAMERA_EYE_M, quat=look_at_quat(CAMERA_EYE_M, CAMERA_TARGET_M), fovy=CAMERA_FOVY_DEG)
+        self.task.build(spec)
+        spec.visual.quality.offsamples = 0
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        objects.catch_grains(self.model, np.zeros(0, dtype=int))
+        self.task.bind(self.model)
+        self.shape = shape
+        hspec = mujoco.MjSpec()
+        body_model.add_human(hspec, shape, pos_m=STAND_POS_M)
+        self.human_model = hspec.compile()
+        self.human_data = mujoco.MjData(self.human_model)
+        mujoco.mj_kinematics(self.human_model, self.human_data)
+        self.instance_names: tuple[str, ...] = ("background", "table", "person") + self.task.object_names
+        body_to_inst = np.zeros(self.model.nbody, dtype=np.int32)
+        body_to_inst[self.model.body("table").id] = TABLE_ID
+        for inst, name in enumerate(self.task.object_names, start=3):
+            root = self.model.body(name).id
+            body_to_inst[self.model.body_rootid == root] = inst
+        self._renderer = MultiRenderer(self.model, body_to_inst[self.model.geom_bodyid])
+
+    def reset(self, seed: int) -> None:
+        """Lay the objects out as ``Okami<Task>`` does for the same seed (no distractors)."""
+        rng = np.random.default_rng(seed)
+        mujoco.mj_resetData(self.model, self.data)
+        for name, pos, yaw in layout.sample_layout(self.task, [], rng, scene.TABLE_TOP_Z_M):
+            layout.set_body_pose(self.model, self.data, name, pos, yaw)
+        self.task.reset(self.model, self.data, rng)
+        mujoco.mj_forward(self.model, self.data)
+
+    def camera_params(self) -> CameraParams:
+        return camera_params(self.model, self.data, DEMO_CAMERA, self.width, self.height)
+
+    def render(self, depth: bool = True, segmentation: bool = True) -> dict[str, np.ndarray]:
+        """RGB (and depth in metres, instance ids) of the tripod camera, the person included."""
+        return self._renderer.render(
+            self.data, DEMO_CAMERA, self.width, self.height, depth=depth, segmentation=segmentation, extra=[(self.human_model, self.human_data, PERSON_ID)]
+        )
+
+    def human_joint_poses(self) -> np.ndarray:
+        """(52, 4, 4) world poses of the person's SMPL-H joints (from the kinematic model)."""
+        from okami_envs.human import skeleton
+
+        out = np.tile(np.eye(4), (skeleton.N_SMPLH_JOINTS, 1, 1))
+        for k, j in enumerate(skeleton.SMPLH_JOINTS):
+            b = self.human_model.body("human_" + j).id
+            out[k, :3, :3] = self.human_data.xmat[b].reshape(3, 3)
+            out[k, :3, 3] = self.human_data.xpos[b]
+        return out
+
+    def close(self) -> None:
+        self._renderer.close()
