@@ -172,7 +172,8 @@ def add_cabinet(spec: mujoco.MjSpec, name: str, size: CabinetSize, rgba: Rgba, d
     dw, dd, dh = w - t - gap, d - t / 2 - gap, (h - 2 * t - 2 * gap) / 2
     drawer = body.add_body(name=f"{name}_drawer", pos=[t / 2, 0, t + gap + dh])
     drawer.add_joint(
-        name=f"{name}_drawer_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0], range=[0.0, 0.9 * size.depth_m], damping=5.0, frictionloss=0.5, armature=0.05
+        name=f"{name}_drawer_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0], range=[0.0, 0.9 * size.depth_m], damping=25.0, frictionloss=1.0, armature=0.05,
+        solref_limit=[0.005, 1.0],  # a drawer that does not coast on after a push nor bounce off its stop
     )
     dr = list(drawer_rgba)
     drawer.add_geom(name=f"{name}_drawer_front", type=BOX, size=[t / 2, dw + gap, dh + gap], pos=[dd - t / 2, 0, 0], rgba=dr)

@@ -40,11 +40,25 @@ class DemoScene:
         spec = scene.table_scene_spec()
         spec.worldbody.add_camera(name=DEMO_CAMERA, pos=CAMERA_EYE_M, quat=look_at_quat(CAMERA_EYE_M, CAMERA_TARGET_M), fovy=CAMERA_FOVY_DEG)
         self.task.build(spec)
+        self.fps = DEMO_FPS
+        hand_scale = shape.height_m / body_model.REFERENCE_HEIGHT_M * shape.arm_scale
+        for side in ("left", "right"):
+            # the hand's contact proxy: a mocap box over palm and proximal fingers, in the hand frame (x fingers, y palm normal, z lateral)
+            c = spec.worldbody.add_body(name=f"hand_collider_{side}", mocap=True, pos=[0, 0, -1])
+            # Thicker than a palm (its front face is the palm surface, the rest extends behind the hand) and
+            # stiff, so that a fast push cannot sink through a thin drawer front.
+            c.add_geom(name=f"hand_collider_{side}_palm", type=mujoco.mjtGeom.mjGEOM_BOX, size=np.array([0.06, 0.03, 0.042]) * hand_scale,
+                       pos=np.array([0.06, -0.017, 0.0]) * hand_scale, group=3, rgba=[0, 0, 0, 0], friction=[1.5, 0.01, 0.001], solref=[0.004, 1.0])
+            for obj in self.task.graspable_objects:
+                spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name1=f"hand_collider_{side}", name2=obj, objtype=mujoco.mjtObj.mjOBJ_BODY, active=False,
+                                  name=f"grasp_{side}_{obj}")
         spec.visual.quality.offsamples = 0
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         objects.catch_grains(self.model, np.zeros(0, dtype=int))
         self.task.bind(self.model)
+        self.collider_body = {s: self.model.body(f"hand_collider_{s}").id for s in ("left", "right")}
+        self.weld_id = {(s, o): self.model.equality(f"grasp_{s}_{o}").id for s in ("left", "right") for o in self.task.graspable_objects}
         self.shape = shape
         hspec = mujoco.MjSpec()
         body_model.add_human(hspec, shape, pos_m=STAND_POS_M)

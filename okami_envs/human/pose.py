@@ -64,6 +64,14 @@ class HumanPoser:
         self.data.qpos[a : a + 4] = _quat(R_parent.T @ R_world)
         mujoco.mj_kinematics(self.model, self.data)
 
+    def set_lean(self, pitch_rad: float) -> None:
+        """Bend forward at the lower spine by ``pitch_rad`` (0 = upright), shifting the shoulders
+        forward; arms must be set again afterwards."""
+        sign = 1.0  # +pitch bends towards the person's +x (forward)
+        a = self._qadr["spine1"]
+        self.data.qpos[a : a + 4] = _quat(_rot(np.array([0.0, 1.0, 0.0]), sign * pitch_rad))
+        mujoco.mj_kinematics(self.model, self.data)
+
     def joint_pos(self, joint: str) -> np.ndarray:
         return self.data.xpos[self._bid[joint]].copy()
 

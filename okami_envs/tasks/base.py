@@ -52,6 +52,8 @@ class Task(ABC):
     max_episode_steps: ClassVar[int]
     instances: ClassVar[dict[str, dict[str, Any]]]
     """Object variations selectable with ``instance=``: name → parameters. Must contain 'default'."""
+    graspable_objects: ClassVar[tuple[str, ...]] = ()
+    """Free objects a human demonstrator may pick up (they follow the hand through a weld)."""
 
     def __init__(self, instance: str = "default") -> None:
         if instance not in self.instances:
@@ -92,6 +94,11 @@ class Task(ABC):
     @abstractmethod
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """World points (metres) a hand must reach to do the task, keyed 'object/what' (e.g. a grasp point)."""
+
+    def human_demo_script(self, scene) -> list:
+        """The person's demonstration as a list of :class:`okami_envs.human.subgoals.Subgoal`, relative to
+        the objects of the laid-out ``scene`` (a :class:`okami_envs.human.demo_scene.DemoScene`)."""
+        raise NotImplementedError(f"{self.env_id} has no human demonstration script yet")
 
     def extra_state(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
         """Task state beyond object poses for the ``state`` observation (e.g. a joint position)."""

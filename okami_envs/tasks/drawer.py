@@ -74,5 +74,28 @@ class DrawerTask(Task):
         axis = data.xmat[self._cabinet_body].reshape(3, 3)[:, 0]
         return {"cabinet/push_start": front, "cabinet/push_end": front - axis * self.drawer_open_m(data)}
 
+    def human_demo_script(self, scene) -> list:
+        """Reach in front of the open drawer with a flat hand (fingers up, palm to the drawer), push it
+        shut, take the hand back. The hand on the cabinet's side does it."""
+        from okami_envs.human.subgoals import Subgoal, hand_frame
+
+        pts = self.interaction_points(scene.model, scene.data)
+        start, end = pts["cabinet/push_start"], pts["cabinet/push_end"]
+        push = end - start
+        push[2] = 0.0
+        push /= np.linalg.norm(push)
+        side = "right" if start[1] < 0 else "left"
+        up = np.array([0.0, 0.0, 1.0])
+        R = hand_frame(up, push)
+        palm_half_m = 0.014
+        wrist_drop_m = 0.05  # the wrist sits below the palm centre, fingers up
+        at = lambda p: p - palm_half_m * push - wrist_drop_m * up  # noqa: E731 - wrist for palm on point p
+        pre = at(start) - 0.07 * push
+        return [
+            Subgoal("reach", side, pre, R, "flat", 1.3, "reach", "cabinet", pause_s=0.1),
+            Subgoal("push", side, at(end) + 0.004 * push, R, "flat", 1.4, "manipulation", "cabinet", pause_s=0.2),
+            Subgoal("release", side, at(end) - 0.10 * push + 0.04 * up, R, "open", 1.0, "release", "cabinet"),
+        ]
+
     def extra_state(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
         return np.array([data.qpos[self._slide_qpos]]) if hasattr(self, "_slide_qpos") else np.zeros(1)

@@ -58,6 +58,7 @@ class SaltTask(Task):
         },
     }
     object_names = ("bottle", "bowl")
+    graspable_objects = ("bottle",)
 
     def build(self, spec: mujoco.MjSpec) -> None:
         p = self.params

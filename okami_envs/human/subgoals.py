@@ -1,0 +1,58 @@
+"""What a task's human demonstration script is made of: subgoals for one hand, relative to objects.
+
+A task file's ``human_demo_script(scene)`` reads the object poses of a laid-out
+:class:`~okami_envs.human.demo_scene.DemoScene` and returns a list of :class:`Subgoal`; the
+demonstrator executes them with human-like timing. Kinds: reach, grasp, transport, tilt, push,
+release, hold. Each subgoal also says which OKAMI plan segment it belongs to (reach / manipulation /
+release) and its target and reference objects — the ground truth that plan generation is scored on.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+KINDS: tuple[str, ...] = ("reach", "grasp", "transport", "tilt", "push", "release", "hold")
+SEGMENTS: tuple[str, ...] = ("reach", "manipulation", "release")
+
+
+@dataclass(frozen=True)
+class Subgoal:
+    """Move one hand's wrist to ``wrist_pos_m`` with orientation ``R_world_hand`` (columns: fingers,
+    palm normal, lateral; world frame) and its fingers into ``hand_shape``, in ``duration_s`` (before
+    the demonstrator's speed factor), then pause ``pause_s``.
+
+    ``attach`` / ``detach`` name an object that starts / stops following the hand at the end of this
+    subgoal (a grasp closing / a release opening)."""
+
+    kind: str
+    side: str
+    wrist_pos_m: np.ndarray
+    R_world_hand: np.ndarray
+    hand_shape: str
+    duration_s: float
+    segment: str
+    target: str
+    reference: str | None = None
+    pause_s: float = 0.0
+    attach: str | None = None
+    detach: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"unknown subgoal kind {self.kind!r}; valid: {KINDS}")
+        if self.segment not in SEGMENTS:
+            raise ValueError(f"unknown segment {self.segment!r}; valid: {SEGMENTS}")
+        if self.side not in ("left", "right"):
+            raise ValueError(f"side must be 'left' or 'right', got {self.side!r}")
+
+
+def hand_frame(fingers: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """``R_world_hand`` from a fingers direction and a palm normal (made orthogonal to the fingers)."""
+    f = np.asarray(fingers, dtype=np.float64)
+    f = f / np.linalg.norm(f)
+    n = np.asarray(normal, dtype=np.float64)
+    n = n - f * (n @ f)
+    n = n / np.linalg.norm(n)
+    return np.stack([f, n, np.cross(f, n)], axis=1)

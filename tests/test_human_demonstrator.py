@@ -1,0 +1,62 @@
+"""The synthetic demonstrator: demos succeed, the person is visible throughout, objects move only when
+touched, the file round-trips with its ground truth."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from okami_envs.human import read_demo, read_ground_truth, write_demo
+from okami_envs.human.demo_scene import PERSON_ID, DemoScene
+from okami_envs.human.demonstrator import PRESETS, Recorder
+from okami_envs.tasks import TASKS
+
+
+def _record(task: str, preset: int, seed: int):
+    scene = DemoScene(TASKS[task], PRESETS[preset].shape)
+    scene.reset(seed)
+    script = scene.task.human_demo_script(scene)
+    demo, gt = Recorder(scene, PRESETS[preset], show_progress=False).run(script)
+    return scene, script, demo, gt
+
+
+def _check_drawer_demo(scene, script, demo, gt, tmp_path=None):
+    assert scene.task.success(scene.model, scene.data), f"drawer still open {scene.task.drawer_open_m(scene.data):.3f} m"
+    person = (demo.instance_ids == PERSON_ID).reshape(demo.n_frames, -1).sum(axis=1)
+    assert person.min() > 1000, "the person must be visible in every frame"
+    steps = gt["steps"]
+    assert [s["segment"] for s in steps] == ["reach", "manipulation", "release"]
+    assert all(s["target"] == "cabinet" for s in steps)
+    assert steps[0]["start_frame"] > 0 and steps[-1]["end_frame"] < demo.n_frames - 1
+    assert all(a["end_frame"] + 1 == b["start_frame"] for a, b in zip(steps, steps[1:]))
+    # the wrist really follows the script: at each step's end it is at that subgoal's target
+    side = script[0].side
+    wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
+    for g, s in zip(script, steps):
+        np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
+    # cabinet pixels change only while the hand pushes (reach and release leave the drawer alone)
+    cab = scene.instance_names.index("cabinet")
+    area = (demo.instance_ids == cab).reshape(demo.n_frames, -1).sum(axis=1)
+    assert abs(int(area[steps[0]["start_frame"]]) - int(area[steps[0]["end_frame"]])) < 30
+
+
+def test_drawer_demo_preset_1_succeeds_and_round_trips(tmp_path):
+    scene, script, demo, gt = _record("drawer", 1, seed=0)
+    _check_drawer_demo(scene, script, demo, gt)
+    assert demo.rgb.shape[1:] == (240, 320, 3) and demo.fps == 30
+    path = write_demo(tmp_path / "drawer.hdf5", demo, ground_truth=gt)
+    back = read_demo(path)
+    assert back.n_frames == demo.n_frames and back.meta["demonstrator"].startswith("1:")
+    assert read_ground_truth(path)["steps"] == gt["steps"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset, seed", [(2, 3), (3, 4), (1, 11), (2, 12), (3, 13)])
+def test_drawer_demo_other_presets_and_layouts(preset, seed):
+    _check_drawer_demo(*_record("drawer", preset, seed))
+
+
+def test_preset_2_is_about_40_percent_faster():
+    assert PRESETS[2].speed == pytest.approx(1.4 * PRESETS[1].speed)
+    heights = [PRESETS[k].shape.height_m for k in (1, 2, 3)]
+    assert min(heights) >= 1.5 and max(heights) <= 1.95 and len(set(heights)) == 3
