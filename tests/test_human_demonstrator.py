@@ -60,3 +60,19 @@ def test_preset_2_is_about_40_percent_faster():
     assert PRESETS[2].speed == pytest.approx(1.4 * PRESETS[1].speed)
     heights = [PRESETS[k].shape.height_m for k in (1, 2, 3)]
     assert min(heights) >= 1.5 and max(heights) <= 1.95 and len(set(heights)) == 3
+
+
+def test_record_cli_writes_demo_preview_and_contact_sheet(tmp_path, capsys, monkeypatch):
+    from okami_envs.human import record
+    from okami_envs.video import read_mp4
+
+    out = tmp_path / "demos" / "drawer.hdf5"
+    assert record.main(["--task", "drawer", "--demonstrator", "2", "--seed", "3", "--out", str(out)]) == 0
+    assert "success True" in capsys.readouterr().out
+    demo = read_demo(out)
+    assert read_mp4(out.with_suffix(".mp4")).shape[0] == demo.n_frames
+    assert (tmp_path / "demos" / "drawer_sheet.png").stat().st_size > 10_000
+    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path / "cache"))
+    assert record.default_demo_path("drawer").parent == tmp_path / "cache" / "demos"
+    with pytest.raises(ValueError, match="unknown demonstrator 7"):
+        record.record("drawer", 7, 0, tmp_path / "x.hdf5")

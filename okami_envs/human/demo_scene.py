@@ -18,8 +18,8 @@ from okami_envs.tasks.base import Task
 DEMO_CAMERA: str = "demo_camera"
 DEMO_FPS: int = 30
 DEMO_WIDTH, DEMO_HEIGHT = 320, 240
-CAMERA_EYE_M = np.array([1.1, 0.3, 1.45])
-CAMERA_TARGET_M = np.array([-0.6, 0.0, 1.09])
+CAMERA_EYE_M = np.array([0.75, -1.2, 1.5])
+CAMERA_TARGET_M = np.array([-0.45, 0.0, 1.02])
 CAMERA_FOVY_DEG: float = 62.0
 STAND_POS_M = np.array([-0.62, 0.0, 0.0])
 """Where the person's feet are: 22 cm behind the table's front edge, facing +x, like the robot."""
