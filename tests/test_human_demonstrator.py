@@ -76,3 +76,30 @@ def test_record_cli_writes_demo_preview_and_contact_sheet(tmp_path, capsys, monk
     assert record.default_demo_path("drawer").parent == tmp_path / "cache" / "demos"
     with pytest.raises(ValueError, match="unknown demonstrator 7"):
         record.record("drawer", 7, 0, tmp_path / "x.hdf5")
+
+
+def _check_salt_demo(scene, script, demo, gt):
+    from okami_envs.tasks.salt import MIN_GRAINS_IN_BOWL
+
+    m = scene.task.metrics(scene.model, scene.data)
+    assert m["grains_in_bowl"] >= MIN_GRAINS_IN_BOWL and scene.task.success(scene.model, scene.data), m
+    steps = gt["steps"]
+    assert [s["segment"] for s in steps][0] == "reach" and steps[-1]["segment"] == "release"
+    pour = [s for s in steps if s["kind"] == "tilt"][0]
+    assert (pour["target"], pour["reference"]) == ("bottle", "bowl")
+    # the bottle stands still until the grasp closes and is back on the table at the end
+    bottle = scene.instance_names.index("bottle")
+    area = (demo.instance_ids == bottle).reshape(demo.n_frames, -1).sum(axis=1)
+    reach = steps[0]
+    assert np.ptp(area[: reach["end_frame"] - 5]) < 0.5 * area[0] + 40  # only occlusion by the hand changes it
+    assert scene.data.xpos[scene.model.body("bottle").id][2] < 1.005
+
+
+def test_salt_demo_preset_1_pours_salt_into_the_bowl():
+    _check_salt_demo(*_record("salt", 1, seed=0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset, seed", [(2, 4), (3, 4), (1, 21)])
+def test_salt_demo_other_presets_and_layouts(preset, seed):
+    _check_salt_demo(*_record("salt", preset, seed))

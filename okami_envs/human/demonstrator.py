@@ -129,12 +129,23 @@ class Recorder:
         q_h_inv, rel_q = np.zeros(4), np.zeros(4)
         mujoco.mju_negQuat(q_h_inv, d.xquat[hand])
         mujoco.mju_mulQuat(rel_q, q_h_inv, d.xquat[body])
+        m.eq_data[eq, 0:3] = 0.0  # anchor at the object's origin (MjSpec's weld default is not zero)
         m.eq_data[eq, 3:6] = rel_pos
         m.eq_data[eq, 6:10] = rel_q
+        m.eq_data[eq, 10] = 1.0  # torque scale
         d.eq_active[eq] = 1
+        self._collider_contacts(side, False)  # the weld holds the object; the palm box would fight it
 
     def _detach(self, side: str, obj: str) -> None:
         self.scene.data.eq_active[self.scene.weld_id[(side, obj)]] = 0
+        self._collider_contacts(side, True)
+
+    def _collider_contacts(self, side: str, on: bool) -> None:
+        m = self.scene.model
+        b = self.scene.collider_body[side]
+        g = m.body_geomadr[b]
+        m.geom_contype[g] = m.geom_conaffinity[g] = 1 if on else 0
+        m.body_contype[b] = m.body_conaffinity[b] = 1 if on else 0
 
     # --- recording --------------------------------------------------------------------------------
     def _record_frame(self) -> None:

@@ -134,6 +134,55 @@ class SaltTask(Task):
             "okami_pour_criterion": self.okami_pour_criterion(data),
         }
 
+    def human_demo_script(self, scene) -> list:
+        """The person grasps the bottle from its right side with the right hand (power grasp, thumb up),
+        lifts it over the bowl, turns the forearm to pour for 1.2 s, turns it back, puts the bottle
+        back where it stood and lets go."""
+        from okami_envs.human.subgoals import Subgoal, hand_frame
+
+        m, d = scene.model, scene.data
+        b = self.params["bottle"]
+        c = d.xpos[self._bottle] + np.array([0.0, 0.0, 0.45 * b.height_m])  # grasp point on the axis
+        bowl = d.xpos[self._bowl]
+        up = np.array([0.0, 0.0, 1.0])
+        shoulder = scene.human_joint_poses()[17, :3, 3]  # right_shoulder
+        f = c - shoulder
+        f[2] = 0.0
+        f /= np.linalg.norm(f)  # fingers point forward, from the shoulder towards the bottle
+        n = np.cross(up, f)  # palm faces left, towards the bottle; thumb up
+        R = hand_frame(f, n)
+        g_local = np.array([0.06, b.radius_m + 0.013, 0.0])  # bottle axis in the hand frame (fingers, normal, lateral)
+        wrist_for = lambda axis_point, Rh: axis_point - Rh @ g_local  # noqa: E731
+        grasp = wrist_for(c, R)
+        pre = grasp - 0.08 * n + 0.03 * up
+        # pour: turn the forearm (about the fingers' axis) so the lid tips towards the bowl
+        to_bowl = bowl - c
+        to_bowl[2] = 0.0
+        turn = -np.sign(np.cross(f, to_bowl) @ up) or -1.0
+        theta = np.deg2rad(115.0) * turn
+        K = np.array([[0, -f[2], f[1]], [f[2], 0, -f[0]], [-f[1], f[0], 0]])
+        rot = np.eye(3) + np.sin(-theta) * K + (1 - np.cos(-theta)) * K @ K
+        R_pour = rot @ R
+        u = rot @ up  # the bottle's axis when poured
+        bowl_top = bowl[2] + self.params["bowl"].height_m
+        lid_off = 0.55 * b.height_m  # grasp point → lid, along the bottle's axis
+        carry_z = bowl_top + b.height_m + 0.05  # the bottle's bottom clears the bowl's rim while carried
+        lift = grasp + (carry_z - b.height_m + 0.45 * b.height_m - c[2]) * up
+        above = wrist_for(np.array([bowl[0], bowl[1], carry_z - b.height_m + 0.45 * b.height_m]), R)
+        lid_goal = bowl + np.array([0.0, 0.0, self.params["bowl"].height_m + 0.06])
+        pour = wrist_for(lid_goal - lid_off * u, R_pour)
+        return [
+            Subgoal("reach", "right", pre, R, "open", 1.2, "reach", "bottle", pause_s=0.1),
+            Subgoal("grasp", "right", grasp, R, "power", 0.7, "reach", "bottle", pause_s=0.2, attach="bottle"),
+            Subgoal("transport", "right", lift, R, "power", 0.8, "manipulation", "bottle", "bowl"),
+            Subgoal("transport", "right", above, R, "power", 1.2, "manipulation", "bottle", "bowl"),
+            Subgoal("tilt", "right", pour, R_pour, "power", 1.0, "manipulation", "bottle", "bowl", pause_s=1.2),
+            Subgoal("tilt", "right", above, R, "power", 0.8, "manipulation", "bottle", "bowl"),
+            Subgoal("transport", "right", lift, R, "power", 1.2, "manipulation", "bottle", None),
+            Subgoal("transport", "right", grasp + 0.003 * up, R, "power", 0.8, "manipulation", "bottle", None, pause_s=0.2, detach="bottle"),
+            Subgoal("release", "right", pre + 0.05 * up, R, "open", 1.0, "release", "bottle"),
+        ]
+
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """The bottle's grasp point (its axis at 45% height) and the pour point 15 cm above the bowl."""
         b = self.params["bottle"]
