@@ -29,8 +29,10 @@ def default_demo_path(task: str, demonstrator: int = 1, seed: int = 0) -> Path:
     return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}.hdf5"
 
 
-def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bool = True) -> tuple[Path, dict]:
-    """Record one demo to ``out`` (+ ``.mp4`` and ``_sheet.png``); returns the path and the ground truth."""
+def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bool = True, noise: float = 0.0) -> tuple[Path, dict]:
+    """Record one demo to ``out`` (+ ``.mp4`` and ``_sheet.png``); returns the path and the ground truth.
+    ``noise`` > 0 applies :mod:`okami_envs.human.noise` to the motion track (the video stays exact);
+    the exact track is kept in the ground truth as ``joints_T_world_exact``."""
     from okami_envs.human.demo_scene import DemoScene
     from okami_envs.human.demonstrator import PRESETS, Recorder
     from okami_envs.tasks import TASKS
@@ -44,8 +46,13 @@ def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bo
     scene = DemoScene(TASKS[task], dem.shape)
     scene.reset(seed)
     demo, gt = Recorder(scene, dem, show_progress=show_progress).run(scene.task.human_demo_script(scene))
-    gt.update({"task_success": bool(scene.task.success(scene.model, scene.data)), "seed": seed, "demonstrator": demonstrator})
-    demo.meta.update({"seed": seed})
+    gt.update({"task_success": bool(scene.task.success(scene.model, scene.data)), "seed": seed, "demonstrator": demonstrator, "noise": noise})
+    demo.meta.update({"seed": seed, "noise_level": noise})
+    if noise > 0:
+        from okami_envs.human.noise import apply_reconstruction_noise
+
+        gt["joints_T_world_exact"] = demo.joints_T_world.astype(np.float32)
+        demo.joints_T_world, demo.hand_keypoints = apply_reconstruction_noise(demo.joints_T_world, noise, seed=seed)
     scene.close()
     path = write_demo(out, demo, ground_truth=gt)
     write_mp4(out.with_suffix(".mp4"), demo.rgb, fps=int(demo.fps))
@@ -86,10 +93,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--demonstrator", type=int, default=1, help="preset 1–3 (body size and speed)")
     p.add_argument("--seed", type=int, default=0, help="layout seed (the same seed gives the same layout as Okami<Task>-v0)")
     p.add_argument("--out", type=Path, default=None, help="demo file (.hdf5); default: the bundled-default cache")
+    p.add_argument("--noise", type=float, default=0.0,
+                   help="reconstruction-noise level on the motion track: 0 exact, 1 typical SLAHMR/HaMeR error (8 mm jitter, 8° wrist bias, 5 mm fingers, lag)")
     args = p.parse_args(argv)
     out = args.out or default_demo_path(args.task, args.demonstrator, args.seed)
     t0 = time.perf_counter()
-    path, gt = record(args.task, args.demonstrator, args.seed, out)
+    path, gt = record(args.task, args.demonstrator, args.seed, out, noise=args.noise)
     steps = ", ".join(f"{s['kind']} {s['start_frame']}–{s['end_frame']}" for s in gt["steps"])
     print(f"{path}: {args.task}, demonstrator {args.demonstrator}, seed {args.seed}, success {gt['task_success']}, "
           f"{gt['steps'][-1]['end_frame'] + 1}+ frames in {time.perf_counter() - t0:.1f} s; steps: {steps}")

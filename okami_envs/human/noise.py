@@ -1,0 +1,53 @@
+"""A reconstruction-noise model for the human motion track, standing in for SLAHMR/HaMeR error on real
+video: per-frame joint jitter, a constant wrist-orientation bias, finger noise and smoothing lag.
+
+``level`` scales everything linearly; level 1 is a typical monocular reconstruction (the figures
+below), level 0 leaves the track exact. Noise is applied to joint poses; the MANO keypoints are then
+recomputed from them, so the two stay consistent.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from okami_envs.human import skeleton
+from okami_envs.human.okami_release import hand_keypoints_from_joints
+
+JITTER_M: float = 0.008  # per-frame Gaussian jitter of every joint position (σ, metres)
+WRIST_BIAS_DEG: float = 8.0  # constant rotation of each hand about a random axis (whole-demo bias)
+FINGER_M: float = 0.005  # extra per-frame jitter of finger joints (σ, metres)
+LAG_ALPHA: float = 0.5  # exponential smoothing weight of the new frame (1 = no lag) at level 1
+
+
+def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
+    axis = axis / np.linalg.norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+
+
+def apply_reconstruction_noise(joints_T_world: np.ndarray, level: float, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Noisy copy of a (T, 52, 4, 4) joint track and its (T, 2, 21, 3) MANO keypoints."""
+    if level < 0:
+        raise ValueError(f"noise level must be ≥ 0, got {level}")
+    J = joints_T_world.copy()
+    if level == 0:
+        return J, hand_keypoints_from_joints(J)
+    rng = np.random.default_rng(seed)
+    T = J.shape[0]
+    # wrist-orientation bias: the hand (wrist + fingers) turns rigidly about the wrist
+    for side, offset in (("left", skeleton.LEFT_HAND_OFFSET), ("right", skeleton.RIGHT_HAND_OFFSET)):
+        w = skeleton.SMPLH_JOINTS.index(f"{side}_wrist")
+        Rb = _axis_angle(rng.normal(size=3), np.deg2rad(WRIST_BIAS_DEG * level))
+        hand = [w] + list(range(offset, offset + 15))
+        p_w = J[:, w, :3, 3].copy()
+        for j in hand:
+            J[:, j, :3, 3] = p_w + (J[:, j, :3, 3] - p_w) @ Rb.T
+            J[:, j, :3, :3] = Rb @ J[:, j, :3, :3]
+    # smoothing lag
+    alpha = 1.0 - (1.0 - LAG_ALPHA) * min(level, 1.0)
+    for t in range(1, T):
+        J[t, :, :3, 3] = alpha * J[t, :, :3, 3] + (1 - alpha) * J[t - 1, :, :3, 3]
+    # jitter
+    J[:, :, :3, 3] += rng.normal(0.0, JITTER_M * level, (T, skeleton.N_SMPLH_JOINTS, 3))
+    J[:, 22:, :3, 3] += rng.normal(0.0, FINGER_M * level, (T, 30, 3))
+    return J, hand_keypoints_from_joints(J)
