@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
         info: dict = {}
         steps = 0
         with tqdm(desc=f"{env_id} seed {seed}", unit="step", leave=False, disable=None) as bar:
-            while not (script.done and getattr(script, "_planned_pour", True)):
+            while not script.done:
                 _, _, _, truncated, info = env.step(script.act(env.unwrapped))
                 steps += 1
                 bar.update()

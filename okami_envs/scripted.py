@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from okami_envs import ik, robot as gr1
+from okami_envs import ik
 
 KNUCKLE_TO_WRIST_M: float = 0.106
 FIST: np.ndarray = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 0.0])
@@ -211,8 +211,12 @@ class SaltScript(WaypointScript):
         self._planned_pour = False
         self._env = env
 
+    @property
+    def done(self) -> bool:
+        return self._planned_pour and super().done
+
     def act(self, env) -> np.ndarray:
-        if self.done and not self._planned_pour:
+        if not self._planned_pour and self._seg >= len(self.segments):
             self._plan_pour(env)
         return super().act(env)
 

@@ -33,7 +33,7 @@ def _pour(env, seed):
     info = {}
     lifted = False
     bottle = env.model.body("bottle").id
-    while not (script.done and script._planned_pour):
+    while not script.done:
         _, _, _, _, info = env.step(script.act(env))
         lifted |= env.data.xpos[bottle][2] > 1.10  # bottle bottom 10 cm above the table
     return lifted, info

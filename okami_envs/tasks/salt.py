@@ -140,7 +140,7 @@ class SaltTask(Task):
         back where it stood and lets go."""
         from okami_envs.human.subgoals import Subgoal, hand_frame
 
-        m, d = scene.model, scene.data
+        d = scene.data
         b = self.params["bottle"]
         c = d.xpos[self._bottle] + np.array([0.0, 0.0, 0.45 * b.height_m])  # grasp point on the axis
         bowl = d.xpos[self._bowl]
