@@ -34,10 +34,14 @@ def _check_drawer_demo(scene, script, demo, gt, tmp_path=None):
     wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
     for g, s in zip(script, steps):
         np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
-    # cabinet pixels change only while the hand pushes (reach and release leave the drawer alone)
-    cab = scene.instance_names.index("cabinet")
-    area = (demo.instance_ids == cab).reshape(demo.n_frames, -1).sum(axis=1)
-    assert abs(int(area[steps[0]["start_frame"]]) - int(area[steps[0]["end_frame"]])) < 30
+    # the drawer moves only while the hand pushes it: not during reach or release, not after
+    drawer = gt["traj_cabinet_drawer"]
+    push = steps[1]
+    still = lambda a, b: np.abs(drawer[a:b] - drawer[a]).max()  # noqa: E731
+    assert still(0, push["start_frame"]) < 1e-4
+    assert still(steps[2]["start_frame"], demo.n_frames) < 0.008  # only the settle off its end stop
+    assert np.linalg.norm(drawer[push["end_frame"]] - drawer[push["start_frame"]]) > 0.09
+    _person_in_frame_throughout(demo)
 
 
 def test_drawer_demo_preset_1_succeeds_and_round_trips(tmp_path):
@@ -78,6 +82,17 @@ def test_record_cli_writes_demo_preview_and_contact_sheet(tmp_path, capsys, monk
         record.record("drawer", 7, 0, tmp_path / "x.hdf5")
 
 
+def _person_in_frame_throughout(demo):
+    """Head, wrists and ankles project inside the image in every frame."""
+    from okami_envs.camera import CameraParams
+    from okami_envs.human import skeleton
+
+    cam = CameraParams("demo", demo.rgb.shape[2], demo.rgb.shape[1], demo.fx, demo.fy, demo.cx, demo.cy, demo.T_world_camera)
+    idx = [skeleton.SMPLH_JOINTS.index(j) for j in ("head", "left_wrist", "right_wrist", "left_ankle", "right_ankle")]
+    uv = cam.project(demo.joints_T_world[:, idx, :3, 3].reshape(-1, 3))
+    assert np.all((uv >= 0) & (uv < [cam.width, cam.height])), uv.min(axis=0)
+
+
 def _check_salt_demo(scene, script, demo, gt):
     from okami_envs.tasks.salt import MIN_GRAINS_IN_BOWL
 
@@ -87,12 +102,14 @@ def _check_salt_demo(scene, script, demo, gt):
     assert [s["segment"] for s in steps][0] == "reach" and steps[-1]["segment"] == "release"
     pour = [s for s in steps if s["kind"] == "tilt"][0]
     assert (pour["target"], pour["reference"]) == ("bottle", "bowl")
-    # the bottle stands still until the grasp closes and is back on the table at the end
-    bottle = scene.instance_names.index("bottle")
-    area = (demo.instance_ids == bottle).reshape(demo.n_frames, -1).sum(axis=1)
-    reach = steps[0]
-    assert np.ptp(area[: reach["end_frame"] - 5]) < 0.5 * area[0] + 40  # only occlusion by the hand changes it
-    assert scene.data.xpos[scene.model.body("bottle").id][2] < 1.005
+    # the bottle stands still until the grasp has closed, the bowl never moves, the bottle is put back
+    bottle, bowl = gt["traj_bottle"], gt["traj_bowl"]
+    grasp_end = [s for s in steps if s["kind"] == "grasp"][0]["end_frame"]
+    assert np.abs(bottle[: grasp_end + 1] - bottle[0]).max() < 2e-3
+    assert np.abs(bottle).max() > 0 and np.ptp(bottle[:, 2]) > 0.1  # it was lifted
+    assert np.abs(bowl - bowl[0]).max() < 3e-3
+    assert np.linalg.norm(bottle[-1] - bottle[0]) < 0.01
+    _person_in_frame_throughout(demo)
 
 
 def test_salt_demo_preset_1_pours_salt_into_the_bowl():

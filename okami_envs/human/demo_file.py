@@ -8,7 +8,9 @@ The video part keeps the OKAMI release's layout, so its files and ours read the 
     /data/human_demo/human_motion/joints_T_world   (T, 52, 4, 4) SMPL-H joint poses in the world frame
     /data/human_demo/human_motion/hand_keypoints   (T, 2, 21, 3) MANO keypoints [left, right], world frame, m
     /data/human_demo/masks/instance_ids     (T, H, W) int32, optional; attr id_to_name (JSON {id: name})
-    /ground_truth/...                       synthetic demos only — for tests and benchmarks, never the planner
+    /ground_truth/...                       synthetic demos only — for tests and benchmarks, never the planner:
+                                            attrs steps (JSON list: kind, segment, side, target, reference,
+                                            start_frame, end_frame), datasets traj_<body> (T, 3) object positions
 
 ``data_config`` holds ``{"intrinsics": {"front_camera": {"fx", "fy", "cx", "cy"}},
 "extrinsics": {"front_camera": {"translation": [3], "rotation": [[3×3]]}}}``; the extrinsics are the

@@ -75,6 +75,10 @@ class Recorder:
         self.lean = 0.0
         self.frames: list[dict[str, np.ndarray]] = []
         self.joints: list[np.ndarray] = []
+        m = scene.model
+        roots = [m.body(n).id for n in scene.task.object_names]
+        self._tracked = [b for b in range(m.nbody) if m.body_rootid[b] in roots]
+        self.object_pos: list[np.ndarray] = []
         self.welds: dict[tuple[str, str], int] = {}
 
     # --- posing -----------------------------------------------------------------------------------
@@ -151,6 +155,7 @@ class Recorder:
     def _record_frame(self) -> None:
         self.frames.append(self.scene.render(depth=True, segmentation=True))
         self.joints.append(self.scene.human_joint_poses())
+        self.object_pos.append(self.scene.data.xpos[self._tracked].copy())
 
     def run(self, script: list[Subgoal], settle_s: float = 0.3) -> tuple[HumanDemo, dict]:
         fps = self.scene.fps
@@ -205,7 +210,10 @@ class Recorder:
             self._record_frame()
             bar.update()
         bar.close()
-        return self._demo(), {"steps": steps}
+        traj = np.stack(self.object_pos)  # (T, n_bodies, 3)
+        gt: dict = {"steps": steps}
+        gt.update({f"traj_{self.scene.model.body(b).name}": traj[:, k].astype(np.float32) for k, b in enumerate(self._tracked)})
+        return self._demo(), gt
 
     def _demo(self) -> HumanDemo:
         cam = self.scene.camera_params()
