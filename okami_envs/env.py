@@ -177,10 +177,7 @@ class OkamiEnv(gym.Env):
         body_to_inst[m.body("table").id] = TABLE_ID
         body_to_inst[self.index.robot_body_ids] = ROBOT_ID
         for inst, name in enumerate(self.instance_names[3:], start=3):
-            root = m.body(name).id
-            for b in range(m.nbody):
-                if m.body_rootid[b] == root:
-                    body_to_inst[b] = inst
+            body_to_inst[scene.bodies_of(m, name)] = inst
         return body_to_inst[m.geom_bodyid]
 
     def _make_observation_space(self) -> spaces.Space:

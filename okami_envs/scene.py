@@ -186,3 +186,8 @@ def hide_robot_collision_geoms(model: mujoco.MjModel, index: RobotIndex) -> None
     objects keep their geoms in group 0 so that they both collide and render."""
     robot_geom = np.isin(model.geom_bodyid, index.robot_body_ids) & (model.geom_group == 0)
     model.geom_group[robot_geom] = HIDDEN_GROUP
+
+
+def bodies_of(model: mujoco.MjModel, root_name: str) -> np.ndarray:
+    """Ids of every body of the object whose root body is ``root_name`` (the root and its descendants)."""
+    return np.flatnonzero(model.body_rootid == model.body(root_name).id)

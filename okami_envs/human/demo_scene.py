@@ -69,8 +69,7 @@ class DemoScene:
         body_to_inst = np.zeros(self.model.nbody, dtype=np.int32)
         body_to_inst[self.model.body("table").id] = TABLE_ID
         for inst, name in enumerate(self.task.object_names, start=3):
-            root = self.model.body(name).id
-            body_to_inst[self.model.body_rootid == root] = inst
+            body_to_inst[scene.bodies_of(self.model, name)] = inst
         self._renderer = MultiRenderer(self.model, body_to_inst[self.model.geom_bodyid])
 
     def reset(self, seed: int) -> None:

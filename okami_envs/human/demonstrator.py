@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
+from okami_envs import scene as okami_scene
 from okami_envs.human import body_model, skeleton
 from okami_envs.human.demo_file import HumanDemo
 from okami_envs.human.okami_release import hand_keypoints_from_joints
@@ -75,9 +76,7 @@ class Recorder:
         self.lean = 0.0
         self.frames: list[dict[str, np.ndarray]] = []
         self.joints: list[np.ndarray] = []
-        m = scene.model
-        roots = [m.body(n).id for n in scene.task.object_names]
-        self._tracked = [b for b in range(m.nbody) if m.body_rootid[b] in roots]
+        self._tracked = np.concatenate([okami_scene.bodies_of(scene.model, n) for n in scene.task.object_names])
         self.object_pos: list[np.ndarray] = []
         self.welds: dict[tuple[str, str], int] = {}
 
