@@ -45,10 +45,10 @@ class DemoScene:
         for side in ("left", "right"):
             # the hand's contact proxy: a mocap box over palm and proximal fingers, in the hand frame (x fingers, y palm normal, z lateral)
             c = spec.worldbody.add_body(name=f"hand_collider_{side}", mocap=True, pos=[0, 0, -1])
-            # Thicker than a palm (its front face is the palm surface, the rest extends behind the hand) and
-            # stiff, so that a fast push cannot sink through a thin drawer front.
+            # Thicker than a palm (its front face is the palm surface, the rest extends behind the hand) and,
+            # with priority so its stiff solref is not averaged with the other geom's, a fast push cannot sink through a thin drawer front.
             c.add_geom(name=f"hand_collider_{side}_palm", type=mujoco.mjtGeom.mjGEOM_BOX, size=np.array([0.06, 0.03, 0.042]) * hand_scale,
-                       pos=np.array([0.06, -0.017, 0.0]) * hand_scale, group=3, rgba=[0, 0, 0, 0], friction=[1.5, 0.01, 0.001], solref=[0.004, 1.0])
+                       pos=np.array([0.06, -0.017, 0.0]) * hand_scale, group=3, rgba=[0, 0, 0, 0], friction=[1.5, 0.01, 0.001], solref=[0.004, 1.0], priority=1)
             for obj in self.task.graspable_objects:
                 spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name1=f"hand_collider_{side}", name2=obj, objtype=mujoco.mjtObj.mjOBJ_BODY, active=False,
                                   name=f"grasp_{side}_{obj}")
