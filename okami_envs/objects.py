@@ -147,6 +147,10 @@ def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[muj
     return grains
 
 
+HANDLE_PROTRUSION_M: float = 0.028
+"""How far the drawer handle's front sticks out of the drawer front (a hand pushing the drawer meets it first)."""
+
+
 @dataclass(frozen=True)
 class CabinetSize:
     width_m: float = 0.32  # along the cabinet's y
@@ -182,7 +186,7 @@ def add_cabinet(spec: mujoco.MjSpec, name: str, size: CabinetSize, rgba: Rgba, d
     for s, side in ((-1, "right"), (1, "left")):
         drawer.add_geom(name=f"{name}_drawer_{side}", type=BOX, size=[dd, t / 4, dh], pos=[0, s * (dw - t / 4), 0], rgba=dr)
     drawer.add_geom(
-        name=f"{name}_drawer_handle", type=CAPSULE, size=[0.008, 0.05, 0], pos=[dd + 0.02, 0, 0.0], quat=[0.7071068, 0.7071068, 0, 0], rgba=list(handle_rgba)
+        name=f"{name}_drawer_handle", type=CAPSULE, size=[0.008, 0.05, 0], pos=[dd + HANDLE_PROTRUSION_M - 0.008, 0, 0.0], quat=[0.7071068, 0.7071068, 0, 0], rgba=list(handle_rgba)
     )
     spec.add_exclude(bodyname1=name, bodyname2=f"{name}_drawer")  # the slide joint keeps it in place
     drawer.add_site(name=f"{name}_drawer_front", pos=[dd, 0, 0], size=[0.005, 0, 0], group=3)

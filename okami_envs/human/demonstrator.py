@@ -22,9 +22,9 @@ from okami_envs.human.okami_release import hand_keypoints_from_joints
 from okami_envs.human.pose import HumanPoser
 from okami_envs.human.subgoals import Subgoal, hand_frame
 
-REST_WRIST_M = {"left": np.array([-0.42, 0.22, 1.14]), "right": np.array([-0.42, -0.22, 1.14])}
+REST_WRIST_M = {"left": np.array([-0.44, 0.26, 1.22]), "right": np.array([-0.44, -0.26, 1.22])}
 """Where the idle hands rest: in front of the body, just above the table's front edge."""
-REST_HAND = {s: hand_frame([0.5, 0.0, -0.85], [0.0, -sgn, 0.0]) for s, sgn in (("left", 1.0), ("right", -1.0))}
+REST_HAND = {s: hand_frame([0.6, 0.0, -0.8], [0.0, -sgn, 0.0]) for s, sgn in (("left", 1.0), ("right", -1.0))}
 MAX_LEAN_RAD: float = np.deg2rad(35.0)
 
 

@@ -89,7 +89,8 @@ class DrawerTask(Task):
         R = hand_frame(up, push)
         palm_half_m = 0.014
         wrist_drop_m = 0.05  # the wrist sits below the palm centre, fingers up
-        at = lambda p: p - palm_half_m * push - wrist_drop_m * up  # noqa: E731 - wrist for palm on point p
+        # wrist for the palm on point p of the drawer front; the palm meets the handle first
+        at = lambda p: p - (palm_half_m + objects.HANDLE_PROTRUSION_M) * push - wrist_drop_m * up  # noqa: E731
         pre = at(start) - 0.07 * push
         return [
             Subgoal("reach", side, pre, R, "flat", 1.3, "reach", "cabinet", pause_s=0.1),

@@ -172,7 +172,8 @@ class SaltTask(Task):
         lid_goal = bowl + np.array([0.0, 0.0, self.params["bowl"].height_m + 0.06])
         pour = wrist_for(lid_goal - lid_off * u, R_pour)
         return [
-            Subgoal("reach", "right", pre, R, "open", 1.2, "reach", "bottle", pause_s=0.1),
+            Subgoal("reach", "right", pre + 0.12 * up, R, "open", 0.8, "reach", "bottle"),  # over the top, not through it
+            Subgoal("reach", "right", pre, R, "open", 0.6, "reach", "bottle", pause_s=0.1),
             Subgoal("grasp", "right", grasp, R, "power", 0.7, "reach", "bottle", pause_s=0.2, attach="bottle"),
             Subgoal("transport", "right", lift, R, "power", 0.8, "manipulation", "bottle", "bowl"),
             Subgoal("transport", "right", above, R, "power", 1.2, "manipulation", "bottle", "bowl"),
