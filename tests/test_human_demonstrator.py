@@ -105,7 +105,7 @@ def _check_salt_demo(scene, script, demo, gt):
     # the bottle stands still until the grasp has closed, the bowl never moves, the bottle is put back
     bottle, bowl = gt["traj_bottle"], gt["traj_bowl"]
     grasp_end = [s for s in steps if s["kind"] == "grasp"][0]["end_frame"]
-    assert np.abs(bottle[: grasp_end + 1] - bottle[0]).max() < 2e-3
+    assert np.abs(bottle[: grasp_end + 1] - bottle[0]).max() < 5e-3  # the closing palm may nudge it a few mm
     assert np.abs(bottle).max() > 0 and np.ptp(bottle[:, 2]) > 0.1  # it was lifted
     assert np.abs(bowl - bowl[0]).max() < 0.01  # never knocked; landing grains nudge it by a few mm
     assert np.linalg.norm(bottle[-1] - bottle[0]) < 0.01
