@@ -13,17 +13,12 @@ import mujoco
 import numpy as np
 
 from okami_envs import ik
+from okami_envs.geometry import min_jerk, rotation_about
 
 KNUCKLE_TO_WRIST_M: float = 0.106
 FIST: np.ndarray = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 0.0])
 """Hand closure for a fist (four fingers and thumb bend closed, thumb not rotated across the palm)."""
 OPEN: np.ndarray = np.zeros(6)
-
-
-def min_jerk(s: np.ndarray | float) -> np.ndarray | float:
-    """Minimum-jerk time scaling of s ∈ [0, 1]."""
-    s = np.clip(s, 0.0, 1.0)
-    return 10 * s**3 - 15 * s**4 + 6 * s**5
 
 
 @dataclass
@@ -170,13 +165,6 @@ the wrist, 5 cm out of the palm plane (tuned: lifts the bottle in every tried la
 POWER_PRESHAPE: np.ndarray = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
 """Open fingers, thumb rotated to oppose them."""
 POWER_GRASP: np.ndarray = np.array([1.0, 1.0, 1.0, 1.0, 0.5, 1.0])
-
-
-def rotation_about(axis: np.ndarray, angle_rad: float) -> np.ndarray:
-    """3×3 rotation matrix about a unit ``axis``."""
-    axis = axis / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + np.sin(angle_rad) * K + (1 - np.cos(angle_rad)) * K @ K
 
 
 class SaltScript(WaypointScript):

@@ -16,6 +16,7 @@ import numpy as np
 from tqdm import tqdm
 
 from okami_envs import scene as okami_scene
+from okami_envs.geometry import min_jerk
 from okami_envs.human import body_model, skeleton
 from okami_envs.human.demo_file import HumanDemo
 from okami_envs.human.okami_release import hand_keypoints_from_joints
@@ -55,11 +56,6 @@ def _slerp_R(R0: np.ndarray, R1: np.ndarray, s: float) -> np.ndarray:
     R = np.zeros(9)
     mujoco.mju_quat2Mat(R, q / np.linalg.norm(q))
     return R.reshape(3, 3)
-
-
-def _min_jerk(s: float) -> float:
-    s = min(max(s, 0.0), 1.0)
-    return 10 * s**3 - 15 * s**4 + 6 * s**5
 
 
 class Recorder:
@@ -179,7 +175,7 @@ class Recorder:
             shape0 = self.shape[g.side]
             n = max(1, int(round(g.duration_s / self.dem.speed * fps)))
             for k in range(1, n + 1):
-                s = _min_jerk(k / n)
+                s = float(min_jerk(k / n))
                 start = {sd: self._collider_pose(sd) for sd in ("left", "right")}
                 self.wrist[g.side] = (1 - s) * w0 + s * g.wrist_pos_m
                 self.R[g.side] = _slerp_R(R0, g.R_world_hand, s)

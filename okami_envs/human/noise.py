@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from okami_envs.geometry import rotation_about
 from okami_envs.human import skeleton
 from okami_envs.human.okami_release import hand_keypoints_from_joints
 
@@ -17,12 +18,6 @@ JITTER_M: float = 0.008  # per-frame Gaussian jitter of every joint position (σ
 WRIST_BIAS_DEG: float = 8.0  # constant rotation of each hand about a random axis (whole-demo bias)
 FINGER_M: float = 0.005  # extra per-frame jitter of finger joints (σ, metres)
 LAG_ALPHA: float = 0.5  # exponential smoothing weight of the new frame (1 = no lag) at level 1
-
-
-def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
-    axis = axis / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
 
 
 def apply_reconstruction_noise(joints_T_world: np.ndarray, level: float, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -37,7 +32,7 @@ def apply_reconstruction_noise(joints_T_world: np.ndarray, level: float, seed: i
     # wrist-orientation bias: the hand (wrist + fingers) turns rigidly about the wrist
     for side, offset in (("left", skeleton.LEFT_HAND_OFFSET), ("right", skeleton.RIGHT_HAND_OFFSET)):
         w = skeleton.SMPLH_JOINTS.index(f"{side}_wrist")
-        Rb = _axis_angle(rng.normal(size=3), np.deg2rad(WRIST_BIAS_DEG * level))
+        Rb = rotation_about(rng.normal(size=3), np.deg2rad(WRIST_BIAS_DEG * level))
         hand = [w] + list(range(offset, offset + 15))
         p_w = J[:, w, :3, 3].copy()
         for j in hand:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from okami_envs.geometry import rotation_about
 from okami_envs.human import skeleton
 
 FINGERS = ("index", "middle", "ring", "pinky")
@@ -24,12 +25,6 @@ HAND_SHAPES: dict[str, dict[str, tuple[float, float, float]]] = {
     "fist": {f: (1.5, 1.6, 1.2) for f in FINGERS} | {"thumb": (1.2, 0.9, 0.8)},
 }
 """Named hand shapes: open (pre-grasp), flat (pushing), power (wrap a bottle), pinch, fist."""
-
-
-def _rot(axis: np.ndarray, angle: float) -> np.ndarray:
-    axis = axis / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
 
 
 def _quat(R: np.ndarray) -> np.ndarray:
@@ -69,7 +64,7 @@ class HumanPoser:
         forward; arms must be set again afterwards."""
         sign = 1.0  # +pitch bends towards the person's +x (forward)
         a = self._qadr["spine1"]
-        self.data.qpos[a : a + 4] = _quat(_rot(np.array([0.0, 1.0, 0.0]), sign * pitch_rad))
+        self.data.qpos[a : a + 4] = _quat(rotation_about(np.array([0.0, 1.0, 0.0]), sign * pitch_rad))
         mujoco.mj_kinematics(self.model, self.data)
 
     def joint_pos(self, joint: str) -> np.ndarray:
@@ -111,25 +106,23 @@ class HumanPoser:
         R_upper = np.stack([np.cross(y_axis, z_axis), y_axis, z_axis], axis=1)
         self._set_world_R(f"{side}_shoulder", R_upper)
         angle = float(np.arccos(np.clip(up_dir @ fore_dir, -1, 1)))
-        self._set_world_R(f"{side}_elbow", _rot(n, angle) @ R_upper)
+        self._set_world_R(f"{side}_elbow", rotation_about(n, angle) @ R_upper)
         self._set_world_R(f"{side}_wrist", self._hand_body_R(side, R_world_hand))
         return float(np.linalg.norm(self.joint_pos(f"{side}_wrist") - wrist_pos_m))
 
     @staticmethod
-    def _hand_body_R(side: str, R_world_hand: np.ndarray) -> np.ndarray:
-        """World rotation of the wrist body for a hand frame (the T-pose hand frame is fingers ±y,
-        normal -z, lateral = fingers × normal)."""
-        sign = 1.0 if side == "left" else -1.0
-        f0, n0 = np.array([0.0, sign, 0.0]), np.array([0.0, 0.0, -1.0])
-        H0 = np.stack([f0, n0, np.cross(f0, n0)], axis=1)
-        return R_world_hand @ H0.T
+    def _rest_hand_frame(side: str) -> np.ndarray:
+        """The hand frame in the wrist body's own axes: T-pose fingers ±y, normal -z, lateral = fingers × normal."""
+        f0, n0 = np.array([0.0, 1.0 if side == "left" else -1.0, 0.0]), np.array([0.0, 0.0, -1.0])
+        return np.stack([f0, n0, np.cross(f0, n0)], axis=1)
+
+    def _hand_body_R(self, side: str, R_world_hand: np.ndarray) -> np.ndarray:
+        """World rotation of the wrist body for a hand frame."""
+        return R_world_hand @ self._rest_hand_frame(side).T
 
     def hand_frame(self, side: str) -> np.ndarray:
         """Current ``R_world_hand`` (columns fingers, normal, lateral)."""
-        sign = 1.0 if side == "left" else -1.0
-        f0, n0 = np.array([0.0, sign, 0.0]), np.array([0.0, 0.0, -1.0])
-        H0 = np.stack([f0, n0, np.cross(f0, n0)], axis=1)
-        return self._world_R(f"{side}_wrist") @ H0
+        return self._world_R(f"{side}_wrist") @ self._rest_hand_frame(side)
 
     def set_hand_shape(self, side: str, shape: str | dict[str, tuple[float, float, float]], amount: float = 1.0) -> None:
         """Curl the fingers of ``side`` into a named shape (see ``HAND_SHAPES``), ``amount`` ∈ [0, 1] of the way."""
@@ -143,8 +136,8 @@ class HumanPoser:
                 a = self._qadr[f"{side}_{finger}{k}"]
                 th = amount * ang
                 if finger == "thumb" and k == 1:  # opposition: swing the thumb under the palm towards the fingers
-                    q = _quat(_rot(np.array([0.0, 0.0, -sign]), 0.6 * th) @ _rot(np.array([sign, 0.0, 0.0]), -0.6 * th))
+                    q = _quat(rotation_about(np.array([0.0, 0.0, -sign]), 0.6 * th) @ rotation_about(np.array([sign, 0.0, 0.0]), -0.6 * th))
                 else:  # flexion towards the palm (-z in the hand's rest frame)
-                    q = _quat(_rot(np.array([sign, 0.0, 0.0]), -th * sign * sign) if finger != "thumb" else _rot(np.array([0.0, 0.0, -sign]), th))
+                    q = _quat(rotation_about(np.array([sign, 0.0, 0.0]), -th * sign * sign) if finger != "thumb" else rotation_about(np.array([0.0, 0.0, -sign]), th))
                 self.data.qpos[a : a + 4] = q
         mujoco.mj_kinematics(self.model, self.data)

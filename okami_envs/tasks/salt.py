@@ -138,6 +138,7 @@ class SaltTask(Task):
         """The person grasps the bottle from its right side with the right hand (power grasp, thumb up),
         lifts it over the bowl, turns the forearm to pour for 1.2 s, turns it back, puts the bottle
         back where it stood and lets go."""
+        from okami_envs.geometry import rotation_about
         from okami_envs.human.subgoals import Subgoal, hand_frame
 
         d = scene.data
@@ -160,8 +161,7 @@ class SaltTask(Task):
         to_bowl[2] = 0.0
         turn = -np.sign(np.cross(f, to_bowl) @ up) or -1.0
         theta = np.deg2rad(115.0) * turn
-        K = np.array([[0, -f[2], f[1]], [f[2], 0, -f[0]], [-f[1], f[0], 0]])
-        rot = np.eye(3) + np.sin(-theta) * K + (1 - np.cos(-theta)) * K @ K
+        rot = rotation_about(f, -theta)
         R_pour = rot @ R
         u = rot @ up  # the bottle's axis when poured
         bowl_top = bowl[2] + self.params["bowl"].height_m
