@@ -4,13 +4,18 @@ import pytest
 from okami_envs import layout
 from okami_envs.human import body_model, skeleton
 from okami_envs.human.demo_scene import PERSON_ID, DemoScene
+from okami_envs.human.demonstrator import REST_HAND, REST_WRIST_M
+from okami_envs.human.pose import HumanPoser
 from okami_envs.tasks import TASKS
 
 
 @pytest.mark.parametrize("task, height", [("salt", 1.5), ("drawer", 1.95)])
-def test_tripod_camera_sees_the_whole_person_and_the_objects(task, height):
+def test_tripod_camera_sees_the_whole_person_at_rest_and_the_objects(task, height):
     s = DemoScene(TASKS[task], body_model.BodyShape(height_m=height))
     s.reset(seed=0)
+    poser = HumanPoser(s.human_model, s.human_data)  # the pose a demonstration starts and ends in (never the T-pose)
+    for side in ("left", "right"):
+        poser.set_arm(side, REST_WRIST_M[side], REST_HAND[side])
     out = s.render()
     cam = s.camera_params()
     assert out["rgb"].shape == (240, 320, 3) and out["depth"].shape == (240, 320)

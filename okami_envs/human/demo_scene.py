@@ -18,12 +18,15 @@ from okami_envs.tasks.base import Task
 DEMO_CAMERA: str = "demo_camera"
 DEMO_FPS: int = 30
 DEMO_WIDTH, DEMO_HEIGHT = 320, 240
-CAMERA_EYE_M = np.array([0.75, -1.2, 1.5])
-CAMERA_TARGET_M = np.array([-0.45, 0.0, 1.02])
-CAMERA_FOVY_DEG: float = 62.0
+CAMERA_EYE_M = np.array([0.2, -1.3, 1.55])
+CAMERA_TARGET_M = np.array([-0.45, 0.0, 1.05])
+CAMERA_FOVY_DEG: float = 68.0
 STAND_POS_M = np.array([-0.62, 0.0, 0.0])
 """Where the person's feet are: 22 cm behind the table's front edge, facing +x, like the robot."""
 BACKGROUND_ID, TABLE_ID, PERSON_ID = 0, 1, 2
+SCENE_REVISION: int = 2
+"""Bumped whenever recordings change (camera, person, scripts), so cached bundled demos are re-recorded.
+Revision 2: the tripod moved to the person's front-right (a drawer's side is now in view)."""
 
 
 class DemoScene:

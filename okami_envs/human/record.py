@@ -26,7 +26,9 @@ def cache_dir() -> Path:
 
 
 def default_demo_path(task: str, demonstrator: int = 1, seed: int = 0) -> Path:
-    return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}.hdf5"
+    from okami_envs.human.demo_scene import SCENE_REVISION
+
+    return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}r{SCENE_REVISION}.hdf5"
 
 
 def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bool = True, noise: float = 0.0) -> tuple[Path, dict]:

@@ -1,0 +1,136 @@
+"""The reference plan l_0 … l_N of one human demo (OKAMI stage 1's output, stage 2's input).
+
+A plan is a directory::
+
+    plan.json     format, version, demo (path, sha256, fps, n_frames, task), objects, keyframes, steps
+    arrays.npz    per step i: step{i}_target_cloud_start / _end, step{i}_reference_cloud_start / _end
+                  (N, 3) world frame, metres; step{i}_joints_T_world (n, 52, 4, 4) and
+                  step{i}_hand_keypoints (n, 2, 21, 3), the cleaned human motion over the step's
+                  frames; plus hand_speed_m_s (T, 2) and object_speed_m_s (T, n_objects)
+    speed.png, keyframes.png   figures written by ``okami-plan``
+
+Each ``steps`` entry of plan.json carries ``start_frame``, ``end_frame`` (inclusive), ``segment_type``
+(reach / manipulation / release), ``moving_arm`` (left / right / both), ``target_object``,
+``reference_object`` (null when none) and ``relation`` (contact / non-contact / null).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+PLAN_FORMAT: str = "okami-plan"
+PLAN_VERSION: int = 1
+SEGMENT_TYPES: tuple[str, ...] = ("reach", "manipulation", "release")
+ARMS: tuple[str, ...] = ("left", "right", "both")
+STEP_ARRAYS: tuple[str, ...] = ("target_cloud_start", "target_cloud_end", "reference_cloud_start", "reference_cloud_end", "joints_T_world", "hand_keypoints")
+
+
+class PlanError(ValueError):
+    """A plan directory that cannot be read; the message names the file and the field."""
+
+
+@dataclass
+class PlanStep:
+    """One step l_i: frames ``start_frame``…``end_frame`` (inclusive) of the demo."""
+
+    start_frame: int
+    end_frame: int
+    segment_type: str
+    moving_arm: str
+    target_object: str
+    reference_object: str | None = None
+    relation: str | None = None
+    arrays: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.segment_type not in SEGMENT_TYPES:
+            raise ValueError(f"segment_type must be one of {SEGMENT_TYPES}, got {self.segment_type!r}")
+        if self.moving_arm not in ARMS:
+            raise ValueError(f"moving_arm must be one of {ARMS}, got {self.moving_arm!r}")
+        if not 0 <= self.start_frame <= self.end_frame:
+            raise ValueError(f"bad frame interval {self.start_frame}..{self.end_frame}")
+
+    @property
+    def n_frames(self) -> int:
+        return self.end_frame - self.start_frame + 1
+
+    def summary(self) -> dict[str, Any]:
+        d = asdict(self)
+        d.pop("arrays")
+        return d
+
+
+@dataclass
+class Plan:
+    steps: list[PlanStep]
+    demo: dict[str, Any]  # path, sha256, fps, n_frames, task
+    objects: dict[str, dict[str, Any]]  # name → {"id", "relevant", "why"}
+    info: dict[str, Any] = field(default_factory=dict)  # config, timings, identifier
+    arrays: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+
+    @property
+    def keyframes(self) -> list[int]:
+        """The first frame of every step."""
+        return [s.start_frame for s in self.steps]
+
+    @property
+    def task_relevant_objects(self) -> list[str]:
+        return [n for n, o in self.objects.items() if o.get("relevant")]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "format": PLAN_FORMAT, "version": PLAN_VERSION, "demo": self.demo, "objects": self.objects,
+            "keyframes": self.keyframes, "steps": [s.summary() for s in self.steps], "info": self.info,
+        }
+
+
+def save_plan(plan: Plan, out_dir: str | Path) -> Path:
+    """Write ``plan`` to ``out_dir`` (plan.json + arrays.npz); written to temporary names, then renamed."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    arrays = dict(plan.arrays)
+    for i, s in enumerate(plan.steps):
+        arrays.update({f"step{i}_{k}": v for k, v in s.arrays.items()})
+    tmp = out / "arrays.partial.npz"
+    np.savez_compressed(tmp, **arrays)
+    tmp.replace(out / "arrays.npz")
+    tmp = out / "plan.json.partial"
+    tmp.write_text(json.dumps(plan.to_json(), indent=2))
+    tmp.replace(out / "plan.json")
+    return out
+
+
+def load_plan(plan_dir: str | Path) -> Plan:
+    """Read a plan directory written by :func:`save_plan`. Raises :class:`PlanError` naming what is wrong."""
+    d = Path(plan_dir)
+    pj = d / "plan.json"
+    if not pj.is_file():
+        raise PlanError(f"{d}: no plan.json (is this a plan directory written by okami-plan?)")
+    try:
+        doc = json.loads(pj.read_text())
+    except json.JSONDecodeError as e:
+        raise PlanError(f"{pj}: not valid JSON ({e})") from e
+    if doc.get("format") != PLAN_FORMAT:
+        raise PlanError(f"{pj}: format {doc.get('format')!r}; expected {PLAN_FORMAT!r}")
+    if doc.get("version") != PLAN_VERSION:
+        raise PlanError(f"{pj}: plan version {doc.get('version')!r}; this okami reads version {PLAN_VERSION} (re-run okami-plan)")
+    npz = d / "arrays.npz"
+    if not npz.is_file():
+        raise PlanError(f"{d}: no arrays.npz beside plan.json")
+    with np.load(npz) as z:
+        arrays = {k: z[k] for k in z.files}
+    steps = []
+    for i, s in enumerate(doc.get("steps", [])):
+        try:
+            step = PlanStep(**{k: s[k] for k in ("start_frame", "end_frame", "segment_type", "moving_arm", "target_object")},
+                            reference_object=s.get("reference_object"), relation=s.get("relation"))
+        except (KeyError, TypeError, ValueError) as e:
+            raise PlanError(f"{pj}: steps[{i}] is malformed: {e!r}") from e
+        step.arrays = {k: arrays.pop(f"step{i}_{k}") for k in STEP_ARRAYS if f"step{i}_{k}" in arrays}
+        steps.append(step)
+    return Plan(steps=steps, demo=doc["demo"], objects=doc["objects"], info=doc.get("info", {}), arrays=arrays)

@@ -1,0 +1,406 @@
+"""Reference-plan generation (OKAMI stage 1): one demo file in, a :class:`~okami_expert.plan.Plan` out.
+
+The pipeline, each stage behind a small interface with an offline default:
+
+1. candidates: the segmented instances of frame 0, less scene labels (background, table, person);
+   masks come from the demo (:class:`MasksMissing` says how to supply them when it has none);
+2. keypoints on each candidate tracked by :class:`~okami_expert.tracking.LucasKanadeTracker`;
+3. speeds — hands from the cleaned motion track, objects from the tracked keypoints — go to PELT
+   (:mod:`okami_expert.temporal`), whose changepoints are snapped to movement onsets and valleys;
+4. each piece between keyframes is labelled: *manipulation* when an object moved in it (its visible
+   points left their place by more than ``moved_m``: occlusion-proof, since a partly hidden object's
+   visible points are still where they were), *free* when only a hand moved, *idle* otherwise;
+   idle pieces join the step before, free pieces become the reach to the next manipulation or the
+   release of the last one, and manipulation pieces of one target are grouped by the relation the
+   target ends in (a piece ending unrelated leads into the next piece; pieces ending on the same
+   reference merge);
+5. the :class:`~okami_expert.identify.ObjectIdentifier` names each step's target and reference
+   (offline: fastest keypoints; closest related object by geometry) and the task-relevant objects;
+6. point clouds of target and reference at each step's start and end, and the cleaned human motion
+   sliced per step, go into the plan's arrays.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from scipy.spatial import cKDTree
+
+from okami_envs.human.demo_file import MASKS, HumanDemo, read_demo
+from okami_expert import human_motion, temporal
+from okami_expert.identify import Evidence, MotionObjectIdentifier, ObjectIdentifier
+from okami_expert.plan import Plan, PlanStep
+from okami_expert.point_clouds import backproject, clean_cloud
+from okami_expert.relations import relation
+from okami_expert.tracking import LucasKanadeTracker, PointTracker, keypoint_speeds_m_s
+
+SCENE_LABELS: tuple[str, ...] = ("background", "table", "person", "human", "robot", "floor", "wall")
+"""Instance names that are never task objects."""
+PERSON_LABELS: tuple[str, ...] = ("person", "human")
+SIDES: tuple[str, ...] = ("left", "right")
+
+
+class MasksMissing(ValueError):
+    """The demo carries no instance masks and no segmenter was given."""
+
+
+@dataclass
+class PlannerConfig:
+    """Thresholds of the offline planner (SI units)."""
+
+    min_segment_s: float = 0.2  # PELT's minimum segment length
+    pelt_penalty: float = 0.3  # on speeds normalised to ~[0, 1]
+    snap_window_s: float = 0.35
+    rest_m_s: float = temporal.REST_M_S  # a hand below this is at rest
+    hand_moving_m_s: float = 0.06  # mean hand speed of a piece in which the hand moves
+    moved_m: float = 0.015  # a visible point this far from the object's earlier cloud has moved
+    min_moving_part: float = 0.08  # an object whose moved share never reaches this never moved
+    moved_of_part: float = 0.35  # a piece moves an object when this share of its moving part moved in it
+    min_object_px: int = 20  # smaller instances in frame 0 are ignored
+    lookback_path_m: float = 0.12  # a manipulation starts with the hand stroke that ends in contact, if shorter than this
+    voxel_m: float = 0.004
+
+
+@dataclass
+class _Piece:
+    start: int
+    end: int  # inclusive
+    kind: str  # manip / free / idle
+    target: str | None = None
+    end_relation: str | None = None  # the object the target relates to at the piece's end
+
+
+class Planner:
+    """Builds a plan from a demo. ``identifier`` and ``tracker`` default to the offline ones."""
+
+    def __init__(self, config: PlannerConfig | None = None, identifier: ObjectIdentifier | None = None, tracker: PointTracker | None = None) -> None:
+        self.cfg = config or PlannerConfig()
+        self.identifier = identifier or MotionObjectIdentifier()
+        self.tracker = tracker or LucasKanadeTracker()
+
+    # --- entry points -----------------------------------------------------------------------------
+    def plan_file(self, path: str | Path) -> Plan:
+        t0 = time.perf_counter()
+        demo = read_demo(path)
+        t_read = time.perf_counter() - t0
+        plan = self.plan(demo, source=str(path))
+        plan.demo["sha256"] = _sha256(path)
+        plan.info["timing_s"] = {"read": round(t_read, 3), **plan.info["timing_s"]}
+        return plan
+
+    def plan(self, demo: HumanDemo, source: str = "<memory>") -> Plan:
+        cfg = self.cfg
+        timing: dict[str, float] = {}
+        clock = time.perf_counter()
+
+        def lap(name: str) -> None:
+            nonlocal clock
+            now = time.perf_counter()
+            timing[name] = round(now - clock, 3)
+            clock = now
+
+        if demo.instance_ids is None:
+            raise MasksMissing(
+                f"{source}: no {MASKS}/instance_ids. The offline planner needs per-frame instance masks: record synthetic demos with "
+                "okami-record-demo (they carry renderer masks), or segment a real video (Grounded-SAM on frame 0, Cutie through the video) "
+                "and store the masks with okami_envs.human.demo_file.write_demo(HumanDemo(instance_ids=…, id_to_name=…))."
+            )
+        T, fps = demo.n_frames, demo.fps
+        names = demo.id_to_name or {}
+        ids0, counts0 = np.unique(demo.instance_ids[0], return_counts=True)
+        candidates = {names.get(int(i), f"object_{int(i)}"): int(i) for i, c in zip(ids0, counts0)
+                      if c >= cfg.min_object_px and names.get(int(i), "") not in SCENE_LABELS}
+        if not candidates:
+            raise ValueError(f"{source}: no object instances in frame 0 besides {SCENE_LABELS} (id_to_name {names})")
+        person = tuple(i for i, n in names.items() if n in PERSON_LABELS)
+
+        # human motion: cleaned track, hand centroid speeds
+        joints, n_bad_j = human_motion.clean_joints(demo.joints_T_world, fps)
+        kps, n_bad_k = human_motion.clean_keypoints(demo.hand_keypoints, fps)
+        hand_pos = kps.mean(axis=2)  # (T, 2, 3) centroid of the 21 keypoints [left, right]
+        hand_speed = temporal.smooth_signal(human_motion.speed_m_s(hand_pos, fps), fps)
+        lap("human_motion")
+
+        tracks = self.tracker.track(demo.rgb, demo.instance_ids, candidates, depth_m=demo.depth_m, movers=person)
+        obj_names = tracks.names
+        obj_speed = temporal.smooth_signal(keypoint_speeds_m_s(tracks, demo.depth_m, demo.instance_ids, candidates, demo.K, fps), fps)
+        lap("tracking")
+
+        # PELT → snapped keyframe candidates
+        min_size = max(2, int(round(cfg.min_segment_s * fps)))
+        signal = temporal.normalise(np.concatenate([hand_speed, 0.5 * obj_speed], axis=1), floor=0.1)
+        cps = temporal.pelt_changepoints(signal, min_size=min_size, penalty=cfg.pelt_penalty)
+        lead = hand_speed.max(axis=1)
+        onsets = temporal.movement_onsets(lead, cfg.rest_m_s)
+        valleys = temporal.speed_valleys(lead, cfg.rest_m_s)
+        cuts = [c for c in temporal.snap(cps, onsets, valleys, int(round(cfg.snap_window_s * fps))) if 0 < c < T]
+        lap("changepoints")
+
+        clouds = _Clouds(demo, candidates, cfg.voxel_m)
+        pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds)
+        steps_raw = self._group(pieces, clouds, list(candidates))
+        steps_raw = self._start_with_stroke(steps_raw, hand_speed, hand_pos, valleys)
+        lap("labelling")
+
+        evidence = Evidence(demo=demo, object_names=obj_names, object_speed_m_s=obj_speed, hand_speed_m_s=hand_speed,
+                            candidates=list(candidates), cloud=clouds.get, relation=lambda a, b, t: relation(clouds.get(a, t), clouds.get(b, t)))
+        steps: list[PlanStep] = []
+        for s in steps_raw:
+            arm = _moving_arm(hand_speed[s["start"] : s["end"] + 1], cfg.hand_moving_m_s)
+            target = s["target"]
+            ref = s["reference"]
+            if s["segment"] == "manipulation":
+                target = self.identifier.target(evidence, s["start"], s["end"], s["movers"]) or target
+                ref = self.identifier.reference(evidence, s["start"], s["end"], target, ref)
+            rel = None
+            if ref is not None:
+                rel = "contact" if relation(clouds.get(target, s["end"]), clouds.get(ref, s["end"])).contact else "non-contact"
+            step = PlanStep(s["start"], s["end"], s["segment"], arm, target, ref, rel)
+            step.arrays = {
+                "target_cloud_start": clouds.get(target, s["start"]).astype(np.float32),
+                "target_cloud_end": clouds.get(target, s["end"]).astype(np.float32),
+                "reference_cloud_start": (clouds.get(ref, s["start"]) if ref else np.zeros((0, 3))).astype(np.float32),
+                "reference_cloud_end": (clouds.get(ref, s["end"]) if ref else np.zeros((0, 3))).astype(np.float32),
+                "joints_T_world": joints[s["start"] : s["end"] + 1].astype(np.float32),
+                "hand_keypoints": kps[s["start"] : s["end"] + 1].astype(np.float32),
+            }
+            steps.append(step)
+        moved = {n for s in steps for n in s_movers(steps_raw, s)}
+        refs = {s.reference_object for s in steps if s.reference_object}
+        relevant = self.identifier.task_relevant(evidence, sorted(moved), sorted(refs))
+        objects = {
+            n: {"id": i, "relevant": n in relevant,
+                "why": "moved" if n in moved else "reference of a moved object" if n in refs else "static, unrelated"}
+            for n, i in candidates.items()
+        }
+        lap("steps")
+        return Plan(
+            steps=steps,
+            demo={"path": source, "fps": fps, "n_frames": T, "task": demo.meta.get("task"), "source": demo.meta.get("source")},
+            objects=objects,
+            info={"config": asdict(cfg), "identifier": type(self.identifier).__name__, "tracker": type(self.tracker).__name__,
+                  "pelt_changepoints": cps, "snapped_cuts": cuts, "motion_outliers_rejected": n_bad_j + n_bad_k, "timing_s": timing},
+            arrays={"hand_speed_m_s": hand_speed.astype(np.float32), "object_speed_m_s": obj_speed.astype(np.float32),
+                    "object_names": np.array(obj_names)},
+        )
+
+    # --- labelling --------------------------------------------------------------------------------
+    def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds) -> list[_Piece]:
+        cfg = self.cfg
+        bounds = [0] + list(cuts) + [T]
+        pieces = []
+        for a, b in zip(bounds[:-1], bounds[1:]):
+            e = b - 1
+            movers = []
+            for k, n in enumerate(obj_names):
+                part = clouds.moving_part(n)
+                if part < cfg.min_moving_part:
+                    continue
+                share = clouds.moved_share(n, a, e, cfg.moved_m)
+                if share >= cfg.moved_of_part * part or (np.isnan(share) and obj_speed[a:b, k].mean() > cfg.hand_moving_m_s):
+                    movers.append(n)
+            if movers:
+                k = [obj_names.index(n) for n in movers]
+                target = movers[int(np.argmax(obj_speed[a:b, k].mean(axis=0)))]
+                pieces.append(_Piece(a, e, "manip", target))
+            elif hand_speed[a:b].mean(axis=0).max() > cfg.hand_moving_m_s:
+                pieces.append(_Piece(a, e, "free"))
+            else:
+                pieces.append(_Piece(a, e, "idle"))
+        # idle pieces join the piece before (the first joins the one after)
+        merged: list[_Piece] = []
+        for p in pieces:
+            if merged and (p.kind == "idle" or (p.kind == merged[-1].kind == "free")):
+                merged[-1].end = p.end
+            elif merged and merged[-1].kind == "idle":
+                p.start = merged[-1].start
+                merged[-1] = p
+            else:
+                merged.append(p)
+        for p in merged:
+            if p.kind == "manip":
+                p.end_relation = self._end_relation(p.target, p.start, p.end, clouds, obj_names)
+        return merged
+
+    def _end_relation(self, target, start, end, clouds, obj_names) -> str | None:
+        """The object the target is related to (contact or over) at ``end`` and was not at ``start``: the closest such."""
+        best, best_gap = None, np.inf
+        for n in obj_names:
+            if n == target:
+                continue
+            r_end = relation(clouds.get(target, end), clouds.get(n, end))
+            if r_end.related and r_end.gap_m < best_gap:
+                r_start = relation(clouds.get(target, start), clouds.get(n, start))
+                if not (r_start.contact and r_end.contact):  # a support it stood on all along is no reference
+                    best, best_gap = n, r_end.gap_m
+        return best
+
+    def _group(self, pieces: list[_Piece], clouds, candidates) -> list[dict[str, Any]]:
+        """Pieces → steps: manipulation pieces grouped by target and end relation; free pieces as reach/release."""
+        steps: list[dict[str, Any]] = []
+        pending: list[_Piece] = []
+
+        def flush_manip(ref):
+            steps.append({"start": pending[0].start, "end": pending[-1].end, "segment": "manipulation", "target": pending[0].target,
+                          "reference": ref, "movers": sorted({p.target for p in pending})})
+            pending.clear()
+
+        for i, p in enumerate(pieces):
+            if p.kind == "manip":
+                if pending and pending[-1].target != p.target:
+                    flush_manip(pending[-1].end_relation)
+                pending.append(p)
+                if p.end_relation is not None:
+                    last = steps[-1] if steps else None
+                    if last and last["segment"] == "manipulation" and last["target"] == p.target and last["reference"] == p.end_relation \
+                            and last["end"] + 1 == pending[0].start and all(q.end_relation in (None, p.end_relation) for q in pending):
+                        last["end"] = p.end
+                        pending.clear()
+                    else:
+                        flush_manip(p.end_relation)
+            else:
+                if pending:
+                    flush_manip(None)
+                steps.append({"start": p.start, "end": p.end, "segment": "free", "target": None, "reference": None, "movers": []})
+        if pending:
+            flush_manip(None)
+        # free pieces: reach towards the next manipulated object, or release of the last one
+        out: list[dict[str, Any]] = []
+        for i, s in enumerate(steps):
+            if s["segment"] != "free":
+                out.append(s)
+                continue
+            nxt = next((t for t in steps[i + 1 :] if t["segment"] == "manipulation"), None)
+            prev = next((t for t in reversed(steps[:i]) if t["segment"] == "manipulation"), None)
+            if prev is not None and (nxt is None or (out and out[-1] is prev)):
+                s.update(segment="release", target=prev["target"])
+            elif nxt is not None:
+                s.update(segment="reach", target=nxt["target"])
+            else:  # a demo in which nothing moved: one reach towards the closest candidate is all we can say
+                s.update(segment="reach", target=candidates[0])
+            if out and out[-1]["segment"] == s["segment"] and out[-1]["target"] == s["target"]:
+                out[-1]["end"] = s["end"]
+            else:
+                out.append(s)
+        return out
+
+    def _start_with_stroke(self, steps, hand_speed, hand_pos, valleys) -> list[dict[str, Any]]:
+        """A manipulation after a reach starts with the hand stroke that makes contact (a push begins
+        before the drawer moves): move its start back to that stroke's onset, if the stroke is short."""
+        cfg = self.cfg
+        vset = set(valleys)
+        for prev, s in zip(steps[:-1], steps[1:]):
+            if s["segment"] != "manipulation" or prev["segment"] != "reach":
+                continue
+            lead = hand_speed.max(axis=1)
+            t = s["start"]  # back through the stroke, and down its smooth start
+            while t - 1 > prev["start"] and (t - 1) not in vset and (lead[t - 1] > cfg.rest_m_s or 0.1 * cfg.rest_m_s < lead[t - 1] < lead[t]):
+                t -= 1
+            side = int(np.argmax(hand_speed[t : s["start"] + 1].mean(axis=0))) if t < s["start"] else 0
+            path = np.linalg.norm(np.diff(hand_pos[t : s["start"] + 1, side], axis=0), axis=1).sum() if t < s["start"] else 0.0
+            if t < s["start"] and path <= cfg.lookback_path_m:
+                prev["end"], s["start"] = t - 1, t
+        return steps
+
+
+def s_movers(steps_raw: list[dict[str, Any]], step: PlanStep) -> list[str]:
+    for s in steps_raw:
+        if s["start"] == step.start_frame:
+            return s["movers"]
+    return []
+
+
+HIDDEN_GAP_M: float = 0.005
+"""A point is hidden in a frame when something else is at least this much nearer the camera around its pixel."""
+MOVED_M: float = 0.015
+
+
+class _Clouds:
+    """Per-(object, frame) world point clouds, computed on demand and cached."""
+
+    def __init__(self, demo: HumanDemo, ids: dict[str, int], voxel_m: float) -> None:
+        self.demo, self.ids, self.voxel_m = demo, ids, voxel_m
+        self._cache: dict[tuple[str, int], np.ndarray] = {}
+
+    def get(self, name: str | None, t: int, clean: bool = True) -> np.ndarray:
+        """The cloud of ``name`` in frame ``t``: voxel-downsampled, and outlier-filtered when ``clean``
+        (motion tests use unfiltered clouds: the filter drops different points of differently occluded views)."""
+        if name is None or name not in self.ids:
+            return np.zeros((0, 3))
+        key = (name if clean else "raw:" + name, int(t))
+        if key not in self._cache:
+            d = self.demo
+            pts = backproject(d.depth_m[t], d.instance_ids[t] == self.ids[name], d.K, d.T_world_camera)
+            self._cache[key] = clean_cloud(pts, self.voxel_m) if clean else clean_cloud(pts, self.voxel_m, nb_neighbors=0)
+        return self._cache[key]
+
+    def _nearest_other(self, name: str, t: int) -> np.ndarray:
+        """(H, W) depth of the nearest pixel of anything but ``name`` in a 5×5 neighbourhood (inf where none)."""
+        key = ("~" + name, int(t))
+        if key not in self._cache:
+            d = self.demo
+            others = (d.instance_ids[t] != self.ids[name]) & (d.depth_m[t] > 0)
+            self._cache[key] = cv2.erode(np.where(others, d.depth_m[t], np.inf).astype(np.float32), np.ones((5, 5), np.uint8))
+        return self._cache[key]
+
+    def moving_part(self, name: str, step: int = 5) -> float:
+        """The largest share of ``name``'s points ever moved from where they were in frame 0: 1 for an
+        object carried away, the drawer's share of a cabinet, 0 for an object that never moves."""
+        key = ("part:" + name, 0)
+        if key not in self._cache:
+            T = self.demo.n_frames
+            shares = [self.moved_share(name, 0, t, MOVED_M) for t in range(step, T, step)]
+            self._cache[key] = float(np.nanmax(shares)) if np.isfinite(shares).any() else 0.0
+        return self._cache[key]
+
+    def moved_share(self, name: str, a: int, b: int, moved_m: float) -> float:
+        """Share of ``name``'s points that moved between frames ``a`` and ``b`` by more than ``moved_m``.
+
+        Both ways, the larger: points of one frame's cloud are checked against the other frame's cloud,
+        except those that the other frame shows hidden behind something nearer the camera (a hand over
+        the bottle hides its points; they have not moved). NaN when the object is (almost) out of sight."""
+        pa, pb = self.get(name, a, clean=False), self.get(name, b, clean=False)
+        if len(pa) < 5 or len(pb) < 5:
+            return float("nan")
+        return max(self._moved_from(pb, pa, a, name, moved_m), self._moved_from(pa, pb, b, name, moved_m))
+
+    def _moved_from(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float) -> float:
+        d = self.demo
+        far = cKDTree(other).query(pts, k=1)[0] > moved_m
+        T_cw = np.linalg.inv(d.T_world_camera)
+        pc = pts @ T_cw[:3, :3].T + T_cw[:3, 3]
+        H, W = d.depth_m.shape[1:]
+        u = np.round(pc[:, 0] / pc[:, 2] * d.fx + d.cx).astype(int)
+        v = np.round(pc[:, 1] / pc[:, 2] * d.fy + d.cy).astype(int)
+        inside = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (pc[:, 2] > 0)
+        hidden = np.zeros(len(pts), bool)
+        hidden[inside] = self._nearest_other(name, t_other)[v[inside], u[inside]] < pc[inside, 2] - HIDDEN_GAP_M
+        seen = ~hidden
+        return float(np.mean(far[seen])) if seen.sum() >= 5 else 0.0
+
+
+def _moving_arm(hand_speed: np.ndarray, moving_m_s: float) -> str:
+    """'left', 'right' or 'both' from the mean speed of each hand over a step (index 0 left, 1 right)."""
+    m = hand_speed.mean(axis=0)
+    if m.min() > moving_m_s and m.min() > 0.5 * m.max():
+        return "both"
+    return SIDES[int(np.argmax(m))]
+
+
+def _sha256(path: str | Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def generate_plan(demo_path: str | Path, **kwargs: Any) -> Plan:
+    """Shorthand: ``Planner(**kwargs).plan_file(demo_path)``."""
+    return Planner(**kwargs).plan_file(demo_path)
