@@ -24,11 +24,13 @@ import numpy as np
 @dataclass
 class Tracks:
     """Tracked keypoints. ``uv`` is (T, N, 2) float32 pixels, NaN where the point is not tracked in
-    that frame; ``obj`` (N,) indexes ``names``, the object each point belongs to."""
+    that frame; ``obj`` (N,) indexes ``names``, the object each point belongs to. A slot whose point
+    was lost may be re-seeded later with a new point (``born`` marks the frame)."""
 
     uv: np.ndarray
     obj: np.ndarray
     names: list[str]
+    born: np.ndarray | None = None  # (T, N) bool: the point was (re-)seeded in that frame, not tracked into it
 
     def valid(self) -> np.ndarray:
         """(T, N) bool: the point is tracked in that frame."""
@@ -57,8 +59,8 @@ class LucasKanadeTracker:
             ``occluder_gap_m`` nearer the camera is dropped (it sits on an occluding edge).
     """
 
-    def __init__(self, points_per_object: int = 48, win_px: int = 15, levels: int = 3, fb_max_px: float = 1.0,
-                 mask_tolerance_px: int = 1, reseed_below: float = 0.5, occluder_px: int = 3, occluder_gap_m: float = 0.02, seed: int = 0) -> None:
+    def __init__(self, points_per_object: int = 48, win_px: int = 7, levels: int = 3, fb_max_px: float = 1.0,
+                 mask_tolerance_px: int = 1, reseed_below: float = 0.5, occluder_px: int = 1, occluder_gap_m: float = 0.02, seed: int = 0) -> None:
         self.n = points_per_object
         self.lk = dict(winSize=(win_px, win_px), maxLevel=levels, criteria=(cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 30, 0.01))
         self.fb_max_px = fb_max_px
@@ -95,6 +97,7 @@ class LucasKanadeTracker:
         # slots: each object owns `n` columns; re-seeding writes new points into dead slots
         uv = np.full((T, len(names) * self.n, 2), np.nan, np.float32)
         obj = np.repeat(np.arange(len(names)), self.n)
+        born = np.zeros(uv.shape[:2], bool)
         for k, name in enumerate(names):
             p = self._sample(gray[0], instance_ids[0] == objects[name], self.n, rng)
             uv[0, k * self.n : k * self.n + len(p)] = p
@@ -133,7 +136,8 @@ class LucasKanadeTracker:
                         p = self._sample(gray[t], mask, int(dead.sum()), rng)
                         slots = np.flatnonzero(dead)[: len(p)] + k * self.n
                         uv[t, slots] = p[: len(slots)]
-        return Tracks(uv=uv, obj=obj, names=names)
+                        born[t, slots] = True
+        return Tracks(uv=uv, obj=obj, names=names, born=born)
 
 
 def occluded_edge(depth_m: np.ndarray, others: np.ndarray, gap_m: float, radius_px: int) -> np.ndarray:
@@ -157,6 +161,8 @@ def keypoint_speeds_m_s(tracks: Tracks, depth_m: np.ndarray, instance_ids: np.nd
     T = tracks.uv.shape[0]
     f = 0.5 * (K[0, 0] + K[1, 1])
     disp_px = np.linalg.norm(tracks.uv[1:] - tracks.uv[:-1], axis=-1)  # NaN where either end is lost
+    if tracks.born is not None:
+        disp_px[tracks.born[1:]] = np.nan  # a re-seeded slot holds a new point, not the old one moved
     out = np.zeros((T, len(tracks.names)))
     for k, name in enumerate(tracks.names):
         z = np.array([np.median(depth_m[t][(instance_ids[t] == objects[name]) & (depth_m[t] > 0)]) if np.any(instance_ids[t] == objects[name]) else np.nan
