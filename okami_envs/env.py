@@ -105,7 +105,7 @@ class OkamiEnv(gym.Env):
         spec.worldbody.add_camera(name=VIDEO_CAMERA, pos=eye, quat=look_at_quat(eye, np.array([-0.3, 0.0, 1.1])), fovy=50)
         self._exclude_forearm_palm_contacts(spec)
         self.task.build(spec)
-        self._distractor_specs = self._build_distractors(spec, np.random.default_rng(cfg["distractor_seed"]))
+        self._distractor_specs = layout.add_distractors(spec, self.n_distractors, np.random.default_rng(cfg["distractor_seed"]))
         spec.visual.quality.offsamples = 0  # no MSAA: llvmpipe renders 1.7× faster (92 → 54 ms at 224², measured)
         spec.visual.global_.offwidth = max(640, self.width, self.render_width)
         spec.visual.global_.offheight = max(480, self.height, self.render_height)
@@ -141,20 +141,6 @@ class OkamiEnv(gym.Env):
             for arm_body in (f"robot0_{s}_lower_arm_pitch", f"robot0_{s}_hand_yaw", f"robot0_{s}_hand_roll", f"robot0_{s}_hand_pitch"):
                 for hand_body in (f"gripper0_{side}_{side}_hand", f"gripper0_{side}_{s}_palm"):
                     spec.add_exclude(bodyname1=arm_body, bodyname2=hand_body)
-
-    def _build_distractors(self, spec: mujoco.MjSpec, rng: np.random.Generator) -> list[dict]:
-        out = []
-        for i in range(self.n_distractors):
-            kind = str(rng.choice(["box", "cylinder", "sphere"]))
-            half = rng.uniform([0.015, 0.015, 0.015], [0.035, 0.035, 0.05])
-            if kind == "cylinder":
-                half[1] = half[0]
-            if kind == "sphere":
-                half[:] = half[0]
-            name = f"distractor{i}"
-            objects.add_distractor(spec, name, kind, half, (0.5, 0.5, 0.5, 1.0))
-            out.append({"name": name, "kind": kind, "radius_m": float(np.hypot(half[0], half[1]) if kind == "box" else half[0])})
-        return out
 
     def _aim_head_camera(self) -> None:
         m, d = self.model, self.data
@@ -265,9 +251,7 @@ class OkamiEnv(gym.Env):
     def _place_objects(self, rng: np.random.Generator) -> None:
         for name, pos, yaw in layout.sample_layout(self.task, self._distractor_specs, rng, scene.TABLE_TOP_Z_M):
             self.set_object_pose(name, pos, yaw)
-        for dspec in self._distractor_specs:
-            gid = self.model.body(dspec["name"]).geomadr[0]
-            self.model.geom_rgba[gid, :3] = rng.uniform(0.1, 0.95, 3)
+        layout.recolour_distractors(self.model, self._distractor_specs, rng)
 
     def set_object_pose(self, name: str, pos_world_m: np.ndarray, yaw_rad: float) -> None:
         """Put object ``name``'s body frame at ``pos_world_m`` with yaw ``yaw_rad`` (free or fixed body)."""

@@ -13,6 +13,31 @@ CLEARANCE_M: float = 0.01
 MAX_TRIES: int = 500
 
 
+def add_distractors(spec: mujoco.MjSpec, n: int, rng: np.random.Generator) -> list[dict]:
+    """Add ``n`` clutter objects (``distractor0`` …) of random kind and size (half extents 1.5–3.5 cm,
+    up to 5 cm tall) to ``spec``; returns their ``{"name", "kind", "radius_m"}`` for :func:`sample_layout`."""
+    from okami_envs import objects
+
+    out = []
+    for i in range(n):
+        kind = str(rng.choice(["box", "cylinder", "sphere"]))
+        half = rng.uniform([0.015, 0.015, 0.015], [0.035, 0.035, 0.05])
+        if kind == "cylinder":
+            half[1] = half[0]
+        if kind == "sphere":
+            half[:] = half[0]
+        name = f"distractor{i}"
+        objects.add_distractor(spec, name, kind, half, (0.5, 0.5, 0.5, 1.0))
+        out.append({"name": name, "kind": kind, "radius_m": float(np.hypot(half[0], half[1]) if kind == "box" else half[0])})
+    return out
+
+
+def recolour_distractors(model: mujoco.MjModel, distractors: list[dict], rng: np.random.Generator) -> None:
+    """Draw a new colour for every distractor (called at each reset)."""
+    for d in distractors:
+        model.geom_rgba[model.body(d["name"]).geomadr[0], :3] = rng.uniform(0.1, 0.95, 3)
+
+
 def sample_layout(task: Task, distractors: list[dict], rng: np.random.Generator, table_z_m: float) -> list[tuple[str, np.ndarray, float]]:
     """(name, position of the body frame in the world, yaw) for every task object, then every distractor
     (``{"name", "radius_m"}``), drawn uniformly from their regions by rejection so that no two

@@ -78,3 +78,15 @@ def speed_m_s(pos_m: np.ndarray, fps: float) -> np.ndarray:
     if pos_m.shape[0] < 2:
         return np.zeros(pos_m.shape[:-1])
     return np.linalg.norm(np.gradient(pos_m, axis=0), axis=-1) * fps
+
+
+def angular_speed_rad_s(R: np.ndarray, fps: float) -> np.ndarray:
+    """(T, ...) angular speed of a (T, ..., 3, 3) rotation track, rad/s (central: mean of the two neighbouring steps)."""
+    if R.shape[0] < 2:
+        return np.zeros(R.shape[:-2])
+    rel = np.swapaxes(R[:-1], -1, -2) @ R[1:]
+    ang = np.arccos(np.clip((np.trace(rel, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)) * fps
+    out = np.zeros(R.shape[:-2])
+    out[0], out[-1] = ang[0], ang[-1]
+    out[1:-1] = 0.5 * (ang[:-1] + ang[1:])
+    return out

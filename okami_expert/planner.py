@@ -32,6 +32,7 @@ import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
+from okami_envs.human import skeleton
 from okami_envs.human.demo_file import MASKS, HumanDemo, read_demo
 from okami_expert import human_motion, temporal
 from okami_expert.identify import Evidence, MotionObjectIdentifier, ObjectIdentifier
@@ -40,6 +41,13 @@ from okami_expert.point_clouds import backproject, clean_cloud
 from okami_expert.relations import relation
 from okami_expert.tracking import LucasKanadeTracker, PointTracker, keypoint_speeds_m_s
 
+HAND_LEVER_M: float = 0.1
+"""Hand speed = keypoint-centroid speed + this lever arm × wrist angular speed: a pour (the forearm
+turning in place) is a movement too, and the stroke boundaries of a turn show as valleys."""
+JITTER_M: float = 0.002
+"""Median frame-to-frame jitter of the hand track above which hand speeds are smoothed harder."""
+REST_OVER_NOISE: float = 1.5
+"""The rest threshold is at least this many times the hand speed's noise floor (its 10th percentile)."""
 SCENE_LABELS: tuple[str, ...] = ("background", "table", "person", "human", "robot", "floor", "wall")
 """Instance names that are never task objects."""
 PERSON_LABELS: tuple[str, ...] = ("person", "human")
@@ -55,8 +63,8 @@ class PlannerConfig:
     """Thresholds of the offline planner (SI units)."""
 
     min_segment_s: float = 0.2  # PELT's minimum segment length
-    pelt_penalty: float = 0.3  # on speeds normalised to ~[0, 1]
-    snap_window_s: float = 0.35
+    pelt_penalty: float = 0.1  # on speeds normalised to ~[0, 1]: over-segment, snapping keeps stroke boundaries only
+    snap_window_s: float = 0.4
     rest_m_s: float = temporal.REST_M_S  # a hand below this is at rest
     hand_moving_m_s: float = 0.06  # mean hand speed of a piece in which the hand moves
     moved_m: float = 0.015  # a visible point this far from the object's earlier cloud has moved
@@ -124,7 +132,13 @@ class Planner:
         joints, n_bad_j = human_motion.clean_joints(demo.joints_T_world, fps)
         kps, n_bad_k = human_motion.clean_keypoints(demo.hand_keypoints, fps)
         hand_pos = kps.mean(axis=2)  # (T, 2, 3) centroid of the 21 keypoints [left, right]
-        hand_speed = temporal.smooth_signal(human_motion.speed_m_s(hand_pos, fps), fps)
+        jitter_m = float(np.median(np.linalg.norm(demo.hand_keypoints.mean(axis=2) - hand_pos, axis=-1)))
+        if jitter_m > JITTER_M:  # a reconstructed (noisy) track: smooth harder before differentiating
+            hand_pos = human_motion.smooth_positions(hand_pos, fps, window_s=0.3, order=2)
+        wrist_R = joints[:, [skeleton.SMPLH_JOINTS.index(f"{side}_wrist") for side in SIDES], :3, :3]
+        hand_speed = temporal.smooth_signal(human_motion.speed_m_s(hand_pos, fps) + HAND_LEVER_M * human_motion.angular_speed_rad_s(wrist_R, fps), fps)
+        lead = hand_speed.max(axis=1)
+        rest = max(cfg.rest_m_s, REST_OVER_NOISE * float(np.percentile(lead, 10)))  # a noisy track never reads 0 at rest
         lap("human_motion")
 
         tracks = self.tracker.track(demo.rgb, demo.instance_ids, candidates, depth_m=demo.depth_m, movers=person)
@@ -136,16 +150,15 @@ class Planner:
         min_size = max(2, int(round(cfg.min_segment_s * fps)))
         signal = temporal.normalise(np.concatenate([hand_speed, 0.5 * obj_speed], axis=1), floor=0.1)
         cps = temporal.pelt_changepoints(signal, min_size=min_size, penalty=cfg.pelt_penalty)
-        lead = hand_speed.max(axis=1)
-        onsets = temporal.movement_onsets(lead, cfg.rest_m_s)
-        valleys = temporal.speed_valleys(lead, cfg.rest_m_s)
+        onsets = temporal.movement_onsets(lead, rest)
+        valleys = temporal.speed_valleys(lead, rest)
         cuts = [c for c in temporal.snap(cps, onsets, valleys, int(round(cfg.snap_window_s * fps))) if 0 < c < T]
         lap("changepoints")
 
         clouds = _Clouds(demo, candidates, cfg.voxel_m)
-        pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds)
+        pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds, rest)
         steps_raw = self._group(pieces, clouds, list(candidates))
-        steps_raw = self._start_with_stroke(steps_raw, hand_speed, hand_pos, valleys)
+        steps_raw = self._start_with_stroke(steps_raw, hand_speed, hand_pos, valleys, rest)
         lap("labelling")
 
         evidence = Evidence(demo=demo, object_names=obj_names, object_speed_m_s=obj_speed, hand_speed_m_s=hand_speed,
@@ -185,13 +198,13 @@ class Planner:
             demo={"path": source, "fps": fps, "n_frames": T, "task": demo.meta.get("task"), "source": demo.meta.get("source")},
             objects=objects,
             info={"config": asdict(cfg), "identifier": type(self.identifier).__name__, "tracker": type(self.tracker).__name__,
-                  "pelt_changepoints": cps, "snapped_cuts": cuts, "motion_outliers_rejected": n_bad_j + n_bad_k, "timing_s": timing},
+                  "pelt_changepoints": cps, "snapped_cuts": cuts, "rest_m_s": round(rest, 4), "hand_jitter_m": round(jitter_m, 4), "motion_outliers_rejected": n_bad_j + n_bad_k, "timing_s": timing},
             arrays={"hand_speed_m_s": hand_speed.astype(np.float32), "object_speed_m_s": obj_speed.astype(np.float32),
                     "object_names": np.array(obj_names)},
         )
 
     # --- labelling --------------------------------------------------------------------------------
-    def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds) -> list[_Piece]:
+    def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds, rest) -> list[_Piece]:
         cfg = self.cfg
         bounds = [0] + list(cuts) + [T]
         pieces = []
@@ -209,7 +222,7 @@ class Planner:
                 k = [obj_names.index(n) for n in movers]
                 target = movers[int(np.argmax(obj_speed[a:b, k].mean(axis=0)))]
                 pieces.append(_Piece(a, e, "manip", target))
-            elif hand_speed[a:b].mean(axis=0).max() > cfg.hand_moving_m_s:
+            elif hand_speed[a:b].mean(axis=0).max() > max(cfg.hand_moving_m_s, 2 * rest):
                 pieces.append(_Piece(a, e, "free"))
             else:
                 pieces.append(_Piece(a, e, "idle"))
@@ -290,7 +303,7 @@ class Planner:
                 out.append(s)
         return out
 
-    def _start_with_stroke(self, steps, hand_speed, hand_pos, valleys) -> list[dict[str, Any]]:
+    def _start_with_stroke(self, steps, hand_speed, hand_pos, valleys, rest) -> list[dict[str, Any]]:
         """A manipulation after a reach starts with the hand stroke that makes contact (a push begins
         before the drawer moves): move its start back to that stroke's onset, if the stroke is short."""
         cfg = self.cfg
@@ -300,7 +313,7 @@ class Planner:
                 continue
             lead = hand_speed.max(axis=1)
             t = s["start"]  # back through the stroke, and down its smooth start
-            while t - 1 > prev["start"] and (t - 1) not in vset and (lead[t - 1] > cfg.rest_m_s or 0.1 * cfg.rest_m_s < lead[t - 1] < lead[t]):
+            while t - 1 > prev["start"] and (t - 1) not in vset and (lead[t - 1] > rest or 0.1 * rest < lead[t - 1] < lead[t]):
                 t -= 1
             side = int(np.argmax(hand_speed[t : s["start"] + 1].mean(axis=0))) if t < s["start"] else 0
             path = np.linalg.norm(np.diff(hand_pos[t : s["start"] + 1, side], axis=0), axis=1).sum() if t < s["start"] else 0.0

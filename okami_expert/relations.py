@@ -1,7 +1,7 @@
 """Spatial relations between two objects' world-frame point clouds (z up, metres).
 
-``contact``: the clouds come within ``contact_m`` of each other. ``over``: a fair share of the
-target's points lie above the reference, inside its horizontal footprint (a bottle tipped over a
+``contact``: the clouds come within ``contact_m`` of each other. ``over``: the target's centroid
+and a fair share of its points lie above the reference, inside its horizontal footprint (a bottle tipped over a
 bowl, a lid above a pot, a toy in a basket). Both are what OKAMI calls the target–reference relation;
 a plan step records it as ``contact`` or ``non-contact``.
 """
@@ -24,6 +24,7 @@ class Relation:
 
     gap_m: float
     over_fraction: float
+    centroid_over: bool = False  # the target's centroid is inside the reference's footprint
 
     @property
     def contact(self) -> bool:
@@ -31,7 +32,7 @@ class Relation:
 
     @property
     def over(self) -> bool:
-        return self.over_fraction >= OVER_FRACTION
+        return self.centroid_over and self.over_fraction >= OVER_FRACTION
 
     @property
     def related(self) -> bool:
@@ -53,4 +54,5 @@ def relation(target_m: np.ndarray, reference_m: np.ndarray) -> Relation:
     top = np.percentile(reference_m[:, 2], 95)
     inside = np.linalg.norm(target_m[:, :2] - c, axis=1) < radius
     above = target_m[:, 2] > top - OVER_MARGIN_M
-    return Relation(gap, float(np.mean(inside & above)))
+    centroid_in = bool(np.linalg.norm(np.median(target_m[:, :2], axis=0) - c) < radius)
+    return Relation(gap, float(np.mean(inside & above)), centroid_in)

@@ -49,3 +49,22 @@ def envs(salt_env, drawer_env):
 @pytest.fixture(scope="session")
 def rgbd_envs(salt_rgbd, drawer_rgbd):
     return {"salt": salt_rgbd, "drawer": drawer_rgbd}
+
+
+@pytest.fixture(scope="session")
+def record_demo(tmp_path_factory):
+    """``record_demo(task, preset, seed, distractors=0, noise=0.0) -> Path``: a synthetic demo file,
+    recorded once per session and argument set."""
+    from okami_envs.human.record import record
+
+    root = tmp_path_factory.mktemp("demos")
+    done: dict[tuple, object] = {}
+
+    def get(task: str, preset: int, seed: int, distractors: int = 0, noise: float = 0.0):
+        key = (task, preset, seed, distractors, noise)
+        if key not in done:
+            path = root / f"{task}_d{preset}_s{seed}_x{distractors}_n{noise:g}.hdf5"
+            done[key] = record(task, preset, seed, path, show_progress=False, noise=noise, distractors=distractors)[0]
+        return done[key]
+
+    return get

@@ -37,12 +37,14 @@ class DemoScene:
         shape: the person's body size.
     """
 
-    def __init__(self, task: type[Task], shape: body_model.BodyShape, instance: str = "default", width: int = DEMO_WIDTH, height: int = DEMO_HEIGHT) -> None:
+    def __init__(self, task: type[Task], shape: body_model.BodyShape, instance: str = "default", width: int = DEMO_WIDTH, height: int = DEMO_HEIGHT,
+                 distractors: int = 0, distractor_seed: int = 0) -> None:
         self.task = task(instance=instance)
         self.width, self.height = width, height
         spec = scene.table_scene_spec()
         spec.worldbody.add_camera(name=DEMO_CAMERA, pos=CAMERA_EYE_M, quat=look_at_quat(CAMERA_EYE_M, CAMERA_TARGET_M), fovy=CAMERA_FOVY_DEG)
         self.task.build(spec)
+        self.distractors = layout.add_distractors(spec, distractors, np.random.default_rng(distractor_seed))
         self.fps = DEMO_FPS
         hand_scale = shape.height_m / body_model.REFERENCE_HEIGHT_M * shape.arm_scale
         for side in ("left", "right"):
@@ -68,19 +70,20 @@ class DemoScene:
         self.human_model = hspec.compile()
         self.human_data = mujoco.MjData(self.human_model)
         mujoco.mj_kinematics(self.human_model, self.human_data)
-        self.instance_names: tuple[str, ...] = ("background", "table", "person") + self.task.object_names
+        self.instance_names: tuple[str, ...] = ("background", "table", "person") + self.task.object_names + tuple(d["name"] for d in self.distractors)
         body_to_inst = np.zeros(self.model.nbody, dtype=np.int32)
         body_to_inst[self.model.body("table").id] = TABLE_ID
-        for inst, name in enumerate(self.task.object_names, start=3):
+        for inst, name in enumerate(self.instance_names[3:], start=3):
             body_to_inst[scene.bodies_of(self.model, name)] = inst
         self._renderer = MultiRenderer(self.model, body_to_inst[self.model.geom_bodyid])
 
     def reset(self, seed: int) -> None:
-        """Lay the objects out as ``Okami<Task>`` does for the same seed (no distractors)."""
+        """Lay the objects (and distractors) out as ``Okami<Task>`` does for the same seed and distractor settings."""
         rng = np.random.default_rng(seed)
         mujoco.mj_resetData(self.model, self.data)
-        for name, pos, yaw in layout.sample_layout(self.task, [], rng, scene.TABLE_TOP_Z_M):
+        for name, pos, yaw in layout.sample_layout(self.task, self.distractors, rng, scene.TABLE_TOP_Z_M):
             layout.set_body_pose(self.model, self.data, name, pos, yaw)
+        layout.recolour_distractors(self.model, self.distractors, rng)
         self.task.reset(self.model, self.data, rng)
         mujoco.mj_forward(self.model, self.data)
 

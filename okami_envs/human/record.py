@@ -31,10 +31,11 @@ def default_demo_path(task: str, demonstrator: int = 1, seed: int = 0) -> Path:
     return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}r{SCENE_REVISION}.hdf5"
 
 
-def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bool = True, noise: float = 0.0) -> tuple[Path, dict]:
+def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bool = True, noise: float = 0.0, distractors: int = 0) -> tuple[Path, dict]:
     """Record one demo to ``out`` (+ ``.mp4`` and ``_sheet.png``); returns the path and the ground truth.
     ``noise`` > 0 applies :mod:`okami_envs.human.noise` to the motion track (the video stays exact);
-    the exact track is kept in the ground truth as ``joints_T_world_exact``."""
+    the exact track is kept in the ground truth as ``joints_T_world_exact``. ``distractors`` clutter
+    objects stand on the table, laid out as in ``Okami<Task>-v0(distractors=…)`` for the same seed."""
     from okami_envs.human.demo_scene import DemoScene
     from okami_envs.human.demonstrator import PRESETS, Recorder
     from okami_envs.tasks import TASKS
@@ -45,11 +46,12 @@ def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bo
     if demonstrator not in PRESETS:
         raise ValueError(f"unknown demonstrator {demonstrator}; valid: {sorted(PRESETS)}")
     dem = PRESETS[demonstrator]
-    scene = DemoScene(TASKS[task], dem.shape)
+    scene = DemoScene(TASKS[task], dem.shape, distractors=distractors)
     scene.reset(seed)
     demo, gt = Recorder(scene, dem, show_progress=show_progress).run(scene.task.human_demo_script(scene))
-    gt.update({"task_success": bool(scene.task.success(scene.model, scene.data)), "seed": seed, "demonstrator": demonstrator, "noise": noise})
-    demo.meta.update({"seed": seed, "noise_level": noise})
+    gt.update({"task_success": bool(scene.task.success(scene.model, scene.data)), "seed": seed, "demonstrator": demonstrator, "noise": noise,
+               "distractors": distractors})
+    demo.meta.update({"seed": seed, "noise_level": noise, "distractors": distractors})
     if noise > 0:
         from okami_envs.human.noise import apply_reconstruction_noise
 
@@ -97,10 +99,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=None, help="demo file (.hdf5); default: the bundled-default cache")
     p.add_argument("--noise", type=float, default=0.0,
                    help="reconstruction-noise level on the motion track: 0 exact, 1 typical SLAHMR/HaMeR error (8 mm jitter, 8° wrist bias, 5 mm fingers, lag)")
+    p.add_argument("--distractors", type=int, default=0, help="clutter objects on the table (0–8), as in the env's distractors=")
     args = p.parse_args(argv)
+    if args.out is None and args.distractors:
+        p.error("--distractors needs --out (the bundled-default cache holds clutter-free demos)")
     out = args.out or default_demo_path(args.task, args.demonstrator, args.seed)
     t0 = time.perf_counter()
-    path, gt = record(args.task, args.demonstrator, args.seed, out, noise=args.noise)
+    path, gt = record(args.task, args.demonstrator, args.seed, out, noise=args.noise, distractors=args.distractors)
     steps = ", ".join(f"{s['kind']} {s['start_frame']}–{s['end_frame']}" for s in gt["steps"])
     print(f"{path}: {args.task}, demonstrator {args.demonstrator}, seed {args.seed}, success {gt['task_success']}, "
           f"{gt['steps'][-1]['end_frame'] + 1}+ frames in {time.perf_counter() - t0:.1f} s; steps: {steps}")
