@@ -134,3 +134,42 @@ def load_plan(plan_dir: str | Path) -> Plan:
         step.arrays = {k: arrays.pop(f"step{i}_{k}") for k in STEP_ARRAYS if f"step{i}_{k}" in arrays}
         steps.append(step)
     return Plan(steps=steps, demo=doc["demo"], objects=doc["objects"], info=doc.get("info", {}), arrays=arrays)
+
+
+MIRROR = np.diag([1.0, -1.0, 1.0])
+"""Reflection of the world about its xz plane (y → -y): the robot stands on y = 0, facing +x."""
+
+
+def mirror_plan(plan: Plan) -> Plan:
+    """The plan of the mirror-image demo: left and right swapped, every position reflected (y → -y),
+    every rotation conjugated (R → M R M, still a rotation). The expert uses it when the demo's arm
+    cannot reach a test layout on the other side (a drawer to the left, demonstrated with the right hand)."""
+    from okami_envs.human import skeleton
+
+    J = skeleton.SMPLH_JOINTS
+    swap = [J.index(n.replace("left", "@").replace("right", "left").replace("@", "right")) for n in J]
+    arm_swap = {"left": "right", "right": "left", "both": "both"}
+    steps = []
+    for s in plan.steps:
+        m = PlanStep(s.start_frame, s.end_frame, s.segment_type, arm_swap[s.moving_arm], s.target_object, s.reference_object, s.relation)
+        for k, v in s.arrays.items():
+            v = np.asarray(v, dtype=np.float64)
+            if k == "joints_T_world":
+                v = v[:, swap].copy()
+                v[..., :3, 3] = v[..., :3, 3] @ MIRROR
+                v[..., :3, :3] = MIRROR @ v[..., :3, :3] @ MIRROR
+            elif k == "hand_keypoints":
+                v = v[:, ::-1] @ MIRROR
+            else:  # clouds
+                v = v @ MIRROR
+            m.arrays[k] = v.astype(np.float32)
+        steps.append(m)
+    demo = dict(plan.demo)
+    if "T_world_camera" in demo:
+        T = np.asarray(demo["T_world_camera"], dtype=np.float64)
+        Tm = np.eye(4)
+        Tm[:3, 3] = MIRROR @ T[:3, 3]
+        Tm[:3, :3] = MIRROR @ T[:3, :3] @ np.diag([-1.0, 1.0, 1.0])  # a mirrored camera, re-handed (x flips)
+        demo["T_world_camera"] = Tm.tolist()
+    info = dict(plan.info, mirrored=not plan.info.get("mirrored", False))
+    return Plan(steps=steps, demo=demo, objects=plan.objects, info=info, arrays=plan.arrays)

@@ -195,7 +195,8 @@ class Planner:
         lap("steps")
         return Plan(
             steps=steps,
-            demo={"path": source, "fps": fps, "n_frames": T, "task": demo.meta.get("task"), "source": demo.meta.get("source")},
+            demo={"path": source, "fps": fps, "n_frames": T, "task": demo.meta.get("task"), "source": demo.meta.get("source"),
+                  "K": demo.K.tolist(), "T_world_camera": demo.T_world_camera.tolist(), "image_size_px": [int(demo.rgb.shape[2]), int(demo.rgb.shape[1])]},
             objects=objects,
             info={"config": asdict(cfg), "identifier": type(self.identifier).__name__, "tracker": type(self.tracker).__name__,
                   "pelt_changepoints": cps, "snapped_cuts": cuts, "rest_m_s": round(rest, 4), "hand_jitter_m": round(jitter_m, 4), "motion_outliers_rejected": n_bad_j + n_bad_k, "timing_s": timing},

@@ -1,0 +1,73 @@
+"""Human hand → Inspire hand: the 21 MANO keypoints of one hand mapped onto the Inspire hand's 6 DoF
+(closures in [0, 1], 0 open: pinky, ring, middle, index, thumb_bend, thumb_rot), frame by frame, so the
+human's grasp timing carries over.
+
+Finger flexion is read from keypoint angles: for each finger the sum of the bends at its three joints
+(successive bone vectors, wrist → base → … → tip, compared in the hand's flexion plane so that the
+splay of an open hand does not count), scaled so that a wrapping power grasp (≈ 2.5 rad) reads 1.
+The constants are calibrated on the demonstrator's hand model (open, flat, power, pinch, fist). The thumb's bend is the sum of its two distal bends;
+its rotation is the opposition angle of the thumb's metacarpal out of the palm plane, towards the
+palm. Also: the hand frame (fingers, palm normal, lateral) and palm centre from the keypoints, in the
+convention of :mod:`okami_expert.kinematics` (the robot's ``{side}_palm`` frame).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from okami_envs.human import skeleton
+
+K = {n: i for i, n in enumerate(skeleton.MANO_KEYPOINTS)}
+FINGERS_INSPIRE_ORDER: tuple[str, ...] = ("pinky", "ring", "middle", "index")
+FLEX_CLOSED_RAD: float = 2.5
+"""Summed in-plane finger bend read as fully closed (a power grasp around a 4–5 cm bottle reads ≈ 2.5 rad)."""
+THUMB_FLEX_CLOSED_RAD: float = 1.2
+"""Summed distal thumb bend read as 1; a power grasp's thumb (≈ 0.6 rad) reads 0.5, the bend the Inspire
+thumb has when it wraps a bottle."""
+THUMB_OPPOSITION_OPEN_RAD, THUMB_OPPOSITION_CLOSED_RAD = 0.05, 0.45
+"""Opposition of the thumb's metacarpal out of the palm plane: flat hand ≈ 0.1 rad, power grasp ≈ 0.47."""
+
+
+def _bend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angle (rad) between bone vectors a and b, (..., 3)."""
+    na, nb = np.linalg.norm(a, axis=-1), np.linalg.norm(b, axis=-1)
+    c = np.sum(a * b, axis=-1) / np.maximum(na * nb, 1e-12)
+    return np.arccos(np.clip(c, -1.0, 1.0))
+
+
+def hand_frame(kp: np.ndarray, side: str) -> tuple[np.ndarray, np.ndarray]:
+    """(…, 3, 3) ``R_world_hand`` (columns: fingers, palm normal, lateral) and (…, 3) palm centre (the
+    mean of the wrist and the four finger bases) from (…, 21, 3) keypoints of the ``side`` hand."""
+    w = kp[..., K["wrist"], :]
+    bases = kp[..., [K["index_1"], K["middle_1"], K["ring_1"], K["pinky_1"]], :]
+    f = kp[..., K["middle_1"], :] - w
+    f = f / np.linalg.norm(f, axis=-1, keepdims=True)
+    across = kp[..., K["index_1"], :] - kp[..., K["pinky_1"], :]
+    n = np.cross(across, f) if side == "right" else np.cross(f, across)
+    n = n - f * np.sum(n * f, axis=-1, keepdims=True)
+    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
+    R = np.stack([f, n, np.cross(f, n)], axis=-1)
+    centre = (w + bases.sum(axis=-2)) / 5.0
+    return R, centre
+
+
+def inspire_closures(kp: np.ndarray, side: str) -> np.ndarray:
+    """(…, 6) Inspire closures in [0, 1] from (…, 21, 3) keypoints of the ``side`` hand."""
+    w = kp[..., K["wrist"], :]
+    R, _ = hand_frame(kp, side)
+    f_ax, n_ax = R[..., 0], R[..., 1]
+    out = []
+    for finger in FINGERS_INSPIRE_ORDER:
+        p = [w] + [kp[..., K[f"{finger}_{k}"], :] for k in ("1", "2", "3", "tip")]
+        # each bone's angle in the flexion plane (fingers axis, palm normal): the splay of an open hand drops out
+        phi = [np.arctan2(np.sum((p[i + 1] - p[i]) * n_ax, axis=-1), np.sum((p[i + 1] - p[i]) * f_ax, axis=-1)) for i in range(4)]
+        flex = sum(np.angle(np.exp(1j * (phi[i + 1] - phi[i]))) for i in range(3))
+        out.append(np.clip(flex / FLEX_CLOSED_RAD, 0.0, 1.0))
+    t = [kp[..., K[f"thumb_{k}"], :] for k in ("1", "2", "3", "tip")]
+    tb = [t[1] - t[0], t[2] - t[1], t[3] - t[2]]
+    out.append(np.clip((_bend(tb[0], tb[1]) + _bend(tb[1], tb[2])) / THUMB_FLEX_CLOSED_RAD, 0.0, 1.0))
+    n = n_ax
+    meta = tb[0] / np.linalg.norm(tb[0], axis=-1, keepdims=True)
+    opposition = np.arcsin(np.clip(np.sum(meta * n, axis=-1), -1.0, 1.0))  # out of the palm plane, towards the palm side
+    out.append(np.clip((opposition - THUMB_OPPOSITION_OPEN_RAD) / (THUMB_OPPOSITION_CLOSED_RAD - THUMB_OPPOSITION_OPEN_RAD), 0.0, 1.0))
+    return np.stack(out, axis=-1)

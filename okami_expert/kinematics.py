@@ -1,0 +1,142 @@
+"""A pinocchio model of the GR1's two arms, built from the compiled MuJoCo model of an Okami env.
+
+Torso and head are frozen (GR1ArmsOnly welds them); the 14 arm hinges become revolute joints in the
+action order (right arm 7, then left arm 7); every other body is folded into fixed placements. The
+world frame is MuJoCo's world frame. Frames, per side ∈ {right, left}:
+
+    {side}_shoulder   the upper arm after the three shoulder joints (robot0_{s}_upper_arm_yaw)
+    {side}_elbow      the forearm after the elbow (robot0_{s}_lower_arm_pitch)
+    {side}_wrist      robosuite's grip site at the hand's flange (gripper0_{side}_grip_site)
+    {side}_hand       the hand frame: origin at the wrist site, columns (fingers, palm normal, fingers × normal),
+                      the convention of :class:`okami_envs.scripted.HandFrame` and of the human demo's hands
+    {side}_palm       the hand frame moved to the palm centre (the mean of the wrist site and the
+                      four finger-base sites)
+
+Built from the MuJoCo model rather than parsed from MJCF: pin's MJCF parser put site frames 120°
+off and returned an empty model for a full scene (see shared/NOTES.md).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+
+from okami_envs import robot as gr1
+
+SIDES: tuple[str, ...] = ("right", "left")
+ARM_JOINTS: tuple[str, ...] = tuple(gr1.RIGHT_ARM_JOINTS) + tuple(gr1.LEFT_ARM_JOINTS)
+FINGER_BASE_SITES = ("index_proximal", "middle_proximal", "ring_proximal", "pinky_proximal")
+
+
+def _se3(R: np.ndarray, p: np.ndarray) -> pin.SE3:
+    return pin.SE3(np.asarray(R, dtype=np.float64), np.asarray(p, dtype=np.float64))
+
+
+def _quat_mat(q: np.ndarray) -> np.ndarray:
+    R = np.zeros(9)
+    mujoco.mju_quat2Mat(R, q)
+    return R.reshape(3, 3)
+
+
+@dataclass
+class ArmKinematics:
+    """The pinocchio model (``model``, ``data``) plus the MuJoCo addresses of its joints."""
+
+    model: pin.Model
+    data: pin.Data
+    qpos_adr: np.ndarray  # (14,) MuJoCo qpos addresses of the arm joints, in pinocchio's q order
+    frame_ids: dict[str, int]
+
+    @classmethod
+    def from_mujoco(cls, m: mujoco.MjModel, d: mujoco.MjData | None = None) -> "ArmKinematics":
+        """Build from a compiled model of an Okami env (``d``: the state the hands are read in, open by default)."""
+        if d is None:
+            d = mujoco.MjData(m)
+            mujoco.mj_kinematics(m, d)
+        model = pin.Model()
+        model.name = "gr1_arms"
+        arm = {m.joint(n).id: n for n in ARM_JOINTS}
+        placed: dict[int, tuple[int, pin.SE3]] = {0: (0, pin.SE3.Identity())}  # mj body → (pin joint, T_joint_body)
+        qadr = {}
+        for b in range(1, m.nbody):
+            parent = int(m.body_parentid[b])
+            if parent not in placed:
+                continue
+            jp, T_jp = placed[parent]
+            T = T_jp * _se3(_quat_mat(m.body_quat[b]), m.body_pos[b])
+            joints = list(range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b])) if m.body_jntnum[b] > 0 else []
+            mine = [j for j in joints if j in arm]
+            if mine:
+                j = mine[0]
+                if m.jnt_type[j] != mujoco.mjtJoint.mjJNT_HINGE or len(joints) != 1:
+                    raise ValueError(f"arm joint {arm[j]} must be the only hinge of body {m.body(b).name}")
+                anchor = _se3(np.eye(3), m.jnt_pos[j])
+                lo, hi = m.jnt_range[j]
+                jid = model.addJoint(jp, pin.JointModelRevoluteUnaligned(*m.jnt_axis[j]), T * anchor, arm[j],
+                                     np.array([100.0]), np.array([10.0]), np.array([lo]), np.array([hi]))
+                model.appendBodyToJoint(jid, pin.Inertia.Random(), pin.SE3.Identity())
+                placed[b] = (jid, anchor.inverse())
+                qadr[arm[j]] = int(m.jnt_qposadr[j])
+            elif joints:
+                continue  # fingers, objects: not part of the arm model
+            else:
+                placed[b] = (jp, T)
+        if len(qadr) != len(ARM_JOINTS):
+            raise ValueError(f"found {len(qadr)} of the {len(ARM_JOINTS)} arm joints in the MuJoCo model")
+        names = [model.names[i] for i in range(1, model.njoints)]
+        if names != list(ARM_JOINTS):
+            raise ValueError(f"joint order {names} is not the action order {list(ARM_JOINTS)}")
+
+        def add(name: str, mj_body: int, T_body_frame: pin.SE3) -> int:
+            jid, T_jb = placed[mj_body]
+            return model.addFrame(pin.Frame(name, jid, T_jb * T_body_frame, pin.FrameType.OP_FRAME))
+
+        frame_ids = {}
+        for side in SIDES:
+            s = side[0]
+            frame_ids[f"{side}_shoulder"] = add(f"{side}_shoulder", m.body(f"robot0_{s}_upper_arm_yaw").id, pin.SE3.Identity())
+            frame_ids[f"{side}_elbow"] = add(f"{side}_elbow", m.body(f"robot0_{s}_lower_arm_pitch").id, pin.SE3.Identity())
+            w = m.site(f"gripper0_{side}_grip_site").id
+            wb = int(m.site_bodyid[w])
+            T_b_w = _se3(_quat_mat(m.site_quat[w]), m.site_pos[w])
+            frame_ids[f"{side}_wrist"] = add(f"{side}_wrist", wb, T_b_w)
+            # the hand frame from the finger-base sites, in the wrist site's frame (hand as in `d`)
+            R_w = d.site_xmat[w].reshape(3, 3)
+            loc = {n: R_w.T @ (d.site_xpos[m.site(f"gripper0_{side}_site_{s}_{n}").id] - d.site_xpos[w]) for n in FINGER_BASE_SITES}
+            f = loc["middle_proximal"] / np.linalg.norm(loc["middle_proximal"])
+            across = loc["index_proximal"] - loc["pinky_proximal"]
+            n = np.cross(across, f) if side == "right" else np.cross(f, across)
+            n -= f * (n @ f)
+            n /= np.linalg.norm(n)
+            R_w_h = np.stack([f, n, np.cross(f, n)], axis=1)
+            frame_ids[f"{side}_hand"] = add(f"{side}_hand", wb, T_b_w * _se3(R_w_h, np.zeros(3)))
+            palm = np.mean([np.zeros(3)] + list(loc.values()), axis=0)
+            frame_ids[f"{side}_palm"] = add(f"{side}_palm", wb, T_b_w * _se3(R_w_h, palm))
+        return cls(model=model, data=model.createData(), qpos_adr=np.array([qadr[n] for n in ARM_JOINTS]), frame_ids=frame_ids)
+
+    # --- queries ----------------------------------------------------------------------------------
+    def q_from_qpos(self, qpos: np.ndarray) -> np.ndarray:
+        """(14,) arm angles, rad, from a MuJoCo ``qpos``."""
+        return np.asarray(qpos)[self.qpos_adr].astype(np.float64)
+
+    def forward(self, q: np.ndarray) -> None:
+        pin.framesForwardKinematics(self.model, self.data, np.asarray(q, dtype=np.float64))
+
+    def pose(self, frame: str) -> np.ndarray:
+        """(4, 4) ``T_world_frame`` after :meth:`forward`."""
+        return self.data.oMf[self.frame_ids[frame]].homogeneous.copy()
+
+    def fk(self, q: np.ndarray, frame: str) -> np.ndarray:
+        self.forward(q)
+        return self.pose(frame)
+
+    @property
+    def lower(self) -> np.ndarray:
+        return self.model.lowerPositionLimit.copy()
+
+    @property
+    def upper(self) -> np.ndarray:
+        return self.model.upperPositionLimit.copy()

@@ -1,0 +1,284 @@
+"""Test-time object localisation: the rigid motion ``T_Δ`` (translation + yaw, world frame) that takes
+an object from where it was in the demo to where it is now.
+
+* :class:`VisionLocaliser` — the object's partial cloud from the robot head camera (depth +
+  segmentation) is registered to the plan's cloud of the object (centroid alignment, a yaw search,
+  then point-to-point ICP in open3d, projected to translation + yaw).
+* :class:`GroundTruthLocaliser` — no vision: the sim's ground-truth pose now, and the plan's cloud
+  registered to the object's own surface model (sampled from its MuJoCo geoms) for its demo pose.
+
+Both raise :class:`NotVisible` when the object cannot be seen (too few points).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import open3d as o3d
+from scipy.spatial import cKDTree
+
+from okami_envs import scene as okami_scene
+from okami_expert.point_clouds import backproject, clean_cloud
+
+MIN_POINTS: int = 15
+SCORE_TIE: float = 0.03
+"""Registrations scoring within this of the best are equally good (a cylinder fits at every yaw); the
+one closest to the preferred yaw wins — the smallest turn explains the view."""
+
+
+YAW_PENALTY: float = 0.15
+"""Score lost per half-turn away from the preferred yaw: a partial view of a near-symmetric object
+(a bottle, a bowl, a box) fits several yaws almost equally; the least turn wins unless clearly worse."""
+
+
+def _pick(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
+    dist = lambda T: abs(np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - prefer_yaw))))  # noqa: E731
+    adj = [(c[0] - YAW_PENALTY * dist(c[1]) / np.pi, c) for c in cands]
+    best = max(a for a, _ in adj)
+    ties = [c for a, c in adj if a >= best - SCORE_TIE]
+    score, T = min(ties, key=lambda c: dist(c[1]))
+    return T, score
+
+
+class NotVisible(RuntimeError):
+    """An object the plan needs is not (enough) in view."""
+
+
+def _yaw(theta: float) -> np.ndarray:
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:
+    """Yaw hypotheses: the full circle, or ``n_yaw`` around a previous estimate."""
+    if around is None:
+        return np.linspace(0.0, 2 * np.pi, n_yaw, endpoint=False)
+    return around + np.linspace(-window_rad, window_rad, 5)
+
+
+def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, max_corr_m: float = 0.02, iters: int = 30,
+                 around_yaw: float | None = None, prefer_yaw: float = 0.0) -> tuple[np.ndarray, float]:
+    """(4, 4) translation + yaw taking ``source`` (N, 3) onto ``target`` (M, 3), and its fitness (share of
+    source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
+    near this yaw (a previous estimate), not the full circle."""
+    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source_m))
+    tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target_m))
+    cs, ct = source_m.mean(axis=0), target_m.mean(axis=0)
+    tree = cKDTree(target_m)
+    cands: list[tuple[float, np.ndarray]] = []
+    crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters)
+    for th in _yaw_inits(n_yaw, around_yaw):
+        T0 = np.eye(4)
+        T0[:3, :3] = _yaw(th)
+        T0[:3, 3] = ct - _yaw(th) @ cs
+        res = o3d.pipelines.registration.registration_icp(src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
+        R = np.asarray(res.transformation)[:3, :3]
+        Ry = _yaw(np.arctan2(R[1, 0], R[0, 0]))
+        moved = source_m @ Ry.T
+        t = np.asarray(res.transformation)[:3, 3]
+        for _ in range(3):  # re-fit the translation for the yaw-only rotation
+            d, idx = tree.query(moved + t, k=1)
+            near = d < 2 * max_corr_m
+            if near.sum() < 3:
+                break
+            t = np.mean(target_m[idx[near]] - moved[near], axis=0)
+        d, _ = tree.query(moved + t, k=1)
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = Ry, t
+        cands.append((float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, 0.05))), T))  # fitness, then closeness
+    best, _ = _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
+    d, _ = tree.query(source_m @ best[:3, :3].T + best[:3, 3], k=1)
+    return best, float(np.mean(d < max_corr_m))
+
+
+def surface_model(model: mujoco.MjModel, data: mujoco.MjData, root_body: str, n_per_geom: int = 600, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 3) points and (N, 3) outward normals on the visible surfaces (geom groups 0–2) of the object
+    ``root_body`` (with its descendants), world frame, at the state in ``data``. Boxes, cylinders,
+    spheres, capsules and ellipsoids."""
+    rng = np.random.default_rng(seed)
+    bodies = set(okami_scene.bodies_of(model, root_body).tolist())
+    pts, nrm = [], []
+    for g in range(model.ngeom):
+        if model.geom_bodyid[g] not in bodies or model.geom_group[g] > 2 or model.geom_rgba[g, 3] == 0:
+            continue
+        t, s = model.geom_type[g], model.geom_size[g]
+        u = rng.uniform(-1, 1, (n_per_geom, 3))
+        if t == mujoco.mjtGeom.mjGEOM_BOX:
+            area = np.array([s[1] * s[2], s[0] * s[2], s[0] * s[1]])
+            k = rng.choice(3, n_per_geom, p=area / area.sum())
+            sign = np.sign(u[np.arange(n_per_geom), k])
+            u[np.arange(n_per_geom), k] = sign
+            local = u * s
+            normal = np.zeros((n_per_geom, 3))
+            normal[np.arange(n_per_geom), k] = sign
+        elif t in (mujoco.mjtGeom.mjGEOM_CYLINDER, mujoco.mjtGeom.mjGEOM_CAPSULE):
+            a = rng.uniform(0, 2 * np.pi, n_per_geom)
+            side = rng.uniform(size=n_per_geom) < 0.7
+            r = np.where(side, s[0], s[0] * np.sqrt(rng.uniform(size=n_per_geom)))
+            z = np.where(side, rng.uniform(-s[1], s[1], n_per_geom), np.sign(rng.uniform(-1, 1, n_per_geom)) * s[1])
+            local = np.stack([r * np.cos(a), r * np.sin(a), z], axis=1)
+            normal = np.where(side[:, None], np.stack([np.cos(a), np.sin(a), 0 * a], axis=1), np.stack([0 * a, 0 * a, np.sign(z)], axis=1))
+        elif t in (mujoco.mjtGeom.mjGEOM_SPHERE, mujoco.mjtGeom.mjGEOM_ELLIPSOID):
+            v = rng.normal(size=(n_per_geom, 3))
+            v /= np.linalg.norm(v, axis=1, keepdims=True)
+            local = v * (s if t == mujoco.mjtGeom.mjGEOM_ELLIPSOID else s[0])
+            normal = v
+        else:
+            continue
+        R = data.geom_xmat[g].reshape(3, 3)
+        pts.append(local @ R.T + data.geom_xpos[g])
+        nrm.append(normal @ R.T)
+    if not pts:
+        raise ValueError(f"object {root_body!r} has no primitive visible geoms to sample")
+    return np.concatenate(pts), np.concatenate(nrm)
+
+
+def visible(points_w: np.ndarray, normals_w: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray, size_px: tuple[int, int], tol_m: float = 0.006) -> np.ndarray:
+    """(N,) bool: the points a camera sees — facing it, and nearest along their pixel's ray (a z-buffer of
+    point splats; ``size_px`` = (width, height))."""
+    cam = T_world_camera[:3, 3]
+    facing = np.sum(normals_w * (cam - points_w), axis=1) > 0
+    T_cw = np.linalg.inv(T_world_camera)
+    pc = points_w @ T_cw[:3, :3].T + T_cw[:3, 3]
+    W, H = size_px
+    z = pc[:, 2]
+    ok = facing & (z > 0.05)
+    u = np.round(pc[:, 0] / np.maximum(z, 1e-6) * K[0, 0] + K[0, 2]).astype(int)
+    v = np.round(pc[:, 1] / np.maximum(z, 1e-6) * K[1, 1] + K[1, 2]).astype(int)
+    ok &= (u >= 0) & (u < W) & (v >= 0) & (v < H)
+    zbuf = np.full(H * W, np.inf)
+    pix = v[ok] * W + u[ok]
+    np.minimum.at(zbuf, pix, z[ok])
+    out = np.zeros(len(points_w), bool)
+    out[np.flatnonzero(ok)] = z[ok] <= zbuf[pix] + tol_m
+    return out
+
+
+def register_to_model(cloud_m: np.ndarray, model_pts: np.ndarray, model_nrm: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray,
+                      size_px: tuple[int, int], n_yaw: int = 24, max_corr_m: float = 0.015, around_yaw: float | None = None,
+                      prefer_yaw: float = 0.0) -> tuple[np.ndarray, float]:
+    """``T_world_object`` (4, 4, translation + yaw) that best explains a partial ``cloud_m`` seen by a
+    camera (``K``, ``T_world_camera``, image ``size_px``) by the object's surface model (points and normals
+    in the object frame): for each yaw hypothesis the model is cut down to what the camera would see
+    (:func:`visible`), ICP aligns the cloud to it, and the hypothesis scores by how much of the cloud it
+    explains and how much of the visible model the cloud covers."""
+    cands: list[tuple[float, np.ndarray]] = []
+    c = cloud_m.mean(axis=0)
+    crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=30)
+    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(cloud_m))
+    for th in _yaw_inits(n_yaw, around_yaw):
+        R = _yaw(th)
+        centre = c - R @ model_pts.mean(axis=0)
+        for _ in range(2):  # cull with the current hypothesis, align, repeat
+            p_w = model_pts @ R.T + centre
+            vis = visible(p_w, model_nrm @ R.T, K, T_world_camera, size_px)
+            if vis.sum() < 10:
+                break
+            tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(p_w[vis]))
+            res = o3d.pipelines.registration.registration_icp(src, tgt, 2 * max_corr_m, np.eye(4), o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
+            Tc = np.asarray(res.transformation)  # Tc · cloud ≈ model: the model moves by Tc⁻¹ (yaw part only)
+            Ry = _yaw(-np.arctan2(Tc[1, 0], Tc[0, 0]))
+            R = Ry @ R
+            centre = Ry @ (centre - Tc[:3, 3])
+        p_w = model_pts @ R.T + centre
+        vis = visible(p_w, model_nrm @ R.T, K, T_world_camera, size_px)
+        if vis.sum() < 10:
+            continue
+        d_fwd, _ = cKDTree(p_w[vis]).query(cloud_m, k=1)
+        d_bwd, _ = cKDTree(cloud_m).query(p_w[vis], k=1)
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R, centre
+        cands.append((float(np.mean(d_fwd < max_corr_m) + np.mean(d_bwd < max_corr_m)) / 2, T))
+    if not cands:
+        return np.eye(4), 0.0
+    return _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
+
+
+def _pose_xy_yaw(T: np.ndarray) -> np.ndarray:
+    out = np.eye(4)
+    out[:3, :3] = _yaw(np.arctan2(T[1, 0], T[0, 0]))
+    out[:3, 3] = T[:3, 3]
+    return out
+
+
+class GroundTruthLocaliser:
+    """No vision: perfect perception of the sim's ground truth. The object, in its true test-time state,
+    is rendered (depth + segmentation, robot hidden) by a virtual camera placed where the demo's camera
+    stood, and the plan's cloud is registered to that view: the same viewpoint, so the two partial
+    clouds show the same sides of the object and translation + yaw come out exact up to its symmetry."""
+
+    def __init__(self, env, demo_K: np.ndarray, demo_T_world_camera: np.ndarray, demo_size_px: tuple[int, int], camera: str = "thirdview") -> None:
+        self.env = env
+        self.K = np.asarray(demo_K, dtype=np.float64)
+        self.T_world_camera = np.asarray(demo_T_world_camera, dtype=np.float64)
+        self.size = (int(demo_size_px[0]), int(demo_size_px[1]))
+        self.camera = camera
+        self.last_fitness: dict[str, float] = {}
+        self._last: dict[str, np.ndarray] = {}
+
+    def rendered_cloud(self, name: str) -> np.ndarray:
+        """The object's cloud as the demo camera would see it now (the robot not drawn)."""
+        e = self.env
+        m = e.model
+        cam = m.camera(self.camera).id
+        saved = (m.cam_pos[cam].copy(), m.cam_quat[cam].copy(), float(m.cam_fovy[cam]))
+        R_mj = self.T_world_camera[:3, :3] @ np.diag([1.0, -1.0, -1.0])  # OpenCV → MuJoCo camera axes
+        q = np.zeros(4)
+        mujoco.mju_mat2Quat(q, R_mj.ravel())
+        parent = m.cam_bodyid[cam]
+        if parent != 0:
+            raise ValueError(f"camera {self.camera!r} must hang off the world body")
+        m.cam_pos[cam], m.cam_quat[cam] = self.T_world_camera[:3, 3], q
+        m.cam_fovy[cam] = float(np.degrees(2 * np.arctan(self.size[1] / 2 / self.K[1, 1])))
+        try:
+            mujoco.mj_camlight(m, e.data)  # the renderer reads the camera's world pose from data
+            out = e.render_camera(self.camera, self.size[0], self.size[1], depth=True, segmentation=True, rgb=False)
+        finally:
+            m.cam_pos[cam], m.cam_quat[cam], m.cam_fovy[cam] = saved
+            mujoco.mj_camlight(m, e.data)
+        inst = e.instance_names.index(name)
+        seg = out["segmentation"]
+        mask = seg == inst
+        # the robot stands where the person stood: keep the object's pixels only (it may hide a part; the rest still fits)
+        pts = backproject(out["depth"], mask, self.K, self.T_world_camera)  # MuJoCo pixels are square: fx = fy, as in the demo
+        return clean_cloud(pts, voxel_m=0.004)
+
+    def delta(self, name: str, demo_cloud_m: np.ndarray, key: int = 0, obs=None) -> np.ndarray:
+        if len(demo_cloud_m) < MIN_POINTS:
+            raise NotVisible(f"the plan's cloud of {name!r} has {len(demo_cloud_m)} points")
+        now = self.rendered_cloud(name)
+        if len(now) < MIN_POINTS:
+            raise NotVisible(f"{name!r} is hidden from the demo's viewpoint ({len(now)} points)")
+        T, fit = register_yaw(demo_cloud_m, now)
+        self.last_fitness[name] = fit
+        return T
+
+
+class VisionLocaliser:
+    """The head camera's view of the object registered to the plan's cloud of it."""
+
+    def __init__(self, env, min_fitness: float = 0.3) -> None:
+        self.env = env
+        self.min_fitness = min_fitness
+        self.last_fitness: dict[str, float] = {}
+        self._last: dict[str, np.ndarray] = {}
+
+    def observed_cloud(self, name: str) -> np.ndarray:
+        e = self.env
+        out = e.render_camera(depth=True, segmentation=True)
+        cam = e.camera_params()
+        inst = e.instance_names.index(name)
+        pts = backproject(out["depth"], out["segmentation"] == inst, cam.K, cam.T_world_camera)
+        return clean_cloud(pts, voxel_m=0.004)
+
+    def delta(self, name: str, demo_cloud_m: np.ndarray, key: int = 0, obs=None) -> np.ndarray:
+        test = self.observed_cloud(name)
+        if len(test) < MIN_POINTS:
+            raise NotVisible(f"{name!r} is not visible to the head camera ({len(test)} points)")
+        if len(demo_cloud_m) < MIN_POINTS:
+            raise NotVisible(f"the plan's cloud of {name!r} has {len(demo_cloud_m)} points")
+        prev = self._last.get(name)
+        T, fit = register_yaw(demo_cloud_m, test, around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])))
+        self.last_fitness[name] = fit
+        self._last[name] = T
+        return T

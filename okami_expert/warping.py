@@ -1,0 +1,65 @@
+"""Trajectory warping (OKAMI appendix): a step's demonstrated hand trajectory, bent so that it starts
+where the robot's hand is and ends where the test-time objects say.
+
+For a demo trajectory of poses ``X_t`` (t = 0 … N-1, ``T_world_hand``), the robot's current pose ``S``
+and the object transform ``T_Δ = T_world_object(test) · T_world_object(demo)⁻¹``, the warped pose is
+
+    p'_t = p_t + (1 − α_t) · (p_S − p_0) + α_t · (T_Δ · p_{N-1} − p_{N-1})
+    R'_t = slerp(R_S · R_0ᵀ, R_Δ, α_t) · R_t
+
+with ``α_t`` rising from 0 to 1 over the step (normalised time through a minimum-jerk profile by
+default). So ``X'_0 = S`` and ``X'_{N-1} = T_Δ · X_{N-1}``: the hand ends in the same pose relative
+to the object as the person's did. Which object gives ``T_Δ`` is the step's choice:
+
+* **target-only warp** — the relation of target to reference does not change in the step (a reach, a
+  push, a release, carrying back): ``T_Δ`` of the target object, localised at the step's start;
+* **reference-based warp** — the step brings the target into a new relation with a reference (the
+  bottle over the bowl): ``T_Δ`` of the reference object.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial.transform import Rotation, Slerp
+
+from okami_envs.geometry import min_jerk
+
+
+def object_delta(T_world_object_test: np.ndarray, T_world_object_demo: np.ndarray) -> np.ndarray:
+    """``T_Δ`` (4, 4): the rigid motion taking the object from its demo pose to its test pose."""
+    return T_world_object_test @ np.linalg.inv(T_world_object_demo)
+
+
+def warp_weights(n: int, profile: str = "min_jerk") -> np.ndarray:
+    """(n,) ``α_t`` from 0 to 1: 'linear' in normalised time, or 'min_jerk' (flat at both ends)."""
+    if n == 1:
+        return np.ones(1)
+    s = np.linspace(0.0, 1.0, n)
+    if profile == "linear":
+        return s
+    if profile == "min_jerk":
+        return np.array([min_jerk(x) for x in s])
+    raise ValueError(f"unknown profile {profile!r}; valid: 'linear', 'min_jerk'")
+
+
+def warp_trajectory(X: np.ndarray, T_world_start: np.ndarray, T_delta: np.ndarray, alpha: np.ndarray | None = None,
+                    T_world_end: np.ndarray | None = None) -> np.ndarray:
+    """Warp a (N, 4, 4) trajectory so it starts at ``T_world_start`` and ends at ``T_delta @ X[-1]``, or
+    at ``T_world_end`` when given (OKAMI warps the *retargeted* path, scaled to the robot's arms, onto
+    the end pose the *human's* hand had relative to the object: ``T_delta @ H[-1]``).
+    ``alpha`` (N,) overrides the default minimum-jerk weights."""
+    X = np.asarray(X, dtype=np.float64)
+    N = X.shape[0]
+    a = warp_weights(N) if alpha is None else np.asarray(alpha, dtype=np.float64)
+    if a.shape != (N,):
+        raise ValueError(f"alpha must have shape ({N},), got {a.shape}")
+    p, R = X[:, :3, 3], X[:, :3, :3]
+    dp_start = T_world_start[:3, 3] - p[0]
+    E = T_delta @ X[-1] if T_world_end is None else np.asarray(T_world_end, dtype=np.float64)
+    dp_end = E[:3, 3] - p[-1]
+    dR = Rotation.from_matrix(np.stack([T_world_start[:3, :3] @ R[0].T, E[:3, :3] @ R[-1].T]))
+    slerp = Slerp([0.0, 1.0], dR)
+    out = np.tile(np.eye(4), (N, 1, 1))
+    out[:, :3, 3] = p + (1 - a)[:, None] * dp_start + a[:, None] * dp_end
+    out[:, :3, :3] = slerp(np.clip(a, 0.0, 1.0)).as_matrix() @ R
+    return out

@@ -1,0 +1,26 @@
+"""``okami-plan``: writes the plan and its figures; bad input exits 2 with a message naming the file."""
+
+from __future__ import annotations
+
+import json
+
+import imageio.v3 as iio
+
+from okami_expert.cli_plan import main
+
+
+def test_cli_writes_plan_and_figures(record_demo, tmp_path, capsys):
+    out = tmp_path / "plans" / "drawer"
+    assert main(["--demo", str(record_demo("drawer", 1, 0)), "--out", str(out)]) == 0
+    doc = json.loads((out / "plan.json").read_text())
+    assert [s["segment_type"] for s in doc["steps"]] == ["reach", "manipulation", "release"]
+    assert {"start_frame", "end_frame", "segment_type", "moving_arm", "target_object", "reference_object"} <= set(doc["steps"][0])
+    assert iio.imread(out / "speed.png").shape[2] in (3, 4)
+    sheet = iio.imread(out / "keyframes.png")
+    assert sheet.shape[0] == 3 * 2 * 240  # one row per step, frames shown at 2×
+    assert "step 1" in capsys.readouterr().out
+
+
+def test_cli_bad_demo_exits_2(tmp_path, capsys):
+    assert main(["--demo", str(tmp_path / "missing.hdf5"), "--out", str(tmp_path / "p")]) == 2
+    assert "missing.hdf5: no such file" in capsys.readouterr().err

@@ -1,0 +1,78 @@
+"""Plan generation on synthetic demos, scored against their ground truth (which the planner never reads)."""
+
+from __future__ import annotations
+
+import h5py
+import numpy as np
+import pytest
+
+from okami_envs.human.demo_file import read_demo, read_ground_truth, write_demo
+from okami_expert.plan import load_plan, save_plan
+from okami_expert.planner import MasksMissing, Planner
+from okami_expert.scoring import score_plan, true_steps
+
+
+def _check(path, allow_spurious: int = 0):
+    plan = Planner().plan_file(path)
+    gt = read_ground_truth(path)
+    sc = score_plan(plan, gt)
+    assert sc.n_found == sc.n_true, (sc, plan.keyframes, [s["start_frame"] for s in true_steps(gt)])
+    assert sc.n_spurious <= allow_spurious, sc
+    assert sc.steps_right, sc.errors
+    return plan, gt
+
+
+def test_drawer_plan_preset_1(record_demo, tmp_path):
+    path = record_demo("drawer", 1, 0)
+    plan, gt = _check(path)
+    assert [s.segment_type for s in plan.steps] == ["reach", "manipulation", "release"]
+    assert plan.task_relevant_objects == ["cabinet"]
+    # clouds in the world frame: the cabinet's points sit on the table, around its true position
+    push = plan.steps[1]
+    cloud = push.arrays["target_cloud_start"]
+    assert len(cloud) > 100 and cloud[:, 2].min() > 0.99
+    assert np.linalg.norm(np.median(cloud[:, :2], axis=0) - gt["traj_cabinet"][0][:2]) < 0.15
+    # human motion sliced per step
+    assert push.arrays["joints_T_world"].shape == (push.n_frames, 52, 4, 4)
+    assert push.arrays["hand_keypoints"].shape == (push.n_frames, 2, 21, 3)
+    # the plan directory round-trips
+    back = load_plan(save_plan(plan, tmp_path / "plan"))
+    assert [s.summary() for s in back.steps] == [s.summary() for s in plan.steps]
+    np.testing.assert_array_equal(back.steps[1].arrays["target_cloud_start"], cloud)
+
+
+def test_salt_plan_preset_2_has_pour_reference(record_demo):
+    plan, _ = _check(record_demo("salt", 2, 1))
+    manip = [s for s in plan.steps if s.segment_type == "manipulation"]
+    assert [(s.target_object, s.reference_object, s.relation) for s in manip] == [("bottle", "bowl", "non-contact"), ("bottle", None, None)]
+    assert len(plan.steps[1].arrays["reference_cloud_end"]) > 20
+    assert sorted(plan.task_relevant_objects) == ["bottle", "bowl"]
+
+
+def test_a_demo_without_masks_says_how_to_supply_them(record_demo, tmp_path):
+    demo = read_demo(record_demo("drawer", 1, 0))
+    demo.instance_ids = demo.id_to_name = None
+    path = write_demo(tmp_path / "nomasks.hdf5", demo)
+    with pytest.raises(MasksMissing, match="instance_ids.*Grounded-SAM"):
+        Planner().plan_file(path)
+
+
+def test_the_planner_never_reads_ground_truth(record_demo, tmp_path):
+    """Scrambling the ground-truth group leaves the plan unchanged."""
+    src = record_demo("drawer", 1, 0)
+    dst = tmp_path / "scrambled.hdf5"
+    dst.write_bytes(src.read_bytes())
+    with h5py.File(dst, "a") as f:
+        del f["ground_truth"]
+        f.create_group("ground_truth").attrs["steps"] = "[]"
+    a, b = Planner().plan_file(src), Planner().plan_file(dst)
+    assert [s.summary() for s in a.steps] == [s.summary() for s in b.steps]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("task", ["drawer", "salt"])
+@pytest.mark.parametrize("preset", [1, 2, 3])
+@pytest.mark.parametrize("seed, distractors, noise", [(21, 0, 0.0), (22, 4, 1.0)])
+def test_plans_on_unseen_layouts_demonstrators_clutter_and_noise(record_demo, task, preset, seed, distractors, noise):
+    plan, _ = _check(record_demo(task, preset, seed, distractors=distractors, noise=noise))
+    assert not any(n.startswith("distractor") for n in plan.task_relevant_objects)
