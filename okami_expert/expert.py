@@ -37,7 +37,7 @@ from okami_expert.hand_retarget import hand_frame, inspire_closures
 from okami_expert.kinematics import SIDES, ArmKinematics
 from okami_expert.localization import GroundTruthLocaliser, NotVisible, VisionLocaliser
 from okami_expert.plan import Plan, PlanStep, mirror_plan
-from okami_expert.retarget import HUMAN_TO_ROBOT_PALM_M, ArmIK, ArmTargets, human_arm_targets
+from okami_expert.retarget import ArmIK, ArmTargets, human_arm_targets, robot_palm_offset
 from okami_expert.warping import warp_trajectory
 
 METHODS: tuple[str, ...] = ("okami", "orion")
@@ -208,9 +208,10 @@ class OkamiExpert:
         palm: dict[str, np.ndarray] = {s: np.zeros((n, 4, 4)) for s in sides}
         human_end: dict[str, np.ndarray] = {}
         for s in sides:  # the human's palm at the step's end, in the robot palm's convention (world frame)
-            R_h, c_h = hand_frame(KP[-1, skeleton.HANDS.index(s)], s)
+            kp_end = KP[-1, skeleton.HANDS.index(s)]
+            R_h, c_h = hand_frame(kp_end, s)
             H = np.eye(4)
-            H[:3, :3], H[:3, 3] = R_h, c_h + R_h @ HUMAN_TO_ROBOT_PALM_M
+            H[:3, :3], H[:3, 3] = R_h, c_h + R_h @ robot_palm_offset(kp_end, s)
             human_end[s] = H
         if self.method == "okami":
             targets = human_arm_targets(J, KP, self.ik, self.torso_R0)
@@ -228,7 +229,7 @@ class OkamiExpert:
                 R_h, _ = hand_frame(kp, s)
                 centroid = kp[:, 1:].mean(axis=1)  # the fingers' keypoints
                 palm[s][:, :3, :3] = R_h
-                palm[s][:, :3, 3] = centroid + np.einsum("nij,j->ni", R_h, HUMAN_TO_ROBOT_PALM_M)
+                palm[s][:, :3, 3] = centroid + np.einsum("nij,nj->ni", R_h, np.stack([robot_palm_offset(k, s) for k in kp]))
         self.kin.forward(q_now)
         m = max(1, int(round(n / self.plan.demo["fps"] * self.control_hz / self.speed)))
         warped = {}

@@ -71,6 +71,8 @@ class PlannerConfig:
     min_moving_part: float = 0.08  # an object whose moved share never reaches this never moved
     moved_of_part: float = 0.35  # a piece moves an object when this share of its moving part moved in it
     min_object_px: int = 20  # smaller instances in frame 0 are ignored
+    hand_contact_m: float = 0.06  # a hand keypoint this close to an object's cloud touches it (keypoints are joint centres)
+    in_hand_share: float = 0.3  # … in this share of a piece's frames for the hand to be moving it
     lookback_path_m: float = 0.12  # a manipulation starts with the hand stroke that ends in contact, if shorter than this
     voxel_m: float = 0.004
 
@@ -156,6 +158,7 @@ class Planner:
         lap("changepoints")
 
         clouds = _Clouds(demo, candidates, cfg.voxel_m)
+        self._kps = kps
         pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds, rest)
         steps_raw = self._group(pieces, clouds, list(candidates))
         steps_raw = self._start_with_stroke(steps_raw, hand_speed, hand_pos, valleys, rest)
@@ -217,7 +220,8 @@ class Planner:
                 if part < cfg.min_moving_part:
                     continue
                 share = clouds.moved_share(n, a, e, cfg.moved_m)
-                if share >= cfg.moved_of_part * part or (np.isnan(share) and obj_speed[a:b, k].mean() > cfg.hand_moving_m_s):
+                moved = share >= cfg.moved_of_part * part or (np.isnan(share) and obj_speed[a:b, k].mean() > cfg.hand_moving_m_s)
+                if moved and self._in_hand(n, a, e, clouds):
                     movers.append(n)
             if movers:
                 k = [obj_names.index(n) for n in movers]
@@ -241,6 +245,17 @@ class Planner:
             if p.kind == "manip":
                 p.end_relation = self._end_relation(p.target, p.start, p.end, clouds, obj_names)
         return merged
+
+    def _in_hand(self, name: str, a: int, e: int, clouds, n_samples: int = 6) -> bool:
+        """Was ``name`` at a hand for a fair share of frames a…e? Objects move because hands move them; a
+        ball knocked off and rolling away, or one carried by another object, is not manipulated."""
+        frames = np.unique(np.linspace(a, e, n_samples).round().astype(int))
+        near = 0
+        for t in frames:
+            pts = clouds.get(name, int(t), clean=False)
+            if len(pts) and cKDTree(pts).query(self._kps[t].reshape(-1, 3), k=1)[0].min() < self.cfg.hand_contact_m:
+                near += 1
+        return near >= max(1, int(np.ceil(self.cfg.in_hand_share * len(frames))))
 
     def _end_relation(self, target, start, end, clouds, obj_names) -> str | None:
         """The object the target is related to (contact or over) at ``end`` and was not at ``start``: the closest such."""

@@ -35,10 +35,18 @@ SHOULDER_ORIENTATION_COST, ELBOW_ORIENTATION_COST = 0.04, 0.04
 POSTURE_COST: float = 1e-3
 
 HUMAN_TO_ROBOT_PALM_M = np.array([-0.033, -0.015, 0.0])
-"""Where the robot's palm centre goes, in the human's hand frame (fingers, normal, lateral) from the
-human's palm centre: the Inspire hand closes around a bottle whose axis is 10.5 cm along its fingers
-and 5 cm out of its palm plane, a human hand around one 6 cm along and ≈ r + 1.3 cm out; this
-offset makes the two grasp centres coincide."""
+"""Where the robot's palm centre goes for a closed (wrapping) hand, in the human's hand frame (fingers,
+normal, lateral) from the human's palm centre: the Inspire hand closes around a bottle whose axis is
+10.5 cm along its fingers and 5 cm out of its palm plane, a human hand around one 6 cm along and
+≈ r + 1.3 cm out; this offset makes the two grasp centres coincide. It scales with the human's finger
+closure (:func:`robot_palm_offset`): for an open or flat hand (a push) the palms themselves coincide."""
+
+
+def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
+    """(3,) the hand-frame offset from the human's palm centre to the robot's for (21, 3) keypoints."""
+    from okami_expert.hand_retarget import inspire_closures
+
+    return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side)[:4]))
 
 
 def limb_frames(shoulder: np.ndarray, elbow: np.ndarray, wrist: np.ndarray, prev_normal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -147,7 +155,7 @@ def human_arm_targets(joints_T_world: np.ndarray, hand_keypoints: np.ndarray, ik
             el = joints_T_world[t, J.index(f"{side}_elbow"), :3, 3]
             kp = hand_keypoints[t, skeleton.HANDS.index(side)]
             R_h, c_h = hand_frame(kp, side)
-            c_robot_hand = c_h + R_h @ HUMAN_TO_ROBOT_PALM_M
+            c_robot_hand = c_h + R_h @ robot_palm_offset(kp, side)
             human_len = np.linalg.norm(el - sh) + np.linalg.norm(c_h - el)
             s = ik.arm_length_m[side] / human_len
             rel = lambda p: ik.shoulder_m[side] + s * (dR.T @ (p - sh))  # noqa: E731

@@ -49,8 +49,9 @@ def record(task: str, demonstrator: int, seed: int, out: Path, show_progress: bo
     scene = DemoScene(TASKS[task], dem.shape, distractors=distractors)
     scene.reset(seed)
     demo, gt = Recorder(scene, dem, show_progress=show_progress).run(scene.task.human_demo_script(scene))
+    disturbed = [d["name"] for d in scene.distractors if np.abs(gt[f"traj_{d['name']}"] - gt[f"traj_{d['name']}"][0]).max() > 0.01]
     gt.update({"task_success": bool(scene.task.success(scene.model, scene.data)), "seed": seed, "demonstrator": demonstrator, "noise": noise,
-               "distractors": distractors})
+               "distractors": distractors, "disturbed_distractors": disturbed})  # the person's hand knocked these (a flawed demo)
     demo.meta.update({"seed": seed, "noise_level": noise, "distractors": distractors})
     if noise > 0:
         from okami_envs.human.noise import apply_reconstruction_noise
