@@ -7,9 +7,13 @@ Per plan step, at its start:
    push, a release or a carry with no new relation (target-only warp); the reference when the step
    brings the target into a relation with it (reference-based warp);
 2. retarget the step's human motion (:mod:`okami_expert.retarget`): the human's palm, upper-arm and
-   forearm poses → robot joint angles with pink; their forward kinematics is the robot palm path;
-3. warp that path (:mod:`okami_expert.warping`) to start at the robot's palm and end where the
-   object's motion takes the demo's end pose;
+   forearm poses, relative to the torso and scaled to the robot's arms → robot joint angles with pink:
+   the arm posture along the step;
+3. warp the human's palm path (world frame: the robot stands where the person stood; mapped onto the
+   robot's palm, :func:`~okami_expert.retarget.robot_palm_offset`) with :mod:`okami_expert.warping` to
+   start at the robot's palm and end where the object's motion takes the demo's end pose. (Warping
+   the scaled, torso-relative path instead turned a person's forward lean into a different approach
+   direction: the hand came at the bottle from beyond it and knocked it over.)
 4. replay it at the control rate with the human's timing: per control step, pink IK on the warped
    palm pose (position 1.0, rotation 0.08) with the retargeted angles as the posture, joint steps
    capped at ``max_joint_speed_rad_s``; the hands follow the human's finger keypoints
@@ -38,14 +42,24 @@ from okami_expert.kinematics import SIDES, ArmKinematics
 from okami_expert.localization import GroundTruthLocaliser, NotVisible, VisionLocaliser
 from okami_expert.plan import Plan, PlanStep, mirror_plan
 from okami_expert.retarget import ArmIK, ArmTargets, human_arm_targets, robot_palm_offset
-from okami_expert.warping import warp_trajectory
+from okami_expert.warping import warp_trajectory, warp_weights
 
 METHODS: tuple[str, ...] = ("okami", "orion")
-UNREACHABLE_M: float = 0.04
-CLOSE_WHEN_WITHIN_M: float = 0.02
-"""The hands close further only while the palm is this close to its warped target: a robot lagging
-behind the human's path must not close its fingers before its palm is at the object."""
-THUMB_LEAD_S: float = 1.0
+UNREACHABLE_M: float = 0.07
+CLOSE_WHEN_WITHIN_M: float = 0.008
+"""The fingers close only while the palm is this close to the step's final pose; at the step's end the
+robot waits (up to ``MAX_WAIT_STEPS``) for its palm to arrive and its fingers to close."""
+MAX_WAIT_STEPS: int = 30
+MAX_CLOSE_PER_STEP: float = 0.1
+"""Closure rises at most this much per control step (closed in 0.5 s, as a scripted power grasp)."""
+MAX_GRASP_TILT_DEG: float = 30.0
+"""Without vision, an object the hand was to take that tipped further than this ends the episode."""
+HELD_CLOSURE: float = 0.5
+"""A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
+SETTLE_FRACTION: float = 0.35
+"""The warp is complete this share of a step before its end, so a final approach follows the demo's
+motion relative to the object (a start offset still fading out would sweep the hand into the bottle)."""
+THUMB_LEAD_S: float = 0.0
 """The Inspire thumb turns across the palm ahead of the human's opposition by this much: it must be
 in place before the fingers wrap an object, where a human thumb turns while closing."""
 """A warped end pose the IK misses by more than this is unreachable."""
@@ -61,6 +75,7 @@ class _StepRun:
     anchor: str
     warp: str
     k: int = 0
+    waited: int = 0
     ik_err_m: list[float] = field(default_factory=list)
 
 
@@ -116,6 +131,8 @@ class OkamiExpert:
         self.q_cmd: np.ndarray | None = None
         self.hand_cmd = np.zeros(12)
         self.localiser = self._localiser(self.plan)
+        self.grasp_G: dict[str, np.ndarray] = {}
+        self._deltas: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         self.log: list[dict[str, Any]] = []
 
     def _localiser(self, plan: Plan):
@@ -133,6 +150,7 @@ class OkamiExpert:
         errors = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
+            self._deltas.clear()
             try:
                 return self._begin(0)
             except _Unreachable as e:
@@ -172,6 +190,8 @@ class OkamiExpert:
             return self._stop(f"step {self.step_i}: not visible: {e}")
         except _Unreachable as e:
             return self._stop(f"step {self.step_i}: unreachable: {e}")
+        except _GraspFailed as e:
+            return self._stop(f"step {self.step_i}: grasp failed: {e}")
         r = self.run
         targets = ArmTargets({s: r.palm[s][r.k] for s in r.sides}, {}, {})
         t0 = time.perf_counter()
@@ -183,12 +203,40 @@ class OkamiExpert:
         self.kin.forward(self._measured_q())
         err = max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - r.palm[s][r.k][:3, 3])) for s in r.sides)
         r.ik_err_m.append(err)
-        want = r.closures[r.k]
-        self.hand_cmd = want if err < CLOSE_WHEN_WITHIN_M else np.minimum(want, self.hand_cmd)
-        r.k += 1
+        # fingers close only once the palm is at the step's final pose (the human closes on the way in;
+        # the Inspire's long fingers would knock the object over); at the end, wait for the closure
+        to_end = max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - r.palm[s][-1][:3, 3])) for s in r.sides)
+        want = r.closures[r.k].copy()
+        last = r.k == len(r.q_posture) - 1
+        if last:
+            want = np.maximum(want, r.closures[-1])
+        if to_end > CLOSE_WHEN_WITHIN_M:
+            want = np.minimum(want, np.maximum(self.hand_cmd, r.closures[0]))
+        self.hand_cmd = self.hand_cmd + np.clip(want - self.hand_cmd, -1.0, MAX_CLOSE_PER_STEP)  # wrap gently; open at once
+        behind = bool(np.any(r.closures[-1] - self.hand_cmd > 0.02))
+        if last and r.waited < MAX_WAIT_STEPS and (behind or to_end > CLOSE_WHEN_WITHIN_M):
+            r.waited += 1
+        else:
+            r.k += 1
         return np.concatenate([self.q_cmd, self.hand_cmd]).astype(np.float32)
 
     # --- one step --------------------------------------------------------------------------------
+    def _delta(self, name: str, cloud: np.ndarray, key: int, reuse: bool = False) -> np.ndarray:
+        """``T_Δ`` of ``name``, localised now — or, with ``reuse``, the last one found for it, carried
+        forward by the object's own motion since then (ground truth without vision; none with vision)."""
+        if reuse and name in self._deltas:
+            T, pose_then = self._deltas[name]
+            if not self.vision:
+                now = self.env.object_pose(name)
+                tilt = np.degrees(np.arccos(np.clip(now[:3, 2] @ pose_then[:3, 2], -1.0, 1.0)))
+                if tilt > MAX_GRASP_TILT_DEG:
+                    raise _GraspFailed(f"{name!r} tipped over by {tilt:.0f}° while being taken")
+                T = now @ np.linalg.inv(pose_then) @ T
+            return T
+        T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64), key=key)
+        self._deltas[name] = (T, self.env.object_pose(name))
+        return T
+
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:
         """The object the step's warp follows, which warp, and the plan's cloud of it at the step's start."""
         if step.segment_type == "manipulation" and step.reference_object:
@@ -201,27 +249,38 @@ class OkamiExpert:
         J, KP = step.arrays["joints_T_world"].astype(np.float64), step.arrays["hand_keypoints"].astype(np.float64)
         n = J.shape[0]
         anchor, warp, cloud = self._anchor(step)
-        T_delta = self.localiser.delta(anchor, cloud.astype(np.float64), key=i)
+        side0 = sides[0]
+        closed_at_start = float(np.mean(inspire_closures(KP[0, skeleton.HANDS.index(side0)], side0)[:4])) > HELD_CLOSURE
+        held = step.segment_type == "manipulation" and closed_at_start
+        letting_go = step.segment_type == "release" and closed_at_start and bool(self.grasp_G)
+        if held and self.method == "okami" and not step.reference_object:
+            anchor, warp, T_delta = step.target_object, "in-hand", None  # relative to where the hand holds it now
+        elif letting_go:
+            anchor, warp, T_delta = step.target_object, "in-hand", None  # the object is where the hand let it go
+        else:
+            T_delta = self._delta(anchor, cloud, i)
         q_now = self.q_cmd.copy()
         # demo palm path in the robot's frame (OKAMI: retargeted body motion; ORION: finger centroid)
         q_ret = np.zeros((n, 14))
-        palm: dict[str, np.ndarray] = {s: np.zeros((n, 4, 4)) for s in sides}
+        palm: dict[str, np.ndarray] = {s: np.tile(np.eye(4), (n, 1, 1)) for s in sides}
         human_end: dict[str, np.ndarray] = {}
         for s in sides:  # the human's palm at the step's end, in the robot palm's convention (world frame)
-            kp_end = KP[-1, skeleton.HANDS.index(s)]
-            R_h, c_h = hand_frame(kp_end, s)
+            R_h, c_h = hand_frame(KP[-1, skeleton.HANDS.index(s)], s)
             H = np.eye(4)
-            H[:3, :3], H[:3, 3] = R_h, c_h + R_h @ robot_palm_offset(kp_end, s)
+            H[:3, :3], H[:3, 3] = R_h, c_h + R_h @ robot_palm_offset(KP[:, skeleton.HANDS.index(s)], s)
             human_end[s] = H
         if self.method == "okami":
             targets = human_arm_targets(J, KP, self.ik, self.torso_R0)
             q = q_now
-            for k in range(n):
+            for k in range(n):  # body retargeting: the posture the robot's arm takes along the step
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)
                 q_ret[k] = q
-                self.kin.forward(q)
-                for s in sides:
-                    palm[s][k] = self.kin.pose(f"{s}_palm")
+            for s in sides:  # the path to warp: the human's palm in the world (the robot stands where the person stood)
+                kps = KP[:, skeleton.HANDS.index(s)]
+                off = robot_palm_offset(kps, s)
+                for k in range(n):
+                    R_h, c_h = hand_frame(kps[k], s)
+                    palm[s][k][:3, :3], palm[s][k][:3, 3] = R_h, c_h + R_h @ off
         else:
             q_ret[:] = q_now
             for s in sides:
@@ -229,18 +288,32 @@ class OkamiExpert:
                 R_h, _ = hand_frame(kp, s)
                 centroid = kp[:, 1:].mean(axis=1)  # the fingers' keypoints
                 palm[s][:, :3, :3] = R_h
-                palm[s][:, :3, 3] = centroid + np.einsum("nij,nj->ni", R_h, np.stack([robot_palm_offset(k, s) for k in kp]))
+                palm[s][:, :3, 3] = centroid + R_h @ robot_palm_offset(kp, s)
         self.kin.forward(q_now)
         m = max(1, int(round(n / self.plan.demo["fps"] * self.control_hz / self.speed)))
         warped = {}
         for s in sides:
             S = self.kin.pose(f"{s}_palm")
+            if held and self.method == "okami":
+                # the grasp G = the robot's palm in the human palm's frame, fixed when the object was taken:
+                # X(t) = H(t) · G moves the held object along the demo object's path, in the robot's actual grasp
+                H = np.tile(np.eye(4), (n, 1, 1))
+                for k in range(n):
+                    H[k, :3, :3], H[k, :3, 3] = hand_frame(KP[k, skeleton.HANDS.index(s)], s)
+                if s not in self.grasp_G:
+                    T_tgt = self._delta(step.target_object, step.arrays["target_cloud_start"], i, reuse=True)
+                    self.grasp_G[s] = np.linalg.inv(H[0]) @ np.linalg.inv(T_tgt) @ S
+                palm[s] = H @ self.grasp_G[s]
             if self.method == "orion":  # position only: keep the robot's palm orientation
                 palm[s][:, :3, :3] = S[:3, :3]
+            if T_delta is None:  # in-hand: the demo's motion from here on, relative to where the hand is
+                end = S @ np.linalg.inv(palm[s][0]) @ palm[s][-1]
+            elif (held and self.method == "okami") or self.method == "orion":
                 end = T_delta @ palm[s][-1]
             else:
                 end = T_delta @ human_end[s]
-            warped[s] = _resample_poses(warp_trajectory(palm[s], S, T_delta, T_world_end=end), m)
+            alpha = warp_weights(len(palm[s]), settle_fraction=SETTLE_FRACTION)
+            warped[s] = _resample_poses(warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end), m)
         # reachability of the step's end
         q_end = self.ik.solve(q_ret[-1], ArmTargets({s: warped[s][-1] for s in sides}, {}, {}), sides, q_posture=q_ret[-1], iters=20,
                               hand_costs=(1.0, 0.0) if self.method == "orion" else (1.0, 0.08))
@@ -248,6 +321,8 @@ class OkamiExpert:
         miss = max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - warped[s][-1][:3, 3])) for s in sides)
         if miss > UNREACHABLE_M:
             raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {miss:.3f} m")
+        if letting_go:
+            self.grasp_G.clear()
         closures = np.concatenate([inspire_closures(KP[:, skeleton.HANDS.index("right")], "right"),
                                    inspire_closures(KP[:, skeleton.HANDS.index("left")], "left")], axis=1)
         lead = max(1, int(round(THUMB_LEAD_S * self.plan.demo["fps"])))
@@ -258,6 +333,10 @@ class OkamiExpert:
 
 
 class _Unreachable(RuntimeError):
+    pass
+
+
+class _GraspFailed(RuntimeError):
     pass
 
 

@@ -26,7 +26,7 @@ SCORE_TIE: float = 0.03
 one closest to the preferred yaw wins — the smallest turn explains the view."""
 
 
-YAW_PENALTY: float = 0.15
+YAW_PENALTY: float = 0.3
 """Score lost per half-turn away from the preferred yaw: a partial view of a near-symmetric object
 (a bottle, a bowl, a box) fits several yaws almost equally; the least turn wins unless clearly worse."""
 
@@ -230,16 +230,18 @@ class GroundTruthLocaliser:
             raise ValueError(f"camera {self.camera!r} must hang off the world body")
         m.cam_pos[cam], m.cam_quat[cam] = self.T_world_camera[:3, 3], q
         m.cam_fovy[cam] = float(np.degrees(2 * np.arctan(self.size[1] / 2 / self.K[1, 1])))
+        robot = np.isin(m.geom_bodyid, e.index.robot_body_ids)
+        alpha = m.geom_rgba[robot, 3].copy()
         try:
+            m.geom_rgba[robot, 3] = 0.0  # the robot stands where the person stood: perfect perception sees through it
             mujoco.mj_camlight(m, e.data)  # the renderer reads the camera's world pose from data
             out = e.render_camera(self.camera, self.size[0], self.size[1], depth=True, segmentation=True, rgb=False)
         finally:
             m.cam_pos[cam], m.cam_quat[cam], m.cam_fovy[cam] = saved
+            m.geom_rgba[robot, 3] = alpha
             mujoco.mj_camlight(m, e.data)
         inst = e.instance_names.index(name)
-        seg = out["segmentation"]
-        mask = seg == inst
-        # the robot stands where the person stood: keep the object's pixels only (it may hide a part; the rest still fits)
+        mask = out["segmentation"] == inst
         pts = backproject(out["depth"], mask, self.K, self.T_world_camera)  # MuJoCo pixels are square: fx = fy, as in the demo
         return clean_cloud(pts, voxel_m=0.004)
 

@@ -43,10 +43,18 @@ closure (:func:`robot_palm_offset`): for an open or flat hand (a push) the palms
 
 
 def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
-    """(3,) the hand-frame offset from the human's palm centre to the robot's for (21, 3) keypoints."""
+    """(3,) the hand-frame offset from the human's palm centre to the robot's, for (21, 3) keypoints of
+    a closed hand, or for the (n, 21, 3) keypoints of a whole step: one offset for the step, from the
+    closest the hand gets to closed at either end (a reach that ends in a grasp approaches already
+    offset, a release leaves so; a push with a flat hand has none), so the palm does not slide along
+    the object while the fingers close."""
     from okami_expert.hand_retarget import inspire_closures
 
-    return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side)[:4]))
+    kp = np.asarray(kp)
+    if kp.ndim == 2:
+        return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side)[:4]))
+    ends = inspire_closures(kp[[0, -1]], side)[:, :4].mean(axis=1)
+    return HUMAN_TO_ROBOT_PALM_M * float(ends.max())
 
 
 def limb_frames(shoulder: np.ndarray, elbow: np.ndarray, wrist: np.ndarray, prev_normal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -147,6 +155,7 @@ def human_arm_targets(joints_T_world: np.ndarray, hand_keypoints: np.ndarray, ik
     out = []
     normals: dict[str, np.ndarray | None] = {s: None for s in SIDES}
     spine = J.index("spine3")
+    offsets = {side: robot_palm_offset(hand_keypoints[:, skeleton.HANDS.index(side)], side) for side in SIDES}
     for t in range(joints_T_world.shape[0]):
         dR = joints_T_world[t, spine, :3, :3] @ torso_R0.T  # lean since the first frame
         palms, uppers, fores = {}, {}, {}
@@ -155,7 +164,7 @@ def human_arm_targets(joints_T_world: np.ndarray, hand_keypoints: np.ndarray, ik
             el = joints_T_world[t, J.index(f"{side}_elbow"), :3, 3]
             kp = hand_keypoints[t, skeleton.HANDS.index(side)]
             R_h, c_h = hand_frame(kp, side)
-            c_robot_hand = c_h + R_h @ robot_palm_offset(kp, side)
+            c_robot_hand = c_h + R_h @ offsets[side]
             human_len = np.linalg.norm(el - sh) + np.linalg.norm(c_h - el)
             s = ik.arm_length_m[side] / human_len
             rel = lambda p: ik.shoulder_m[side] + s * (dR.T @ (p - sh))  # noqa: E731

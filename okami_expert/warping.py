@@ -30,11 +30,13 @@ def object_delta(T_world_object_test: np.ndarray, T_world_object_demo: np.ndarra
     return T_world_object_test @ np.linalg.inv(T_world_object_demo)
 
 
-def warp_weights(n: int, profile: str = "min_jerk") -> np.ndarray:
-    """(n,) ``α_t`` from 0 to 1: 'linear' in normalised time, or 'min_jerk' (flat at both ends)."""
+def warp_weights(n: int, profile: str = "min_jerk", settle_fraction: float = 0.0) -> np.ndarray:
+    """(n,) ``α_t`` from 0 to 1: 'linear' in normalised time, or 'min_jerk' (flat at both ends).
+    With ``settle_fraction`` > 0, α reaches 1 that share of the step before its end: the last part
+    (a grasp's final approach) then keeps the demo's motion relative to the object exactly."""
     if n == 1:
         return np.ones(1)
-    s = np.linspace(0.0, 1.0, n)
+    s = np.clip(np.linspace(0.0, 1.0, n) / max(1e-9, 1.0 - settle_fraction), 0.0, 1.0)
     if profile == "linear":
         return s
     if profile == "min_jerk":

@@ -57,3 +57,16 @@ def test_explicit_end_pose():
     W = warp_trajectory(X, S, np.eye(4), T_world_end=E)
     np.testing.assert_allclose(W[0], S, atol=1e-12)
     np.testing.assert_allclose(W[-1], E, atol=1e-12)
+
+
+def test_settled_warp_keeps_the_end_of_the_demo_relative_to_the_object():
+    X = _demo()
+    S = X[0].copy()
+    S[:3, 3] += [0.2, -0.1, 0.05]
+    D = np.eye(4)
+    D[:3, 3] = [0.03, 0.02, 0.0]
+    a = warp_weights(len(X), settle_fraction=0.4)
+    W = warp_trajectory(X, S, D, alpha=a)
+    late = a == 1.0
+    assert late.sum() >= 0.4 * len(X) - 1
+    np.testing.assert_allclose(W[late], D @ X[late], atol=1e-12)
