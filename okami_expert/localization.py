@@ -85,7 +85,7 @@ def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, ma
         d, _ = tree.query(moved + t, k=1)
         T = np.eye(4)
         T[:3, :3], T[:3, 3] = Ry, t
-        cands.append((float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, 0.05))), T))  # fitness, then closeness
+        cands.append((float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, max_corr_m))) / max_corr_m, T))  # fitness minus normalised distance
     best, _ = _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
     d, _ = tree.query(source_m @ best[:3, :3].T + best[:3, 3], k=1)
     return best, float(np.mean(d < max_corr_m))

@@ -1,0 +1,49 @@
+"""Human hand keypoints → Inspire closures and the hand frame, on the demonstrator's own hand shapes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from okami_envs.human import body_model, skeleton
+from okami_envs.human.demo_scene import DemoScene
+from okami_envs.human.demonstrator import REST_HAND, REST_WRIST_M
+from okami_envs.human.okami_release import hand_keypoints_from_joints
+from okami_envs.human.pose import HumanPoser
+from okami_envs.tasks import TASKS
+from okami_expert.hand_retarget import hand_frame, inspire_closures
+
+
+@pytest.fixture(scope="module")
+def shapes():
+    s = DemoScene(TASKS["salt"], body_model.BodyShape(1.72))
+    s.reset(0)
+    p = HumanPoser(s.human_model, s.human_data)
+    for side in ("left", "right"):
+        p.set_arm(side, REST_WRIST_M[side], REST_HAND[side])
+    out = {}
+    for shape in ("open", "flat", "power", "fist"):
+        for side in ("left", "right"):
+            p.set_hand_shape(side, "open")
+            p.set_hand_shape(side, shape)
+        out[shape] = hand_keypoints_from_joints(s.human_joint_poses()[None])[0]
+    s.close()
+    return out
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_closures_of_named_shapes(shapes, side):
+    c = {k: inspire_closures(v[skeleton.HANDS.index(side)], side) for k, v in shapes.items()}
+    np.testing.assert_allclose(c["open"], 0.0, atol=0.05)
+    assert np.all(c["flat"][:4] < 0.1)
+    assert np.all(c["power"][:4] > 0.9) and 0.3 < c["power"][4] < 0.7 and c["power"][5] > 0.8
+    assert np.all(c["fist"][:4] >= c["power"][:4])
+
+
+def test_hand_frame_matches_the_demonstrators_convention(shapes):
+    for side in ("left", "right"):
+        R, centre = hand_frame(shapes["open"][skeleton.HANDS.index(side)], side)
+        np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-9)
+        assert np.linalg.det(R) > 0.999
+        # the poser put this hand at REST_HAND: fingers and palm normal agree to a few degrees
+        assert R[:, 0] @ REST_HAND[side][:, 0] > 0.97 and R[:, 1] @ REST_HAND[side][:, 1] > 0.97
