@@ -11,8 +11,8 @@ setup:  ## create .venv from uv.lock (bootstraps uv with pip if missing)
 	@$(UV) --version >/dev/null 2>&1 || $(PY) -m pip install --quiet uv
 	$(UV) sync --frozen
 
-demo: setup  ## the main job on the bundled default
-	.venv/bin/okami-demo --task drawer --out out/demo
+demo: setup  ## the main job on the bundled default: imitate the bundled drawer demo on 50 layouts
+	.venv/bin/okami-imitate --task drawer --video out/demo/drawer.mp4 --json out/demo/drawer.json
 
 test: setup  ## fast tier plus small end-to-end cases (what CI runs)
 	.venv/bin/python -m pytest -m "not slow" -q
@@ -22,6 +22,8 @@ test-all: setup  ## every test, slow end-to-end ones included
 
 bench: setup
 	.venv/bin/python benchmarks/env_speed.py
+	.venv/bin/python benchmarks/plan_accuracy.py
+	.venv/bin/python benchmarks/expert_ik_speed.py
 
 clean:
 	rm -rf out .pytest_cache

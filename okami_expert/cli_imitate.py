@@ -34,6 +34,13 @@ def wilson_ci95(k: int, n: int) -> tuple[float, float]:
     return (max(0.0, c - h), min(1.0, c + h))
 
 
+def reason_kind(reason: str) -> str:
+    """A failure reason without its numbers, for counting ("… misses the warped end pose by # m")."""
+    import re
+
+    return re.sub(r"-?\d+(\.\d+)?", "#", reason)
+
+
 def run_episodes(task: str, plan, episodes: int, seed: int, vision: bool, method: str, video: Path | None = None,
                  video_episodes: int = 3, show_progress: bool = True) -> dict[str, Any]:
     import numpy as np
@@ -69,8 +76,9 @@ def run_episodes(task: str, plan, episodes: int, seed: int, vision: bool, method
         if reason == "time limit" and expert.done:
             reason = "plan complete, task not done"
         success = bool(info.get("is_success", False))
+        metrics = {k: round(float(v), 4) for k, v in info.items() if isinstance(v, (int, float, np.floating, np.integer, bool)) and k != "is_success"}
         rows.append({"seed": s, "success": success, "reason": "success" if success else reason, "steps": t + 1,
-                     "mirrored": bool(expert.info.get("expert_mirrored"))})
+                     "mirrored": bool(expert.info.get("expert_mirrored")), "final": metrics})
     wall = time.perf_counter() - t0
     if video and frames:
         from okami_envs.video import write_mp4
@@ -123,7 +131,7 @@ def main(argv: list[str] | None = None) -> int:
     lo, hi = res["ci95"]
     print(f"{args.method} {'with' if not args.no_vision else 'without'} vision, {args.task}: {k}/{n} = {100 * res['success_rate']:.0f}% "
           f"(95% CI {100 * lo:.0f}–{100 * hi:.0f}%), {res['wall_s']} s, IK {res['ik_ms_per_step']} ms per control step")
-    fails = collections.Counter(r["reason"] for r in res["episodes"] if not r["success"])
+    fails = collections.Counter(reason_kind(r["reason"]) for r in res["episodes"] if not r["success"])
     for reason, c in fails.most_common():
         print(f"  {c:3d} × {reason}")
     if args.video:

@@ -315,10 +315,12 @@ class OkamiExpert:
             alpha = warp_weights(len(palm[s]), settle_fraction=SETTLE_FRACTION)
             warped[s] = _resample_poses(warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end), m)
         # reachability of the step's end
-        q_end = self.ik.solve(q_ret[-1], ArmTargets({s: warped[s][-1] for s in sides}, {}, {}), sides, q_posture=q_ret[-1], iters=20,
-                              hand_costs=(1.0, 0.0) if self.method == "orion" else (1.0, 0.08))
-        self.kin.forward(q_end)
-        miss = max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - warped[s][-1][:3, 3])) for s in sides)
+        miss = np.inf
+        for q0 in (q_ret[-1], q_now):  # from the retargeted posture, and from where the arm is
+            q_end = self.ik.solve(q0, ArmTargets({s: warped[s][-1] for s in sides}, {}, {}), sides, q_posture=q0, iters=40,
+                                  hand_costs=(1.0, 0.0) if self.method == "orion" else (1.0, 0.08))
+            self.kin.forward(q_end)
+            miss = min(miss, max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - warped[s][-1][:3, 3])) for s in sides))
         if miss > UNREACHABLE_M:
             raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {miss:.3f} m")
         if letting_go:
