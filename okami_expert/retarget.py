@@ -121,7 +121,8 @@ class ArmIK:
     def solve(self, q0: np.ndarray, targets: ArmTargets, sides: tuple[str, ...], q_posture: np.ndarray | None = None,
               hand_costs: tuple[float, float] = (HAND_POSITION_COST, HAND_ORIENTATION_COST), iters: int = 4, dt: float = 0.05) -> np.ndarray:
         """Joint angles (14,) near ``q0`` meeting ``targets`` for the arms in ``sides`` (the others keep ``q0``)."""
-        cfg = pink.Configuration(self.kin.model, self.kin.data, np.asarray(q0, dtype=np.float64).copy())
+        q0 = np.clip(np.asarray(q0, dtype=np.float64), self.kin.lower, self.kin.upper)  # measured angles can sit a hair past a limit
+        cfg = pink.Configuration(self.kin.model, self.kin.data, q0.copy())
         tasks = []
         for side in sides:
             t = FrameTask(f"{side}_palm", position_cost=hand_costs[0], orientation_cost=hand_costs[1])
