@@ -18,8 +18,6 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 def main(argv: list[str] | None = None) -> int:
-    import numpy as np
-
     import okami_envs
     from okami_envs.human.record import default_demo
     from okami_expert.expert import OkamiExpert

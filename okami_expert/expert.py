@@ -35,7 +35,6 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
-from okami_envs import robot as gr1
 from okami_envs.human import skeleton
 from okami_expert.hand_retarget import hand_frame, inspire_closures
 from okami_expert.kinematics import SIDES, ArmKinematics
@@ -341,6 +340,3 @@ class _Unreachable(RuntimeError):
 class _GraspFailed(RuntimeError):
     pass
 
-
-def ready_action() -> np.ndarray:
-    return np.asarray(gr1.READY_ACTION, dtype=np.float32)

@@ -4,8 +4,8 @@ an object from where it was in the demo to where it is now.
 * :class:`VisionLocaliser` — the object's partial cloud from the robot head camera (depth +
   segmentation) is registered to the plan's cloud of the object (centroid alignment, a yaw search,
   then point-to-point ICP in open3d, projected to translation + yaw).
-* :class:`GroundTruthLocaliser` — no vision: the sim's ground-truth pose now, and the plan's cloud
-  registered to the object's own surface model (sampled from its MuJoCo geoms) for its demo pose.
+* :class:`GroundTruthLocaliser` — no vision: the object in its true state, rendered from the demo
+  camera's viewpoint with the robot hidden, registered to the plan's cloud the same way.
 
 Both raise :class:`NotVisible` when the object cannot be seen (too few points).
 """
@@ -17,7 +17,6 @@ import numpy as np
 import open3d as o3d
 from scipy.spatial import cKDTree
 
-from okami_envs import scene as okami_scene
 from okami_expert.point_clouds import backproject, clean_cloud
 
 MIN_POINTS: int = 15
@@ -89,116 +88,6 @@ def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, ma
     best, _ = _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
     d, _ = tree.query(source_m @ best[:3, :3].T + best[:3, 3], k=1)
     return best, float(np.mean(d < max_corr_m))
-
-
-def surface_model(model: mujoco.MjModel, data: mujoco.MjData, root_body: str, n_per_geom: int = 600, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """(N, 3) points and (N, 3) outward normals on the visible surfaces (geom groups 0–2) of the object
-    ``root_body`` (with its descendants), world frame, at the state in ``data``. Boxes, cylinders,
-    spheres, capsules and ellipsoids."""
-    rng = np.random.default_rng(seed)
-    bodies = set(okami_scene.bodies_of(model, root_body).tolist())
-    pts, nrm = [], []
-    for g in range(model.ngeom):
-        if model.geom_bodyid[g] not in bodies or model.geom_group[g] > 2 or model.geom_rgba[g, 3] == 0:
-            continue
-        t, s = model.geom_type[g], model.geom_size[g]
-        u = rng.uniform(-1, 1, (n_per_geom, 3))
-        if t == mujoco.mjtGeom.mjGEOM_BOX:
-            area = np.array([s[1] * s[2], s[0] * s[2], s[0] * s[1]])
-            k = rng.choice(3, n_per_geom, p=area / area.sum())
-            sign = np.sign(u[np.arange(n_per_geom), k])
-            u[np.arange(n_per_geom), k] = sign
-            local = u * s
-            normal = np.zeros((n_per_geom, 3))
-            normal[np.arange(n_per_geom), k] = sign
-        elif t in (mujoco.mjtGeom.mjGEOM_CYLINDER, mujoco.mjtGeom.mjGEOM_CAPSULE):
-            a = rng.uniform(0, 2 * np.pi, n_per_geom)
-            side = rng.uniform(size=n_per_geom) < 0.7
-            r = np.where(side, s[0], s[0] * np.sqrt(rng.uniform(size=n_per_geom)))
-            z = np.where(side, rng.uniform(-s[1], s[1], n_per_geom), np.sign(rng.uniform(-1, 1, n_per_geom)) * s[1])
-            local = np.stack([r * np.cos(a), r * np.sin(a), z], axis=1)
-            normal = np.where(side[:, None], np.stack([np.cos(a), np.sin(a), 0 * a], axis=1), np.stack([0 * a, 0 * a, np.sign(z)], axis=1))
-        elif t in (mujoco.mjtGeom.mjGEOM_SPHERE, mujoco.mjtGeom.mjGEOM_ELLIPSOID):
-            v = rng.normal(size=(n_per_geom, 3))
-            v /= np.linalg.norm(v, axis=1, keepdims=True)
-            local = v * (s if t == mujoco.mjtGeom.mjGEOM_ELLIPSOID else s[0])
-            normal = v
-        else:
-            continue
-        R = data.geom_xmat[g].reshape(3, 3)
-        pts.append(local @ R.T + data.geom_xpos[g])
-        nrm.append(normal @ R.T)
-    if not pts:
-        raise ValueError(f"object {root_body!r} has no primitive visible geoms to sample")
-    return np.concatenate(pts), np.concatenate(nrm)
-
-
-def visible(points_w: np.ndarray, normals_w: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray, size_px: tuple[int, int], tol_m: float = 0.006) -> np.ndarray:
-    """(N,) bool: the points a camera sees — facing it, and nearest along their pixel's ray (a z-buffer of
-    point splats; ``size_px`` = (width, height))."""
-    cam = T_world_camera[:3, 3]
-    facing = np.sum(normals_w * (cam - points_w), axis=1) > 0
-    T_cw = np.linalg.inv(T_world_camera)
-    pc = points_w @ T_cw[:3, :3].T + T_cw[:3, 3]
-    W, H = size_px
-    z = pc[:, 2]
-    ok = facing & (z > 0.05)
-    u = np.round(pc[:, 0] / np.maximum(z, 1e-6) * K[0, 0] + K[0, 2]).astype(int)
-    v = np.round(pc[:, 1] / np.maximum(z, 1e-6) * K[1, 1] + K[1, 2]).astype(int)
-    ok &= (u >= 0) & (u < W) & (v >= 0) & (v < H)
-    zbuf = np.full(H * W, np.inf)
-    pix = v[ok] * W + u[ok]
-    np.minimum.at(zbuf, pix, z[ok])
-    out = np.zeros(len(points_w), bool)
-    out[np.flatnonzero(ok)] = z[ok] <= zbuf[pix] + tol_m
-    return out
-
-
-def register_to_model(cloud_m: np.ndarray, model_pts: np.ndarray, model_nrm: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray,
-                      size_px: tuple[int, int], n_yaw: int = 24, max_corr_m: float = 0.015, around_yaw: float | None = None,
-                      prefer_yaw: float = 0.0) -> tuple[np.ndarray, float]:
-    """``T_world_object`` (4, 4, translation + yaw) that best explains a partial ``cloud_m`` seen by a
-    camera (``K``, ``T_world_camera``, image ``size_px``) by the object's surface model (points and normals
-    in the object frame): for each yaw hypothesis the model is cut down to what the camera would see
-    (:func:`visible`), ICP aligns the cloud to it, and the hypothesis scores by how much of the cloud it
-    explains and how much of the visible model the cloud covers."""
-    cands: list[tuple[float, np.ndarray]] = []
-    c = cloud_m.mean(axis=0)
-    crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=30)
-    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(cloud_m))
-    for th in _yaw_inits(n_yaw, around_yaw):
-        R = _yaw(th)
-        centre = c - R @ model_pts.mean(axis=0)
-        for _ in range(2):  # cull with the current hypothesis, align, repeat
-            p_w = model_pts @ R.T + centre
-            vis = visible(p_w, model_nrm @ R.T, K, T_world_camera, size_px)
-            if vis.sum() < 10:
-                break
-            tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(p_w[vis]))
-            res = o3d.pipelines.registration.registration_icp(src, tgt, 2 * max_corr_m, np.eye(4), o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
-            Tc = np.asarray(res.transformation)  # Tc · cloud ≈ model: the model moves by Tc⁻¹ (yaw part only)
-            Ry = _yaw(-np.arctan2(Tc[1, 0], Tc[0, 0]))
-            R = Ry @ R
-            centre = Ry @ (centre - Tc[:3, 3])
-        p_w = model_pts @ R.T + centre
-        vis = visible(p_w, model_nrm @ R.T, K, T_world_camera, size_px)
-        if vis.sum() < 10:
-            continue
-        d_fwd, _ = cKDTree(p_w[vis]).query(cloud_m, k=1)
-        d_bwd, _ = cKDTree(cloud_m).query(p_w[vis], k=1)
-        T = np.eye(4)
-        T[:3, :3], T[:3, 3] = R, centre
-        cands.append((float(np.mean(d_fwd < max_corr_m) + np.mean(d_bwd < max_corr_m)) / 2, T))
-    if not cands:
-        return np.eye(4), 0.0
-    return _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
-
-
-def _pose_xy_yaw(T: np.ndarray) -> np.ndarray:
-    out = np.eye(4)
-    out[:3, :3] = _yaw(np.arctan2(T[1, 0], T[0, 0]))
-    out[:3, 3] = T[:3, 3]
-    return out
 
 
 class GroundTruthLocaliser:

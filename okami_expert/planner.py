@@ -187,7 +187,7 @@ class Planner:
                 "hand_keypoints": kps[s["start"] : s["end"] + 1].astype(np.float32),
             }
             steps.append(step)
-        moved = {n for s in steps for n in s_movers(steps_raw, s)}
+        moved = {n for s in steps_raw for n in s["movers"]}
         refs = {s.reference_object for s in steps if s.reference_object}
         relevant = self.identifier.task_relevant(evidence, sorted(moved), sorted(refs))
         objects = {
@@ -336,13 +336,6 @@ class Planner:
             if t < s["start"] and path <= cfg.lookback_path_m:
                 prev["end"], s["start"] = t - 1, t
         return steps
-
-
-def s_movers(steps_raw: list[dict[str, Any]], step: PlanStep) -> list[str]:
-    for s in steps_raw:
-        if s["start"] == step.start_frame:
-            return s["movers"]
-    return []
 
 
 HIDDEN_GAP_M: float = 0.005
