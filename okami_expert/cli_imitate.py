@@ -60,7 +60,6 @@ def run_episodes(task: str, plan, episodes: int, seed: int, vision: bool, method
         s = seed + ep
         obs, info = env.reset(seed=s)
         expert.reset(obs)
-        reason = "time limit"
         for t in range(max_steps):
             obs, _, terminated, truncated, info = env.step(expert.act(obs))
             if video and ep < video_episodes and t % 2 == 0:
@@ -72,9 +71,7 @@ def run_episodes(task: str, plan, episodes: int, seed: int, vision: bool, method
                 reason = expert.reason
                 break
         else:
-            reason = "time limit" if not expert.done else "plan complete, task not done"
-        if reason == "time limit" and expert.done:
-            reason = "plan complete, task not done"
+            reason = "plan complete, task not done" if expert.done else "time limit"
         success = bool(info.get("is_success", False))
         metrics = {k: round(float(v), 4) for k, v in info.items() if isinstance(v, (int, float, np.floating, np.integer, bool)) and k != "is_success"}
         rows.append({"seed": s, "success": success, "reason": "success" if success else reason, "steps": t + 1,

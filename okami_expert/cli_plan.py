@@ -44,7 +44,8 @@ def main(argv: list[str] | None = None) -> int:
 
             identifier = VLMObjectIdentifier()
         t0 = time.perf_counter()
-        plan = Planner(identifier=identifier).plan_file(demo_path)
+        demo = read_demo(demo_path)
+        plan = Planner(identifier=identifier).plan_file(demo_path, demo=demo)
         dt = time.perf_counter() - t0
         if args.vlm:
             plan.info["vlm_log"] = identifier.log
@@ -53,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
             from okami_expert.plan_figures import contact_sheet, speed_plot
 
             speed_plot(plan, args.out / "speed.png")
-            contact_sheet(plan, read_demo(demo_path), args.out / "keyframes.png")
+            contact_sheet(plan, demo, args.out / "keyframes.png")
     except (DemoFileError, MasksMissing, VLMNotConfigured, VLMError, ValueError) as e:
         print(f"okami-plan: {e}", file=sys.stderr)
         return 2

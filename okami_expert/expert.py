@@ -45,6 +45,7 @@ from okami_expert.warping import warp_trajectory, warp_weights
 
 METHODS: tuple[str, ...] = ("okami", "orion")
 UNREACHABLE_M: float = 0.07
+"""A warped end pose the IK misses by more than this is unreachable."""
 CLOSE_WHEN_WITHIN_M: float = 0.008
 """The fingers close only while the palm is this close to the step's final pose; at the step's end the
 robot waits (up to ``MAX_WAIT_STEPS``) for its palm to arrive and its fingers to close."""
@@ -58,10 +59,6 @@ HELD_CLOSURE: float = 0.5
 SETTLE_FRACTION: float = 0.35
 """The warp is complete this share of a step before its end, so a final approach follows the demo's
 motion relative to the object (a start offset still fading out would sweep the hand into the bottle)."""
-THUMB_LEAD_S: float = 0.0
-"""The Inspire thumb turns across the palm ahead of the human's opposition by this much: it must be
-in place before the fingers wrap an object, where a human thumb turns while closing."""
-"""A warped end pose the IK misses by more than this is unreachable."""
 
 
 @dataclass
@@ -76,6 +73,17 @@ class _StepRun:
     k: int = 0
     waited: int = 0
     ik_err_m: list[float] = field(default_factory=list)
+
+
+def _hand_poses(kps: np.ndarray, side: str, offset_m: np.ndarray = np.zeros(3), centre: np.ndarray | None = None) -> np.ndarray:
+    """(n, 4, 4) world poses of a human hand from (n, 21, 3) keypoints: the hand frame
+    (:func:`~okami_expert.hand_retarget.hand_frame`) at the palm centre (or ``centre`` (n, 3)), moved by
+    ``offset_m`` in the hand frame."""
+    R, c = hand_frame(kps, side)
+    out = np.tile(np.eye(4), (len(kps), 1, 1))
+    out[:, :3, :3] = R
+    out[:, :3, 3] = (c if centre is None else centre) + R @ offset_m
+    return out
 
 
 def _resample_poses(X: np.ndarray, n: int) -> np.ndarray:
@@ -220,7 +228,7 @@ class OkamiExpert:
         return np.concatenate([self.q_cmd, self.hand_cmd]).astype(np.float32)
 
     # --- one step --------------------------------------------------------------------------------
-    def _delta(self, name: str, cloud: np.ndarray, key: int, reuse: bool = False) -> np.ndarray:
+    def _delta(self, name: str, cloud: np.ndarray, reuse: bool = False) -> np.ndarray:
         """``T_Δ`` of ``name``, localised now — or, with ``reuse``, the last one found for it, carried
         forward by the object's own motion since then (ground truth without vision; none with vision)."""
         if reuse and name in self._deltas:
@@ -232,7 +240,7 @@ class OkamiExpert:
                     raise _GraspFailed(f"{name!r} tipped over by {tilt:.0f}° while being taken")
                 T = now @ np.linalg.inv(pose_then) @ T
             return T
-        T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64), key=key)
+        T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
         self._deltas[name] = (T, self.env.object_pose(name))
         return T
 
@@ -257,37 +265,23 @@ class OkamiExpert:
         elif letting_go:
             anchor, warp, T_delta = step.target_object, "in-hand", None  # the object is where the hand let it go
         else:
-            T_delta = self._delta(anchor, cloud, i)
+            T_delta = self._delta(anchor, cloud)
         q_now = self.q_cmd.copy()
-        # demo palm path in the robot's frame (OKAMI: retargeted body motion; ORION: finger centroid)
-        q_ret = np.zeros((n, 14))
-        palm: dict[str, np.ndarray] = {s: np.tile(np.eye(4), (n, 1, 1)) for s in sides}
-        human_end: dict[str, np.ndarray] = {}
-        for s in sides:  # the human's palm at the step's end, in the robot palm's convention (world frame)
-            R_h, c_h = hand_frame(KP[-1, skeleton.HANDS.index(s)], s)
-            H = np.eye(4)
-            H[:3, :3], H[:3, 3] = R_h, c_h + R_h @ robot_palm_offset(KP[:, skeleton.HANDS.index(s)], s)
-            human_end[s] = H
+        # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention
+        q_ret = np.tile(q_now, (n, 1))
+        palm: dict[str, np.ndarray] = {}
+        for s in sides:
+            kps = KP[:, skeleton.HANDS.index(s)]
+            if self.method == "okami":
+                palm[s] = _hand_poses(kps, s, robot_palm_offset(kps, s))
+            else:  # ORION: the fingers' keypoint centroid
+                palm[s] = _hand_poses(kps, s, robot_palm_offset(kps, s), centre=kps[:, 1:].mean(axis=1))
         if self.method == "okami":
             targets = human_arm_targets(J, KP, self.ik, self.torso_R0)
             q = q_now
             for k in range(n):  # body retargeting: the posture the robot's arm takes along the step
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)
                 q_ret[k] = q
-            for s in sides:  # the path to warp: the human's palm in the world (the robot stands where the person stood)
-                kps = KP[:, skeleton.HANDS.index(s)]
-                off = robot_palm_offset(kps, s)
-                for k in range(n):
-                    R_h, c_h = hand_frame(kps[k], s)
-                    palm[s][k][:3, :3], palm[s][k][:3, 3] = R_h, c_h + R_h @ off
-        else:
-            q_ret[:] = q_now
-            for s in sides:
-                kp = KP[:, skeleton.HANDS.index(s)]
-                R_h, _ = hand_frame(kp, s)
-                centroid = kp[:, 1:].mean(axis=1)  # the fingers' keypoints
-                palm[s][:, :3, :3] = R_h
-                palm[s][:, :3, 3] = centroid + R_h @ robot_palm_offset(kp, s)
         self.kin.forward(q_now)
         m = max(1, int(round(n / self.plan.demo["fps"] * self.control_hz / self.speed)))
         warped = {}
@@ -296,21 +290,17 @@ class OkamiExpert:
             if held and self.method == "okami":
                 # the grasp G = the robot's palm in the human palm's frame, fixed when the object was taken:
                 # X(t) = H(t) · G moves the held object along the demo object's path, in the robot's actual grasp
-                H = np.tile(np.eye(4), (n, 1, 1))
-                for k in range(n):
-                    H[k, :3, :3], H[k, :3, 3] = hand_frame(KP[k, skeleton.HANDS.index(s)], s)
+                H = _hand_poses(KP[:, skeleton.HANDS.index(s)], s)
                 if s not in self.grasp_G:
-                    T_tgt = self._delta(step.target_object, step.arrays["target_cloud_start"], i, reuse=True)
+                    T_tgt = self._delta(step.target_object, step.arrays["target_cloud_start"], reuse=True)
                     self.grasp_G[s] = np.linalg.inv(H[0]) @ np.linalg.inv(T_tgt) @ S
                 palm[s] = H @ self.grasp_G[s]
             if self.method == "orion":  # position only: keep the robot's palm orientation
                 palm[s][:, :3, :3] = S[:3, :3]
             if T_delta is None:  # in-hand: the demo's motion from here on, relative to where the hand is
                 end = S @ np.linalg.inv(palm[s][0]) @ palm[s][-1]
-            elif (held and self.method == "okami") or self.method == "orion":
+            else:  # the demo's end pose, moved with the anchor object
                 end = T_delta @ palm[s][-1]
-            else:
-                end = T_delta @ human_end[s]
             alpha = warp_weights(len(palm[s]), settle_fraction=SETTLE_FRACTION)
             warped[s] = _resample_poses(warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end), m)
         # reachability of the step's end
@@ -326,10 +316,6 @@ class OkamiExpert:
             self.grasp_G.clear()
         closures = np.concatenate([inspire_closures(KP[:, skeleton.HANDS.index("right")], "right"),
                                    inspire_closures(KP[:, skeleton.HANDS.index("left")], "left")], axis=1)
-        lead = max(1, int(round(THUMB_LEAD_S * self.plan.demo["fps"])))
-        for col in (5, 11):  # thumb rotation leads
-            c = closures[:, col].copy()
-            closures[:, col] = [c[k : k + lead].max() for k in range(n)]
         return _StepRun(i, sides, warped, _resample(q_ret, m), _resample(closures, m), anchor, warp)
 
 

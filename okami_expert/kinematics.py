@@ -25,6 +25,7 @@ import numpy as np
 import pinocchio as pin
 
 from okami_envs import robot as gr1
+from okami_envs.tasks.base import quat_to_mat
 
 SIDES: tuple[str, ...] = ("right", "left")
 ARM_JOINTS: tuple[str, ...] = tuple(gr1.RIGHT_ARM_JOINTS) + tuple(gr1.LEFT_ARM_JOINTS)
@@ -33,12 +34,6 @@ FINGER_BASE_SITES = ("index_proximal", "middle_proximal", "ring_proximal", "pink
 
 def _se3(R: np.ndarray, p: np.ndarray) -> pin.SE3:
     return pin.SE3(np.asarray(R, dtype=np.float64), np.asarray(p, dtype=np.float64))
-
-
-def _quat_mat(q: np.ndarray) -> np.ndarray:
-    R = np.zeros(9)
-    mujoco.mju_quat2Mat(R, q)
-    return R.reshape(3, 3)
 
 
 @dataclass
@@ -66,7 +61,7 @@ class ArmKinematics:
             if parent not in placed:
                 continue
             jp, T_jp = placed[parent]
-            T = T_jp * _se3(_quat_mat(m.body_quat[b]), m.body_pos[b])
+            T = T_jp * _se3(quat_to_mat(m.body_quat[b]), m.body_pos[b])
             joints = list(range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b])) if m.body_jntnum[b] > 0 else []
             mine = [j for j in joints if j in arm]
             if mine:
@@ -101,7 +96,7 @@ class ArmKinematics:
             frame_ids[f"{side}_elbow"] = add(f"{side}_elbow", m.body(f"robot0_{s}_lower_arm_pitch").id, pin.SE3.Identity())
             w = m.site(f"gripper0_{side}_grip_site").id
             wb = int(m.site_bodyid[w])
-            T_b_w = _se3(_quat_mat(m.site_quat[w]), m.site_pos[w])
+            T_b_w = _se3(quat_to_mat(m.site_quat[w]), m.site_pos[w])
             frame_ids[f"{side}_wrist"] = add(f"{side}_wrist", wb, T_b_w)
             # the hand frame from the finger-base sites, in the wrist site's frame (hand as in `d`)
             R_w = d.site_xmat[w].reshape(3, 3)

@@ -17,6 +17,7 @@ import numpy as np
 import open3d as o3d
 from scipy.spatial import cKDTree
 
+from okami_envs.geometry import rotation_about
 from okami_expert.point_clouds import backproject, clean_cloud
 
 MIN_POINTS: int = 15
@@ -44,8 +45,8 @@ class NotVisible(RuntimeError):
 
 
 def _yaw(theta: float) -> np.ndarray:
-    c, s = np.cos(theta), np.sin(theta)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    """3×3 rotation about world z."""
+    return rotation_about(np.array([0.0, 0.0, 1.0]), theta)
 
 
 def _yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:
@@ -103,7 +104,6 @@ class GroundTruthLocaliser:
         self.size = (int(demo_size_px[0]), int(demo_size_px[1]))
         self.camera = camera
         self.last_fitness: dict[str, float] = {}
-        self._last: dict[str, np.ndarray] = {}
 
     def rendered_cloud(self, name: str) -> np.ndarray:
         """The object's cloud as the demo camera would see it now (the robot not drawn)."""
@@ -134,7 +134,7 @@ class GroundTruthLocaliser:
         pts = backproject(out["depth"], mask, self.K, self.T_world_camera)  # MuJoCo pixels are square: fx = fy, as in the demo
         return clean_cloud(pts, voxel_m=0.004)
 
-    def delta(self, name: str, demo_cloud_m: np.ndarray, key: int = 0, obs=None) -> np.ndarray:
+    def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
         if len(demo_cloud_m) < MIN_POINTS:
             raise NotVisible(f"the plan's cloud of {name!r} has {len(demo_cloud_m)} points")
         now = self.rendered_cloud(name)
@@ -148,9 +148,8 @@ class GroundTruthLocaliser:
 class VisionLocaliser:
     """The head camera's view of the object registered to the plan's cloud of it."""
 
-    def __init__(self, env, min_fitness: float = 0.3) -> None:
+    def __init__(self, env) -> None:
         self.env = env
-        self.min_fitness = min_fitness
         self.last_fitness: dict[str, float] = {}
         self._last: dict[str, np.ndarray] = {}
 
@@ -162,7 +161,7 @@ class VisionLocaliser:
         pts = backproject(out["depth"], out["segmentation"] == inst, cam.K, cam.T_world_camera)
         return clean_cloud(pts, voxel_m=0.004)
 
-    def delta(self, name: str, demo_cloud_m: np.ndarray, key: int = 0, obs=None) -> np.ndarray:
+    def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
         test = self.observed_cloud(name)
         if len(test) < MIN_POINTS:
             raise NotVisible(f"{name!r} is not visible to the head camera ({len(test)} points)")

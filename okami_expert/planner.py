@@ -95,13 +95,16 @@ class Planner:
         self.tracker = tracker or LucasKanadeTracker()
 
     # --- entry points -----------------------------------------------------------------------------
-    def plan_file(self, path: str | Path) -> Plan:
-        t0 = time.perf_counter()
-        demo = read_demo(path)
-        t_read = time.perf_counter() - t0
+    def plan_file(self, path: str | Path, demo: HumanDemo | None = None) -> Plan:
+        """Plan the demo file ``path`` (``demo``: the file already read by the caller, so it is not read twice)."""
+        timing = {}
+        if demo is None:
+            t0 = time.perf_counter()
+            demo = read_demo(path)
+            timing["read"] = round(time.perf_counter() - t0, 3)
         plan = self.plan(demo, source=str(path))
         plan.demo["sha256"] = _sha256(path)
-        plan.info["timing_s"] = {"read": round(t_read, 3), **plan.info["timing_s"]}
+        plan.info["timing_s"] = {**timing, **plan.info["timing_s"]}
         return plan
 
     def plan(self, demo: HumanDemo, source: str = "<memory>") -> Plan:
@@ -158,8 +161,7 @@ class Planner:
         lap("changepoints")
 
         clouds = _Clouds(demo, candidates, cfg.voxel_m)
-        self._kps = kps
-        pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds, rest)
+        pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds, rest, kps)
         steps_raw = self._group(pieces, clouds, list(candidates))
         steps_raw = self._start_with_stroke(steps_raw, hand_speed, hand_pos, valleys, rest)
         lap("labelling")
@@ -208,7 +210,7 @@ class Planner:
         )
 
     # --- labelling --------------------------------------------------------------------------------
-    def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds, rest) -> list[_Piece]:
+    def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds, rest, kps) -> list[_Piece]:
         cfg = self.cfg
         bounds = [0] + list(cuts) + [T]
         pieces = []
@@ -221,7 +223,7 @@ class Planner:
                     continue
                 share = clouds.moved_share(n, a, e, cfg.moved_m)
                 moved = share >= cfg.moved_of_part * part or (np.isnan(share) and obj_speed[a:b, k].mean() > cfg.hand_moving_m_s)
-                if moved and self._in_hand(n, a, e, clouds):
+                if moved and self._in_hand(n, a, e, clouds, kps):
                     movers.append(n)
             if movers:
                 k = [obj_names.index(n) for n in movers]
@@ -246,14 +248,14 @@ class Planner:
                 p.end_relation = self._end_relation(p.target, p.start, p.end, clouds, obj_names)
         return merged
 
-    def _in_hand(self, name: str, a: int, e: int, clouds, n_samples: int = 6) -> bool:
+    def _in_hand(self, name: str, a: int, e: int, clouds, kps: np.ndarray, n_samples: int = 6) -> bool:
         """Was ``name`` at a hand for a fair share of frames a…e? Objects move because hands move them; a
         ball knocked off and rolling away, or one carried by another object, is not manipulated."""
         frames = np.unique(np.linspace(a, e, n_samples).round().astype(int))
         near = 0
         for t in frames:
             pts = clouds.get(name, int(t), clean=False)
-            if len(pts) and cKDTree(pts).query(self._kps[t].reshape(-1, 3), k=1)[0].min() < self.cfg.hand_contact_m:
+            if len(pts) and cKDTree(pts).query(kps[t].reshape(-1, 3), k=1)[0].min() < self.cfg.hand_contact_m:
                 near += 1
         return near >= max(1, int(np.ceil(self.cfg.in_hand_share * len(frames))))
 
@@ -324,10 +326,10 @@ class Planner:
         before the drawer moves): move its start back to that stroke's onset, if the stroke is short."""
         cfg = self.cfg
         vset = set(valleys)
+        lead = hand_speed.max(axis=1)
         for prev, s in zip(steps[:-1], steps[1:]):
             if s["segment"] != "manipulation" or prev["segment"] != "reach":
                 continue
-            lead = hand_speed.max(axis=1)
             t = s["start"]  # back through the stroke, and down its smooth start
             while t - 1 > prev["start"] and (t - 1) not in vset and (lead[t - 1] > rest or 0.1 * rest < lead[t - 1] < lead[t]):
                 t -= 1
@@ -349,6 +351,7 @@ class _Clouds:
     def __init__(self, demo: HumanDemo, ids: dict[str, int], voxel_m: float) -> None:
         self.demo, self.ids, self.voxel_m = demo, ids, voxel_m
         self._cache: dict[tuple[str, int], np.ndarray] = {}
+        self._moving_part: dict[str, float] = {}
 
     def get(self, name: str | None, t: int, clean: bool = True) -> np.ndarray:
         """The cloud of ``name`` in frame ``t``: voxel-downsampled, and outlier-filtered when ``clean``
@@ -374,12 +377,11 @@ class _Clouds:
     def moving_part(self, name: str, step: int = 5) -> float:
         """The largest share of ``name``'s points ever moved from where they were in frame 0: 1 for an
         object carried away, the drawer's share of a cabinet, 0 for an object that never moves."""
-        key = ("part:" + name, 0)
-        if key not in self._cache:
+        if name not in self._moving_part:
             T = self.demo.n_frames
             shares = [self.moved_share(name, 0, t, MOVED_M) for t in range(step, T, step)]
-            self._cache[key] = float(np.nanmax(shares)) if np.isfinite(shares).any() else 0.0
-        return self._cache[key]
+            self._moving_part[name] = float(np.nanmax(shares)) if np.isfinite(shares).any() else 0.0
+        return self._moving_part[name]
 
     def moved_share(self, name: str, a: int, b: int, moved_m: float) -> float:
         """Share of ``name``'s points that moved between frames ``a`` and ``b`` by more than ``moved_m``.

@@ -27,7 +27,7 @@ from pink.tasks import FrameTask, PostureTask
 
 from okami_envs import robot as gr1
 from okami_envs.human import skeleton
-from okami_expert.hand_retarget import hand_frame
+from okami_expert.hand_retarget import hand_frame, inspire_closures
 from okami_expert.kinematics import SIDES, ArmKinematics
 
 HAND_POSITION_COST, HAND_ORIENTATION_COST = 1.0, 0.08
@@ -48,8 +48,6 @@ def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
     closest the hand gets to closed at either end (a reach that ends in a grasp approaches already
     offset, a release leaves so; a push with a flat hand has none), so the palm does not slide along
     the object while the fingers close."""
-    from okami_expert.hand_retarget import inspire_closures
-
     kp = np.asarray(kp)
     if kp.ndim == 2:
         return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side)[:4]))
@@ -116,7 +114,6 @@ class ArmIK:
         kin.forward(q_ready)
         for side in SIDES:
             self.shoulder_m[side] = kin.pose(f"{side}_shoulder")[:3, 3].copy()
-        self.n_solves = 0
 
     def solve(self, q0: np.ndarray, targets: ArmTargets, sides: tuple[str, ...], q_posture: np.ndarray | None = None,
               hand_costs: tuple[float, float] = (HAND_POSITION_COST, HAND_ORIENTATION_COST), iters: int = 4, dt: float = 0.05) -> np.ndarray:
@@ -142,7 +139,6 @@ class ArmIK:
             v = pink.solve_ik(cfg, tasks, dt, solver=self.solver, limits=self.limits, safety_break=False)
             v[frozen] = 0.0
             cfg.integrate_inplace(v, dt)
-            self.n_solves += 1
         q = cfg.q.copy()
         q[frozen] = q_keep
         return np.clip(q, self.kin.lower, self.kin.upper)

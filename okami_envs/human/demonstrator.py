@@ -72,7 +72,7 @@ class Recorder:
         self.lean = 0.0
         self.frames: list[dict[str, np.ndarray]] = []
         self.joints: list[np.ndarray] = []
-        tracked_names = list(scene.task.object_names) + [d["name"] for d in getattr(scene, "distractors", [])]
+        tracked_names = list(scene.task.object_names) + [d["name"] for d in scene.distractors]
         self._tracked = np.concatenate([okami_scene.bodies_of(scene.model, n) for n in tracked_names])
         self.object_pos: list[np.ndarray] = []
         self.welds: dict[tuple[str, str], int] = {}
