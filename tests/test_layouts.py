@@ -1,5 +1,6 @@
 """Layout randomisation: over 200 seeded layouts per task every task object is seen by the head camera
-and the point a hand must reach (grasp or push point) is reachable by IK."""
+and every point a hand must reach (grasp, pour or push point) is reachable by IK for the hand that
+reaches it (the salt pour by the arm carrying the bottle)."""
 
 from __future__ import annotations
 
@@ -25,14 +26,16 @@ def test_200_layouts_visible_and_reachable(envs, task):
             px = int(np.count_nonzero(seg == env.instance_names.index(n)))
             min_pixels[n] = min(min_pixels[n], px)
             xy[n].append(env.object_pose(n)[:2, 3])
-        for name, p in env.task.interaction_points(env.model, env.data).items():
-            side = "right" if p[1] < 0 else "left"
+        points = env.task.interaction_points(env.model, env.data)
+        sides = env.task.interaction_sides(points)
+        for name, p in points.items():
+            side = sides[name]
             res = ik.solve_points_ik(env.model, env.data, side, {ik.KNUCKLE_SITES[side]: p}, iters=100)
             worst_ik = max(worst_ik, res.err_m)
             assert res.err_m < 0.01, f"seed {seed}: {name} at {p.round(3)} unreachable ({res.err_m:.3f} m)"
     for n, px in min_pixels.items():
         assert px > MIN_PIXELS, f"{n}: only {px} pixels in some layout"
-    # the layouts really are spread out: ≥ 8 cm in x and ≥ 18 cm in y for every object
+    # the layouts really are spread out: ≥ 8 cm in x and ≥ 12 cm in y for every object
     for n, pts in xy.items():
         pts = np.array(pts)
-        assert np.ptp(pts[:, 0]) > 0.08 and np.ptp(pts[:, 1]) > 0.18, (n, np.ptp(pts, axis=0))
+        assert np.ptp(pts[:, 0]) > 0.08 and np.ptp(pts[:, 1]) > 0.12, (n, np.ptp(pts, axis=0))

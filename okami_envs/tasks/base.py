@@ -95,6 +95,11 @@ class Task(ABC):
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """World points (metres) a hand must reach to do the task, keyed 'object/what' (e.g. a grasp point)."""
 
+    def interaction_sides(self, points: dict[str, np.ndarray]) -> dict[str, str]:
+        """The hand ('right' or 'left') that reaches each of :meth:`interaction_points`: by default the
+        one on the point's side of the robot (world y < 0 is the robot's right)."""
+        return {name: "right" if p[1] < 0 else "left" for name, p in points.items()}
+
     def human_demo_script(self, scene) -> list:
         """The person's demonstration as a list of :class:`okami_envs.human.subgoals.Subgoal`, relative to
         the objects of the laid-out ``scene`` (a :class:`okami_envs.human.demo_scene.DemoScene`)."""

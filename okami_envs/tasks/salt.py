@@ -67,11 +67,14 @@ class SaltTask(Task):
         objects.add_grains(spec, "grain", N_GRAINS, (0.97, 0.97, 0.97, 1))
 
     def placements(self) -> dict[str, Placement]:
-        """Bottle on the robot's right, bowl centre-left; both ±7–9 cm in x, ±10–12 cm in y, any yaw."""
+        """Bottle on the robot's right, bowl in front of the robot's centre; ±7–9 cm in x, ±6.5–10 cm in y,
+        any yaw. The bowl stays within the pour reach of the right arm, which carries the bottle there:
+        a bowl further left than y = 0.05 m puts the pour pose out of the GR1's reach (shoulder roll
+        stops at 0), though a person standing in the robot's place reaches it."""
         bottle, bowl = self.params["bottle"], self.params["bowl"]
         return {
             "bottle": Placement((-0.32, -0.18), (-0.30, -0.10), (-np.pi, np.pi), bottle.radius_m + 0.03),
-            "bowl": Placement((-0.30, -0.14), (-0.06, 0.18), (-np.pi, np.pi), bowl.radius_m + 0.01),
+            "bowl": Placement((-0.30, -0.14), (-0.08, 0.05), (-np.pi, np.pi), bowl.radius_m + 0.01),
         }
 
     def bind(self, model: mujoco.MjModel) -> None:
@@ -159,7 +162,7 @@ class SaltTask(Task):
         # pour: turn the forearm (about the fingers' axis) so the lid tips towards the bowl
         to_bowl = bowl - c
         to_bowl[2] = 0.0
-        turn = -np.sign(np.cross(f, to_bowl) @ up) or -1.0
+        turn = np.sign(np.cross(f, to_bowl) @ up) or 1.0  # +1: the bowl is to the left of the fingers
         theta = np.deg2rad(115.0) * turn
         rot = rotation_about(f, -theta)
         R_pour = rot @ R
@@ -183,6 +186,11 @@ class SaltTask(Task):
             Subgoal("transport", "right", grasp + 0.003 * up, R, "power", 0.8, "manipulation", "bottle", None, pause_s=0.2, detach="bottle"),
             Subgoal("release", "right", pre + 0.05 * up, R, "open", 1.0, "release", "bottle"),
         ]
+
+    def interaction_sides(self, points: dict[str, np.ndarray]) -> dict[str, str]:
+        """The hand that takes the bottle also pours: both points belong to the bottle's side."""
+        side = "right" if points["bottle/grasp"][1] < 0 else "left"
+        return {name: side for name in points}
 
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """The bottle's grasp point (its axis at 45% height) and the pour point 15 cm above the bowl."""
