@@ -7,6 +7,11 @@ an object from where it was in the demo to where it is now.
 * :class:`GroundTruthLocaliser` — no vision: the object in its true state, rendered from the demo
   camera's viewpoint with the robot hidden, registered to the plan's cloud the same way.
 
+An object symmetric about a vertical axis (a bottle, a bowl, a cup: :func:`vertical_axis`) has no
+observable yaw: registering two partial views of it from different viewpoints turns it by the angle
+between the viewpoints (measured: 60–180° under vision), which would swing a warped pour pose round
+the bowl. Such an object is localised by its axis alone (:func:`register`): translation, no turn.
+
 Both raise :class:`NotVisible` when the object cannot be seen (too few points).
 """
 
@@ -15,6 +20,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 import open3d as o3d
+from scipy.optimize import least_squares
 from scipy.spatial import cKDTree
 
 from okami_envs.geometry import rotation_about
@@ -56,39 +62,157 @@ def _yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(
     return around + np.linspace(-window_rad, window_rad, 5)
 
 
-def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, max_corr_m: float = 0.02, iters: int = 30,
-                 around_yaw: float | None = None, prefer_yaw: float = 0.0) -> tuple[np.ndarray, float]:
-    """(4, 4) translation + yaw taking ``source`` (N, 3) onto ``target`` (M, 3), and its fitness (share of
-    source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
-    near this yaw (a previous estimate), not the full circle."""
+def _icp_yaw(source_m: np.ndarray, target_m: np.ndarray, T0: np.ndarray, max_corr_m: float, iters: int,
+             tree: cKDTree | None = None) -> tuple[np.ndarray, float]:
+    """Point-to-point ICP (open3d) from ``T0``, projected to translation + yaw; the result (4, 4) and its
+    score (share of source points within ``max_corr_m`` minus their normalised mean distance)."""
     src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source_m))
     tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target_m))
+    tree = cKDTree(target_m) if tree is None else tree
+    crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters)
+    res = o3d.pipelines.registration.registration_icp(src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
+    R = np.asarray(res.transformation)[:3, :3]
+    Ry = _yaw(np.arctan2(R[1, 0], R[0, 0]))
+    moved = source_m @ Ry.T
+    t = np.asarray(res.transformation)[:3, 3]
+    for _ in range(3):  # re-fit the translation for the yaw-only rotation
+        d, idx = tree.query(moved + t, k=1)
+        near = d < 2 * max_corr_m
+        if near.sum() < 3:
+            break
+        t = np.mean(target_m[idx[near]] - moved[near], axis=0)
+    d, _ = tree.query(moved + t, k=1)
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = Ry, t
+    return T, float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, max_corr_m))) / max_corr_m
+
+
+def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, max_corr_m: float = 0.02, iters: int = 30,
+                 around_yaw: float | None = None, prefer_yaw: float = 0.0, source_eye_m: np.ndarray | None = None,
+                 target_eye_m: np.ndarray | None = None) -> tuple[np.ndarray, float]:
+    """(4, 4) translation + yaw taking ``source`` (N, 3) onto ``target`` (M, 3), and its fitness (share of
+    source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
+    near this yaw (a previous estimate), not the full circle. With the two cameras' positions, every
+    hypothesis is refined and scored on the surfaces both cameras see (:func:`refine_mutually_visible`)."""
     cs, ct = source_m.mean(axis=0), target_m.mean(axis=0)
     tree = cKDTree(target_m)
+    mutual = None
+    if source_eye_m is not None and target_eye_m is not None:
+        mutual = _MutualView(source_m, target_m, np.asarray(source_eye_m, dtype=np.float64), np.asarray(target_eye_m, dtype=np.float64))
     cands: list[tuple[float, np.ndarray]] = []
-    crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters)
     for th in _yaw_inits(n_yaw, around_yaw):
         T0 = np.eye(4)
         T0[:3, :3] = _yaw(th)
         T0[:3, 3] = ct - _yaw(th) @ cs
-        res = o3d.pipelines.registration.registration_icp(src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
-        R = np.asarray(res.transformation)[:3, :3]
-        Ry = _yaw(np.arctan2(R[1, 0], R[0, 0]))
-        moved = source_m @ Ry.T
-        t = np.asarray(res.transformation)[:3, 3]
-        for _ in range(3):  # re-fit the translation for the yaw-only rotation
-            d, idx = tree.query(moved + t, k=1)
-            near = d < 2 * max_corr_m
-            if near.sum() < 3:
-                break
-            t = np.mean(target_m[idx[near]] - moved[near], axis=0)
-        d, _ = tree.query(moved + t, k=1)
-        T = np.eye(4)
-        T[:3, :3], T[:3, 3] = Ry, t
-        cands.append((float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, max_corr_m))) / max_corr_m, T))  # fitness minus normalised distance
+        T, score = _icp_yaw(source_m, target_m, T0, max_corr_m, iters, tree)
+        if mutual is not None:
+            T, score = mutual.refine(T, max_corr_m=max_corr_m)
+        cands.append((score, T))
     best, _ = _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
     d, _ = tree.query(source_m @ best[:3, :3].T + best[:3, 3], k=1)
     return best, float(np.mean(d < max_corr_m))
+
+
+def _normals_towards(cloud_m: np.ndarray, eye_m: np.ndarray) -> np.ndarray:
+    """(N, 3) unit surface normals of a cloud (open3d, 3 cm neighbourhoods: a far camera's cloud comes in
+    rows ~1 cm apart, too sparse for smaller ones), turned towards the camera at ``eye_m``."""
+    pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(cloud_m, dtype=np.float64)))
+    pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.03, max_nn=60))
+    n = np.asarray(pcd.normals)
+    return n * np.where(np.sum(n * (eye_m - cloud_m), axis=1) < 0, -1.0, 1.0)[:, None]
+
+
+class _MutualView:
+    """Two partial views of one object taken by cameras at ``source_eye_m`` and ``target_eye_m`` (world),
+    registered on the surfaces both cameras see: source points whose surface, moved by the current
+    ``T``, faces the target's camera, and target points whose surface, moved back, faces the source's.
+    A face only one camera sees (a cabinet's top from the head camera, its side from the tripod) would
+    otherwise pull the fit towards it by centimetres and turn it by degrees."""
+
+    def __init__(self, source_m: np.ndarray, target_m: np.ndarray, source_eye_m: np.ndarray, target_eye_m: np.ndarray, min_points: int = 30) -> None:
+        self.src, self.tgt = source_m, target_m
+        self.eye_s, self.eye_t = source_eye_m, target_eye_m
+        self.n_src, self.n_tgt = _normals_towards(source_m, source_eye_m), _normals_towards(target_m, target_eye_m)
+        self.min_points = min_points
+
+    def seen(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Masks of the source and target points the other camera sees too, under ``T``."""
+        R, t = T[:3, :3], T[:3, 3]
+        seen_s = np.sum((self.n_src @ R.T) * (self.eye_t - (self.src @ R.T + t)), axis=1) > 0
+        seen_t = np.sum((self.n_tgt @ R) * (self.eye_s - (self.tgt - t) @ R), axis=1) > 0
+        return seen_s, seen_t
+
+    def refine(self, T: np.ndarray, rounds: int = 2, max_corr_m: float = 0.02) -> tuple[np.ndarray, float]:
+        """``T`` refit on the mutually seen points, and its score: the lesser of the shares of mutually
+        seen source and target points matched within ``max_corr_m``, less their mean distance (normalised)."""
+        for _ in range(rounds):
+            seen_s, seen_t = self.seen(T)
+            if seen_s.sum() < self.min_points or seen_t.sum() < self.min_points:
+                return T, -1.0
+            T, _ = _icp_yaw(self.src[seen_s], self.tgt[seen_t], T, max_corr_m, 30)
+        seen_s, seen_t = self.seen(T)
+        if seen_s.sum() < self.min_points or seen_t.sum() < self.min_points:
+            return T, -1.0
+        s, t = self.src[seen_s] @ T[:3, :3].T + T[:3, 3], self.tgt[seen_t]
+        d_s, _ = cKDTree(t).query(s, k=1)
+        d_t, _ = cKDTree(s).query(t, k=1)
+        fit = min(float(np.mean(d_s < max_corr_m)), float(np.mean(d_t < max_corr_m)))
+        return T, fit - float(np.mean(np.minimum(np.concatenate([d_s, d_t]), max_corr_m))) / max_corr_m
+
+
+AXIS_MAX_SPREAD_M: float = 0.002
+"""A cloud lies on a surface of revolution when its side points' distance from the fitted vertical axis
+varies by at most this (median absolute deviation per 1 cm height band; a box's side faces: > 1 cm)."""
+MIN_SIDE_POINTS: int = 20
+
+
+def vertical_axis(cloud_m: np.ndarray, band_m: float = 0.01) -> np.ndarray | None:
+    """(2,) world xy of the vertical axis the object's surface revolves about, or None when the cloud
+    (N, 3) is not (part of) a surface of revolution about a vertical axis.
+
+    Only side surfaces count (normals within 45° of horizontal: a top face or a floor is a disc to
+    any shape); the axis is the least-squares centre whose distance to the points is constant within
+    each height band. Accepted when that distance varies by ≤ ``AXIS_MAX_SPREAD_M`` and the radius is
+    no larger than the cloud is wide (a flat face fits a huge circle equally well)."""
+    if len(cloud_m) < MIN_SIDE_POINTS:
+        return None
+    pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(cloud_m, dtype=np.float64)))
+    pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.015, max_nn=30))
+    P = np.asarray(cloud_m)[np.abs(np.asarray(pcd.normals)[:, 2]) < np.sqrt(0.5)]
+    if len(P) < MIN_SIDE_POINTS:
+        return None
+    band = np.unique(np.floor((P[:, 2] - P[:, 2].min()) / band_m).astype(int), return_inverse=True)[1]
+    count = np.bincount(band)
+
+    def residual(c: np.ndarray) -> np.ndarray:
+        r = np.hypot(P[:, 0] - c[0], P[:, 1] - c[1])
+        return r - (np.bincount(band, r) / count)[band]
+
+    c0 = P[:, :2].mean(axis=0)
+    fits = [least_squares(residual, c0 + d) for d in 0.03 * np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1]])]
+    c = min(fits, key=lambda f: f.cost).x
+    radius = float(np.median(np.hypot(P[:, 0] - c[0], P[:, 1] - c[1])))
+    width = float(np.ptp(P[:, :2], axis=0).max())
+    if np.median(np.abs(residual(c))) > AXIS_MAX_SPREAD_M or radius > width:
+        return None
+    return c
+
+
+def register(source_m: np.ndarray, target_m: np.ndarray, around_yaw: float | None = None, source_eye_m: np.ndarray | None = None,
+             target_eye_m: np.ndarray | None = None) -> tuple[np.ndarray, float, bool]:
+    """(4, 4) translation + yaw taking ``source`` onto ``target``, its fitness, and whether the object is
+    axisymmetric. Both clouds on a surface of revolution about a vertical axis: the translation from
+    one axis to the other (z from the clouds' tops), no yaw; else :func:`register_yaw`, refined on the
+    surfaces both cameras see when their positions are given."""
+    a_src, a_tgt = vertical_axis(source_m), vertical_axis(target_m)
+    if a_src is None or a_tgt is None:
+        T, fit = register_yaw(source_m, target_m, around_yaw=around_yaw, source_eye_m=source_eye_m, target_eye_m=target_eye_m)
+        return T, fit, False
+    T = np.eye(4)
+    T[:2, 3] = a_tgt - a_src
+    T[2, 3] = np.percentile(target_m[:, 2], 95) - np.percentile(source_m[:, 2], 95)
+    d, _ = cKDTree(target_m).query(source_m + T[:3, 3], k=1)
+    return T, float(np.mean(d < 0.02)), True
 
 
 class GroundTruthLocaliser:
@@ -140,16 +264,19 @@ class GroundTruthLocaliser:
         now = self.rendered_cloud(name)
         if len(now) < MIN_POINTS:
             raise NotVisible(f"{name!r} is hidden from the demo's viewpoint ({len(now)} points)")
-        T, fit = register_yaw(demo_cloud_m, now)
+        eye = self.T_world_camera[:3, 3]
+        T, fit, _ = register(demo_cloud_m, now, source_eye_m=eye, target_eye_m=eye)
         self.last_fitness[name] = fit
         return T
 
 
 class VisionLocaliser:
-    """The head camera's view of the object registered to the plan's cloud of it."""
+    """The head camera's view of the object registered to the plan's cloud of it (``demo_T_world_camera``:
+    the demo camera's pose, to register on the surfaces both cameras see)."""
 
-    def __init__(self, env) -> None:
+    def __init__(self, env, demo_T_world_camera: np.ndarray | None = None) -> None:
         self.env = env
+        self.demo_eye_m = None if demo_T_world_camera is None else np.asarray(demo_T_world_camera, dtype=np.float64)[:3, 3]
         self.last_fitness: dict[str, float] = {}
         self._last: dict[str, np.ndarray] = {}
 
@@ -168,7 +295,8 @@ class VisionLocaliser:
         if len(demo_cloud_m) < MIN_POINTS:
             raise NotVisible(f"the plan's cloud of {name!r} has {len(demo_cloud_m)} points")
         prev = self._last.get(name)
-        T, fit = register_yaw(demo_cloud_m, test, around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])))
+        T, fit, _ = register(demo_cloud_m, test, around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])),
+                             source_eye_m=self.demo_eye_m, target_eye_m=self.env.camera_params().T_world_camera[:3, 3])
         self.last_fitness[name] = fit
         self._last[name] = T
         return T

@@ -4,7 +4,9 @@ A plan is a directory::
 
     plan.json     format, version, demo (path, sha256, fps, n_frames, task), objects, keyframes, steps
     arrays.npz    per step i: step{i}_target_cloud_start / _end, step{i}_reference_cloud_start / _end
-                  (N, 3) world frame, metres; step{i}_joints_T_world (n, 52, 4, 4) and
+                  (N, 3) world frame, metres; step{i}_target_static_start / step{i}_reference_static_start,
+                  the part of the start cloud that never moves in the demo (an articulated object's
+                  body without its drawer; the whole cloud for an object moved as a whole); step{i}_joints_T_world (n, 52, 4, 4) and
                   step{i}_hand_keypoints (n, 2, 21, 3), the cleaned human motion over the step's
                   frames; plus hand_speed_m_s (T, 2) and object_speed_m_s (T, n_objects)
     speed.png, keyframes.png   figures written by ``okami-plan``
@@ -27,7 +29,8 @@ PLAN_FORMAT: str = "okami-plan"
 PLAN_VERSION: int = 1
 SEGMENT_TYPES: tuple[str, ...] = ("reach", "manipulation", "release")
 ARMS: tuple[str, ...] = ("left", "right", "both")
-STEP_ARRAYS: tuple[str, ...] = ("target_cloud_start", "target_cloud_end", "reference_cloud_start", "reference_cloud_end", "joints_T_world", "hand_keypoints")
+STEP_ARRAYS: tuple[str, ...] = ("target_cloud_start", "target_cloud_end", "reference_cloud_start", "reference_cloud_end", "target_static_start",
+                                "reference_static_start", "joints_T_world", "hand_keypoints")
 
 
 class PlanError(ValueError):

@@ -185,6 +185,8 @@ class Planner:
                 "target_cloud_end": clouds.get(target, s["end"]).astype(np.float32),
                 "reference_cloud_start": (clouds.get(ref, s["start"]) if ref else np.zeros((0, 3))).astype(np.float32),
                 "reference_cloud_end": (clouds.get(ref, s["end"]) if ref else np.zeros((0, 3))).astype(np.float32),
+                "target_static_start": clouds.static_part(target, s["start"]).astype(np.float32),
+                "reference_static_start": (clouds.static_part(ref, s["start"]) if ref else np.zeros((0, 3))).astype(np.float32),
                 "joints_T_world": joints[s["start"] : s["end"] + 1].astype(np.float32),
                 "hand_keypoints": kps[s["start"] : s["end"] + 1].astype(np.float32),
             }
@@ -383,6 +385,20 @@ class _Clouds:
             self._moving_part[name] = float(np.nanmax(shares)) if np.isfinite(shares).any() else 0.0
         return self._moving_part[name]
 
+    def static_part(self, name: str | None, t0: int, step: int = 5, min_share: float = 0.5) -> np.ndarray:
+        """The points of ``name``'s frame-``t0`` cloud that never moved in the demo (within ``MOVED_M`` of
+        the object's cloud in every ``step``-th frame where they are not hidden): a cabinet without its
+        drawer. An object that moved as a whole (less than ``min_share`` static) is returned whole."""
+        pts = self.get(name, t0)
+        if len(pts) == 0:
+            return pts
+        moved = np.zeros(len(pts), bool)
+        for t in range(0, self.demo.n_frames, step):
+            other = self.get(name, t, clean=False)
+            if len(other) >= 5:
+                moved |= self._moved_mask(pts, other, t, name, MOVED_M)
+        return pts[~moved] if np.mean(~moved) >= min_share else pts
+
     def moved_share(self, name: str, a: int, b: int, moved_m: float) -> float:
         """Share of ``name``'s points that moved between frames ``a`` and ``b`` by more than ``moved_m``.
 
@@ -395,6 +411,12 @@ class _Clouds:
         return max(self._moved_from(pb, pa, a, name, moved_m), self._moved_from(pa, pb, b, name, moved_m))
 
     def _moved_from(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float) -> float:
+        moved, seen = self._moved_mask(pts, other, t_other, name, moved_m, with_seen=True)
+        return float(np.mean(moved[seen])) if seen.sum() >= 5 else 0.0
+
+    def _moved_mask(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float, with_seen: bool = False):
+        """Per point of ``pts``: farther than ``moved_m`` from ``other`` (the cloud of frame ``t_other``) and
+        not hidden there behind something nearer the camera; with ``with_seen``, also the not-hidden mask."""
         d = self.demo
         far = cKDTree(other).query(pts, k=1)[0] > moved_m
         T_cw = np.linalg.inv(d.T_world_camera)
@@ -406,7 +428,7 @@ class _Clouds:
         hidden = np.zeros(len(pts), bool)
         hidden[inside] = self._nearest_other(name, t_other)[v[inside], u[inside]] < pc[inside, 2] - HIDDEN_GAP_M
         seen = ~hidden
-        return float(np.mean(far[seen])) if seen.sum() >= 5 else 0.0
+        return (far & seen, seen) if with_seen else far & seen
 
 
 def _moving_arm(hand_speed: np.ndarray, moving_m_s: float) -> str:

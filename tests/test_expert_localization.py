@@ -1,11 +1,12 @@
-"""Localisation: registration recovers a known translation + yaw; the ground-truth localiser returns
-the identity on the demo's own layout and the layout change on another."""
+"""Localisation: registration recovers a known translation + yaw; an axisymmetric object seen from two
+viewpoints is found by its axis, unturned; the ground-truth localiser returns the identity on the demo's
+own layout and the layout change on another."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from okami_expert.localization import GroundTruthLocaliser, _yaw, register_yaw
+from okami_expert.localization import GroundTruthLocaliser, _yaw, register, register_yaw, vertical_axis
 from okami_expert.planner import Planner
 
 
@@ -22,11 +23,62 @@ def test_register_yaw_recovers_a_rigid_motion():
     np.testing.assert_allclose(src @ T[:3, :3].T + T[:3, 3], tgt, atol=0.004)
 
 
+def _seen_from(points: np.ndarray, normals: np.ndarray, eye: np.ndarray) -> np.ndarray:
+    return points[np.sum(normals * (eye - points), axis=1) > 0]
+
+
+def _cylinder(centre_xy, radius_m: float, height_m: float, eye: np.ndarray, step_m: float = 0.004) -> np.ndarray:
+    """The surface points of an upright cylinder on the table (z = 1) that face ``eye``."""
+    a = np.arange(0.0, 2 * np.pi, step_m / radius_m)
+    z = np.arange(1.0, 1.0 + height_m, step_m)
+    A, Z = np.meshgrid(a, z)
+    n = np.stack([np.cos(A.ravel()), np.sin(A.ravel()), np.zeros(A.size)], axis=1)
+    side = np.column_stack([centre_xy[0] + radius_m * n[:, 0], centre_xy[1] + radius_m * n[:, 1], Z.ravel()])
+    return _seen_from(side, n, eye)
+
+
+def _box(centre_xy, size_m, yaw_rad: float, eye: np.ndarray, step_m: float = 0.006) -> np.ndarray:
+    """The points of a box's four side faces (on the table, z = 1) that face ``eye``."""
+    sx, sy, sz = size_m
+    pts, nrm = [], []
+    for axis, sign in ((0, 1), (0, -1), (1, 1), (1, -1)):
+        u = np.arange(-(sy if axis == 0 else sx) / 2, (sy if axis == 0 else sx) / 2, step_m)
+        z = np.arange(0.0, sz, step_m)
+        U, Z = np.meshgrid(u, z)
+        p = np.zeros((U.size, 3))
+        p[:, axis] = sign * (sx if axis == 0 else sy) / 2
+        p[:, 1 - axis] = U.ravel()
+        p[:, 2] = 1.0 + Z.ravel()
+        n = np.zeros_like(p)
+        n[:, axis] = sign
+        pts.append(p)
+        nrm.append(n)
+    R = _yaw(yaw_rad)
+    P, N = np.vstack(pts) @ R.T, np.vstack(nrm) @ R.T
+    P[:, :2] += centre_xy
+    return _seen_from(P, N, eye)
+
+
+def test_an_axisymmetric_object_is_found_by_its_axis_without_a_turn():
+    demo_eye, head_eye = np.array([-0.45, 0.0, 1.05]), np.array([0.0, 0.0, 1.6])
+    demo = _cylinder((-0.25, -0.2), 0.022, 0.12, demo_eye)
+    test = _cylinder((-0.2, -0.1), 0.022, 0.12, head_eye)  # moved 5 cm and 10 cm, seen from another side
+    np.testing.assert_allclose(vertical_axis(demo), (-0.25, -0.2), atol=0.002)
+    T, fit, symmetric = register(demo, test)
+    assert symmetric
+    np.testing.assert_allclose(T[:3, :3], np.eye(3))
+    np.testing.assert_allclose(T[:2, 3], (0.05, 0.1), atol=0.003)
+    # a box has faces, not an axis: registered with its yaw
+    assert vertical_axis(_box((-0.2, 0.0), (0.3, 0.22, 0.18), 0.2, demo_eye)) is None
+    assert vertical_axis(_box((-0.2, 0.0), (0.06, 0.04, 0.1), 0.5, head_eye)) is None
+
+
 def test_ground_truth_localiser_on_the_demo_layout_and_another(record_demo, drawer_env):
     plan = Planner().plan_file(record_demo("drawer", 1, 0))
     e = drawer_env.unwrapped
     loc = GroundTruthLocaliser(e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
-    cloud = plan.steps[0].arrays["target_cloud_start"].astype(np.float64)
+    cloud = plan.steps[0].arrays["target_static_start"].astype(np.float64)  # the cabinet without its drawer, as the expert uses it
+    assert 0.5 * len(plan.steps[0].arrays["target_cloud_start"]) < len(cloud) < len(plan.steps[0].arrays["target_cloud_start"])
     drawer_env.reset(seed=0)  # the demo was recorded on seed 0's layout
     D = loc.delta("cabinet", cloud)
     assert np.linalg.norm(D[:3, 3]) < 0.01 and abs(np.arctan2(D[1, 0], D[0, 0])) < np.deg2rad(3)

@@ -32,6 +32,11 @@ def test_drawer_plan_preset_1(record_demo, tmp_path):
     cloud = push.arrays["target_cloud_start"]
     assert len(cloud) > 100 and cloud[:, 2].min() > 0.99
     assert np.linalg.norm(np.median(cloud[:, :2], axis=0) - gt["traj_cabinet"][0][:2]) < 0.15
+    # the static part is the cabinet without its drawer: none of it moved by the push's end
+    static, end = push.arrays["target_static_start"], push.arrays["target_cloud_end"]
+    moved_of_all = np.mean(np.min(np.linalg.norm(cloud[:, None] - end[None], axis=2), axis=1) > 0.015)
+    moved_of_static = np.mean(np.min(np.linalg.norm(static[:, None] - end[None], axis=2), axis=1) > 0.015)
+    assert moved_of_all > 0.05 and moved_of_static < 0.01 and len(static) > 0.5 * len(cloud)
     # human motion sliced per step
     assert push.arrays["joints_T_world"].shape == (push.n_frames, 52, 4, 4)
     assert push.arrays["hand_keypoints"].shape == (push.n_frames, 2, 21, 3)
@@ -46,6 +51,8 @@ def test_salt_plan_preset_2_has_pour_reference(record_demo):
     manip = [s for s in plan.steps if s.segment_type == "manipulation"]
     assert [(s.target_object, s.reference_object, s.relation) for s in manip] == [("bottle", "bowl", "non-contact"), ("bottle", None, None)]
     assert len(plan.steps[1].arrays["reference_cloud_end"]) > 20
+    # the bottle moves as a whole (carried and put back): its "static part" is all of it
+    np.testing.assert_array_equal(plan.steps[0].arrays["target_static_start"], plan.steps[0].arrays["target_cloud_start"])
     assert sorted(plan.task_relevant_objects) == ["bottle", "bowl"]
 
 
