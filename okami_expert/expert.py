@@ -38,7 +38,7 @@ from scipy.spatial.transform import Rotation, Slerp
 from okami_envs.human import skeleton
 from okami_expert.hand_retarget import hand_frame, inspire_closures
 from okami_expert.kinematics import SIDES, ArmKinematics
-from okami_expert.localization import GroundTruthLocaliser, NotVisible, VisionLocaliser
+from okami_expert.localization import MIN_POINTS, GroundTruthLocaliser, NotVisible, VisionLocaliser
 from okami_expert.plan import Plan, PlanStep, mirror_plan
 from okami_expert.retarget import ArmIK, ArmTargets, human_arm_targets, robot_palm_offset
 from okami_expert.warping import warp_trajectory, warp_weights
@@ -49,8 +49,8 @@ UNREACHABLE_M: float = 0.07
 CLOSE_WHEN_WITHIN_M: float = 0.008
 """The fingers close only while the palm is this close to the step's final pose; at the step's end the
 robot waits (up to ``MAX_WAIT_STEPS``) for its palm to arrive and its fingers to close."""
-MAX_WAIT_STEPS: int = 30
-MAX_CLOSE_PER_STEP: float = 0.1
+MAX_WAIT_STEPS: int = 40
+MAX_CLOSE_PER_STEP: float = 0.04
 """Closure rises at most this much per control step (closed in 0.5 s, as a scripted power grasp)."""
 MAX_GRASP_TILT_DEG: float = 30.0
 """Without vision, an object the hand was to take that tipped further than this ends the episode."""
@@ -144,7 +144,7 @@ class OkamiExpert:
 
     def _localiser(self, plan: Plan):
         if self.vision:
-            return VisionLocaliser(self.env)
+            return VisionLocaliser(self.env, plan.demo["T_world_camera"])
         return GroundTruthLocaliser(self.env, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
 
     @property
@@ -153,17 +153,70 @@ class OkamiExpert:
                 "expert_log": self.log}
 
     def _choose(self) -> _StepRun:
-        """Step 0 with the demo's arm, or, when that cannot reach, with the mirror-image plan's arm."""
-        errors = []
+        """The demo's arm, or the mirror-image plan's when the demo's cannot reach step 0 or the end of a
+        later step anchored on an object that stands still until then (a push's end, beyond the reach:
+        a cabinet on the left, demonstrated with the right hand). When neither reaches everything, the
+        plan that gets further starts, and the episode ends at the step it cannot reach."""
+        tries = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
             self._deltas.clear()
             try:
-                return self._begin(0)
+                run = self._begin(0)
             except _Unreachable as e:
-                errors.append(str(e))
-        self.plan, self.localiser = self.plans[0], self._localiser(self.plans[0])
-        raise _Unreachable(" / mirrored: ".join(errors))
+                tries.append((-1, str(e), plan, None, {}))
+                continue
+            deltas = dict(self._deltas)
+            blocked = self._first_unreachable_later_step()
+            if blocked is None:
+                return run
+            tries.append((blocked[0], blocked[1], plan, run, deltas))
+        reached, _, plan, run, deltas = max(tries, key=lambda t: t[0])
+        if run is None:
+            self.plan, self.localiser = self.plans[0], self._localiser(self.plans[0])
+            raise _Unreachable(" / mirrored: ".join(t[1] for t in tries))
+        self.plan, self.localiser, self._deltas = plan, self._localiser(plan), deltas
+        return run
+
+    def _first_unreachable_later_step(self) -> tuple[int, str] | None:
+        """(index, reason) of the first step after 0 whose end, warped with its anchor object as localised
+        now, the arm cannot reach — only steps the hand does not carry anything through (reaches, pushes,
+        open-handed releases); None when all of those are reachable. (ORION keeps the palm's orientation,
+        known only when a step starts: its reach is checked then.)"""
+        if self.method == "orion":
+            return None
+        for i in range(1, len(self.plan.steps)):
+            step = self.plan.steps[i]
+            sides = SIDES if step.moving_arm == "both" else (step.moving_arm,)
+            KP = step.arrays["hand_keypoints"].astype(np.float64)
+            closed = float(np.mean(inspire_closures(KP[0, skeleton.HANDS.index(sides[0])], sides[0])[:4])) > HELD_CLOSURE
+            if closed:
+                break  # from here on the hand holds something: its ends follow the grasp, not known yet
+            name, _, cloud = self._anchor(step)
+            try:
+                T_delta = self._delta(name, cloud, reuse=True)
+            except (NotVisible, _GraspFailed):
+                return None
+            ends = {s: T_delta @ self._demo_palm(KP[:, skeleton.HANDS.index(s)], s)[-1] for s in sides}
+            miss = self._end_miss(ends, sides, (self.ik.q_ready, self.q_cmd))
+            if miss > UNREACHABLE_M:
+                return i, f"step {i}: the {'/'.join(sides)} palm would miss its warped end pose by {miss:.3f} m"
+        return None
+
+    def _demo_palm(self, kps: np.ndarray, side: str) -> np.ndarray:
+        """(n, 4, 4) the demo hand's palm path in the robot palm's convention (ORION: at the fingers' centroid)."""
+        centre = kps[:, 1:].mean(axis=1) if self.method == "orion" else None
+        return _hand_poses(kps, side, robot_palm_offset(kps, side), centre=centre)
+
+    def _end_miss(self, ends: dict[str, np.ndarray], sides: tuple[str, ...], q_starts) -> float:
+        """The least, over IK started from each of ``q_starts``, of the worst palm position miss (m)."""
+        miss = np.inf
+        for q0 in q_starts:
+            q_end = self.ik.solve(q0, ArmTargets(ends, {}, {}), sides, q_posture=q0, iters=40,
+                                  hand_costs=(1.0, 0.0) if self.method == "orion" else (1.0, 0.08))
+            self.kin.forward(q_end)
+            miss = min(miss, max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - ends[s][:3, 3])) for s in sides))
+        return miss
 
     def _measured_q(self) -> np.ndarray:
         return self.kin.q_from_qpos(self.env.data.qpos)
@@ -245,10 +298,12 @@ class OkamiExpert:
         return T
 
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:
-        """The object the step's warp follows, which warp, and the plan's cloud of it at the step's start."""
-        if step.segment_type == "manipulation" and step.reference_object:
-            return step.reference_object, "reference", step.arrays["reference_cloud_start"]
-        return step.target_object, "target", step.arrays["target_cloud_start"]
+        """The object the step's warp follows, which warp, and the plan's cloud of it at the step's start:
+        its static part, so that a drawer opened more or less than in the demo does not shift its cabinet."""
+        role = "reference" if step.segment_type == "manipulation" and step.reference_object else "target"
+        static = step.arrays.get(f"{role}_static_start")
+        cloud = static if static is not None and len(static) >= MIN_POINTS else step.arrays[f"{role}_cloud_start"]
+        return (step.reference_object if role == "reference" else step.target_object), role, cloud
 
     def _begin(self, i: int) -> _StepRun:
         step = self.plan.steps[i]
@@ -269,13 +324,7 @@ class OkamiExpert:
         q_now = self.q_cmd.copy()
         # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention
         q_ret = np.tile(q_now, (n, 1))
-        palm: dict[str, np.ndarray] = {}
-        for s in sides:
-            kps = KP[:, skeleton.HANDS.index(s)]
-            if self.method == "okami":
-                palm[s] = _hand_poses(kps, s, robot_palm_offset(kps, s))
-            else:  # ORION: the fingers' keypoint centroid
-                palm[s] = _hand_poses(kps, s, robot_palm_offset(kps, s), centre=kps[:, 1:].mean(axis=1))
+        palm = {s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s) for s in sides}
         if self.method == "okami":
             targets = human_arm_targets(J, KP, self.ik, self.torso_R0)
             q = q_now
@@ -303,13 +352,8 @@ class OkamiExpert:
                 end = T_delta @ palm[s][-1]
             alpha = warp_weights(len(palm[s]), settle_fraction=SETTLE_FRACTION)
             warped[s] = _resample_poses(warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end), m)
-        # reachability of the step's end
-        miss = np.inf
-        for q0 in (q_ret[-1], q_now):  # from the retargeted posture, and from where the arm is
-            q_end = self.ik.solve(q0, ArmTargets({s: warped[s][-1] for s in sides}, {}, {}), sides, q_posture=q0, iters=40,
-                                  hand_costs=(1.0, 0.0) if self.method == "orion" else (1.0, 0.08))
-            self.kin.forward(q_end)
-            miss = min(miss, max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - warped[s][-1][:3, 3])) for s in sides))
+        # reachability of the step's end, from the retargeted posture and from where the arm is
+        miss = self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now))
         if miss > UNREACHABLE_M:
             raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {miss:.3f} m")
         if letting_go:

@@ -34,7 +34,7 @@ HAND_POSITION_COST, HAND_ORIENTATION_COST = 1.0, 0.08
 SHOULDER_ORIENTATION_COST, ELBOW_ORIENTATION_COST = 0.04, 0.04
 POSTURE_COST: float = 1e-3
 
-HUMAN_TO_ROBOT_PALM_M = np.array([-0.033, -0.015, 0.0])
+HUMAN_TO_ROBOT_PALM_M = np.array([-0.019, 0.002, 0.0])
 """Where the robot's palm centre goes for a closed (wrapping) hand, in the human's hand frame (fingers,
 normal, lateral) from the human's palm centre: the Inspire hand closes around a bottle whose axis is
 10.5 cm along its fingers and 5 cm out of its palm plane, a human hand around one 6 cm along and
