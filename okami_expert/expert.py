@@ -51,7 +51,8 @@ CLOSE_WHEN_WITHIN_M: float = 0.008
 robot waits (up to ``MAX_WAIT_STEPS``) for its palm to arrive and its fingers to close."""
 MAX_WAIT_STEPS: int = 40
 MAX_CLOSE_PER_STEP: float = 0.04
-"""Closure rises at most this much per control step (closed in 0.5 s, as a scripted power grasp)."""
+"""Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
+light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
 MAX_GRASP_TILT_DEG: float = 30.0
 """Without vision, an object the hand was to take that tipped further than this ends the episode."""
 HELD_CLOSURE: float = 0.5
@@ -171,7 +172,7 @@ class OkamiExpert:
             if blocked is None:
                 return run
             tries.append((blocked[0], blocked[1], plan, run, deltas))
-        reached, _, plan, run, deltas = max(tries, key=lambda t: t[0])
+        _, _, plan, run, deltas = max(tries, key=lambda t: t[0])
         if run is None:
             self.plan, self.localiser = self.plans[0], self._localiser(self.plans[0])
             raise _Unreachable(" / mirrored: ".join(t[1] for t in tries))

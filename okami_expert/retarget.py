@@ -36,10 +36,12 @@ POSTURE_COST: float = 1e-3
 
 HUMAN_TO_ROBOT_PALM_M = np.array([-0.019, 0.002, 0.0])
 """Where the robot's palm centre goes for a closed (wrapping) hand, in the human's hand frame (fingers,
-normal, lateral) from the human's palm centre: the Inspire hand closes around a bottle whose axis is
-10.5 cm along its fingers and 5 cm out of its palm plane, a human hand around one 6 cm along and
-≈ r + 1.3 cm out; this offset makes the two grasp centres coincide. It scales with the human's finger
-closure (:func:`robot_palm_offset`): for an open or flat hand (a push) the palms themselves coincide."""
+normal, lateral) from the human's palm centre. The person holds a bottle ≈ 2 cm along the fingers from
+the palm centre and ≈ r + 1.3 cm out of it; the Inspire hand holds it firmly only close to its palm
+(tuned by placing the bottle on a grid around the palm frame, closing the hand and lifting: it holds
+the bottle at ≈ 0.5 cm along the fingers and r + 0.8 cm out, and tips it over from further out). The
+offset scales with the human's finger closure (:func:`robot_palm_offset`): for an open or flat hand
+(a push) the palms themselves coincide."""
 
 
 def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
