@@ -93,7 +93,7 @@ def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, ma
     """(4, 4) translation + yaw taking ``source`` (N, 3) onto ``target`` (M, 3), and its fitness (share of
     source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
     near this yaw (a previous estimate), not the full circle. With the two cameras' positions, every
-    hypothesis is refined and scored on the surfaces both cameras see (:func:`refine_mutually_visible`)."""
+    hypothesis is refined and scored on the surfaces both cameras see (:class:`_MutualView`)."""
     cs, ct = source_m.mean(axis=0), target_m.mean(axis=0)
     tree = cKDTree(target_m)
     mutual = None
@@ -162,7 +162,8 @@ class _MutualView:
 
 AXIS_MAX_SPREAD_M: float = 0.002
 """A cloud lies on a surface of revolution when its side points' distance from the fitted vertical axis
-varies by at most this (median absolute deviation per 1 cm height band; a box's side faces: > 1 cm)."""
+varies by at most this (median absolute deviation per 1 cm height band; a box's side faces spread
+over centimetres)."""
 MIN_SIDE_POINTS: int = 20
 
 
