@@ -3,13 +3,14 @@ an object from where it was in the demo to where it is now.
 
 * :class:`VisionLocaliser` — the object's partial cloud from the robot head camera (depth +
   segmentation) is registered to the plan's cloud of the object (centroid alignment, a yaw search,
-  then point-to-point ICP in open3d, projected to translation + yaw).
+  then point-to-point ICP in open3d, projected to translation + yaw; each yaw hypothesis refit and
+  scored on the surfaces both the demo camera and the head camera see).
 * :class:`GroundTruthLocaliser` — no vision: the object in its true state, rendered from the demo
   camera's viewpoint with the robot hidden, registered to the plan's cloud the same way.
 
 An object symmetric about a vertical axis (a bottle, a bowl, a cup: :func:`vertical_axis`) has no
 observable yaw: registering two partial views of it from different viewpoints turns it by the angle
-between the viewpoints (measured: 60–180° under vision), which would swing a warped pour pose round
+between the viewpoints (up to a half-turn under vision), which would swing a warped pour pose round
 the bowl. Such an object is localised by its axis alone (:func:`register`): translation, no turn.
 
 Both raise :class:`NotVisible` when the object cannot be seen (too few points).
