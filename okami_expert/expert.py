@@ -87,6 +87,12 @@ def _hand_poses(kps: np.ndarray, side: str, offset_m: np.ndarray = np.zeros(3), 
     return out
 
 
+def _starts_closed(kps: np.ndarray, side: str) -> bool:
+    """Whether the ``side`` hand of a step's (n, 2, 21, 3) keypoints starts closed (holding something):
+    its mean finger closure in the first frame exceeds ``HELD_CLOSURE``."""
+    return float(np.mean(inspire_closures(kps[0, skeleton.HANDS.index(side)], side)[:4])) > HELD_CLOSURE
+
+
 def _resample_poses(X: np.ndarray, n: int) -> np.ndarray:
     N = X.shape[0]
     if N == 1:
@@ -190,8 +196,7 @@ class OkamiExpert:
             step = self.plan.steps[i]
             sides = SIDES if step.moving_arm == "both" else (step.moving_arm,)
             KP = step.arrays["hand_keypoints"].astype(np.float64)
-            closed = float(np.mean(inspire_closures(KP[0, skeleton.HANDS.index(sides[0])], sides[0])[:4])) > HELD_CLOSURE
-            if closed:
+            if _starts_closed(KP, sides[0]):
                 break  # from here on the hand holds something: its ends follow the grasp, not known yet
             name, _, cloud = self._anchor(step)
             try:
@@ -312,8 +317,7 @@ class OkamiExpert:
         J, KP = step.arrays["joints_T_world"].astype(np.float64), step.arrays["hand_keypoints"].astype(np.float64)
         n = J.shape[0]
         anchor, warp, cloud = self._anchor(step)
-        side0 = sides[0]
-        closed_at_start = float(np.mean(inspire_closures(KP[0, skeleton.HANDS.index(side0)], side0)[:4])) > HELD_CLOSURE
+        closed_at_start = _starts_closed(KP, sides[0])
         held = step.segment_type == "manipulation" and closed_at_start
         letting_go = step.segment_type == "release" and closed_at_start and bool(self.grasp_G)
         if held and self.method == "okami" and not step.reference_object:

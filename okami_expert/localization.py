@@ -114,12 +114,17 @@ def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, ma
     return best, float(np.mean(d < max_corr_m))
 
 
-def _normals_towards(cloud_m: np.ndarray, eye_m: np.ndarray) -> np.ndarray:
-    """(N, 3) unit surface normals of a cloud (open3d, 3 cm neighbourhoods: a far camera's cloud comes in
-    rows ~1 cm apart, too sparse for smaller ones), turned towards the camera at ``eye_m``."""
+def _normals(cloud_m: np.ndarray, radius_m: float, max_nn: int) -> np.ndarray:
+    """(N, 3) unit surface normals of a cloud (open3d, unoriented) from neighbourhoods of ``radius_m``."""
     pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(cloud_m, dtype=np.float64)))
-    pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.03, max_nn=60))
-    n = np.asarray(pcd.normals)
+    pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius_m, max_nn=max_nn))
+    return np.asarray(pcd.normals)
+
+
+def _normals_towards(cloud_m: np.ndarray, eye_m: np.ndarray) -> np.ndarray:
+    """(N, 3) unit surface normals of a cloud (3 cm neighbourhoods: a far camera's cloud comes in rows
+    ~1 cm apart, too sparse for smaller ones), turned towards the camera at ``eye_m``."""
+    n = _normals(cloud_m, 0.03, 60)
     return n * np.where(np.sum(n * (eye_m - cloud_m), axis=1) < 0, -1.0, 1.0)[:, None]
 
 
@@ -178,9 +183,7 @@ def vertical_axis(cloud_m: np.ndarray, band_m: float = 0.01) -> np.ndarray | Non
     no larger than the cloud is wide (a flat face fits a huge circle equally well)."""
     if len(cloud_m) < MIN_SIDE_POINTS:
         return None
-    pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(cloud_m, dtype=np.float64)))
-    pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.015, max_nn=30))
-    P = np.asarray(cloud_m)[np.abs(np.asarray(pcd.normals)[:, 2]) < np.sqrt(0.5)]
+    P = np.asarray(cloud_m)[np.abs(_normals(cloud_m, 0.015, 30)[:, 2]) < np.sqrt(0.5)]
     if len(P) < MIN_SIDE_POINTS:
         return None
     band = np.unique(np.floor((P[:, 2] - P[:, 2].min()) / band_m).astype(int), return_inverse=True)[1]
