@@ -269,8 +269,10 @@ class GroundTruthLocaliser:
         now = self.rendered_cloud(name)
         if len(now) < MIN_POINTS:
             raise NotVisible(f"{name!r} is hidden from the demo's viewpoint ({len(now)} points)")
-        eye = self.T_world_camera[:3, 3]
-        T, fit, _ = register(demo_cloud_m, now, source_eye_m=eye, target_eye_m=eye)
+        # one viewpoint for both clouds: every surface is seen by both, so hypotheses are scored on whole
+        # clouds (scored on mutually seen surfaces, a cabinet turned 90° hides half of itself and fits
+        # the rest better than the true pose fits a view that includes a drawer opened differently)
+        T, fit, _ = register(demo_cloud_m, now)
         self.last_fitness[name] = fit
         return T
 

@@ -4,6 +4,7 @@ own layout and the layout change on another."""
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 
 from okami_expert.localization import GroundTruthLocaliser, _yaw, register, register_yaw, vertical_axis
@@ -88,3 +89,26 @@ def test_ground_truth_localiser_on_the_demo_layout_and_another(record_demo, draw
     truth = e.object_pose("cabinet") @ np.linalg.inv(T0)
     p = T0[:3, 3]
     assert np.linalg.norm((D[:3, :3] @ p + D[:3, 3]) - (truth[:3, :3] @ p + truth[:3, 3])) < 0.015
+
+
+def test_ground_truth_localiser_with_a_drawer_opened_differently(record_demo, drawer_env):
+    """The static part of the cabinet registered to a view whose drawer stands at another opening: the
+    true pose fits the whole view less well than a cabinet turned 90° fits its mutually seen half, so
+    the localiser must judge whole clouds (these layouts' pushes were once lost to a 76° turn)."""
+    plan = Planner().plan_file(record_demo("drawer", 1, 0))
+    e = drawer_env.unwrapped
+    loc = GroundTruthLocaliser(e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
+    cloud = plan.steps[1].arrays["target_static_start"].astype(np.float64)
+    drawer_env.reset(seed=0)
+    T0 = e.object_pose("cabinet")
+    p = T0[:3, 3]
+    for seed in (8, 11, 24, 34):
+        drawer_env.reset(seed=seed)
+        for open_m in (e.task.drawer_open_m(e.data), 0.09):
+            e.task.set_drawer_open_m(e.data, open_m)
+            mujoco.mj_forward(e.model, e.data)
+            D = loc.delta("cabinet", cloud)
+            truth = e.object_pose("cabinet") @ np.linalg.inv(T0)
+            miss = np.linalg.norm((D[:3, :3] @ p + D[:3, 3]) - (truth[:3, :3] @ p + truth[:3, 3]))
+            yaw_err = abs(np.angle(np.exp(1j * (np.arctan2(D[1, 0], D[0, 0]) - np.arctan2(truth[1, 0], truth[0, 0])))))
+            assert miss < 0.015 and yaw_err < np.deg2rad(8), (seed, open_m, miss, np.degrees(yaw_err))
