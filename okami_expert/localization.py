@@ -73,10 +73,17 @@ def _icp_yaw(source_m: np.ndarray, target_m: np.ndarray, T0: np.ndarray, max_cor
     crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters)
     res = o3d.pipelines.registration.registration_icp(src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
     R = np.asarray(res.transformation)[:3, :3]
-    Ry = _yaw(np.arctan2(R[1, 0], R[0, 0]))
-    moved = source_m @ Ry.T
-    t = np.asarray(res.transformation)[:3, 3]
-    for _ in range(3):  # re-fit the translation for the yaw-only rotation
+    return _fit_translation(source_m, target_m, _yaw(np.arctan2(R[1, 0], R[0, 0])), np.asarray(res.transformation)[:3, 3], max_corr_m, tree)
+
+
+def _fit_translation(source_m: np.ndarray, target_m: np.ndarray, R: np.ndarray, t0: np.ndarray, max_corr_m: float,
+                     tree: cKDTree | None = None) -> tuple[np.ndarray, float]:
+    """The translation for rotation ``R`` that brings ``source`` onto ``target`` (nearest neighbours within
+    2 × ``max_corr_m``, three rounds from ``t0``): (4, 4) and the score of :func:`_icp_yaw`."""
+    tree = cKDTree(target_m) if tree is None else tree
+    moved = source_m @ R.T
+    t = np.asarray(t0, dtype=np.float64).copy()
+    for _ in range(3):
         d, idx = tree.query(moved + t, k=1)
         near = d < 2 * max_corr_m
         if near.sum() < 3:
@@ -84,7 +91,7 @@ def _icp_yaw(source_m: np.ndarray, target_m: np.ndarray, T0: np.ndarray, max_cor
         t = np.mean(target_m[idx[near]] - moved[near], axis=0)
     d, _ = tree.query(moved + t, k=1)
     T = np.eye(4)
-    T[:3, :3], T[:3, 3] = Ry, t
+    T[:3, :3], T[:3, 3] = R, t
     return T, float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, max_corr_m))) / max_corr_m
 
 
@@ -203,6 +210,75 @@ def vertical_axis(cloud_m: np.ndarray, band_m: float = 0.01) -> np.ndarray | Non
     return c
 
 
+FACE_CLUSTER_MIN: float = 0.6
+"""A cloud has box-like faces when the yaws of its vertical faces' normals, taken modulo 90°, agree this
+well (mean resultant length of 4·yaw; uniform directions — a cylinder, a sphere — give ≈ 0)."""
+MAX_FACE_CORRECTION_RAD: float = np.deg2rad(30.0)
+
+
+def face_yaw(cloud_m: np.ndarray) -> float | None:
+    """The yaw (rad, modulo 90°) of a box-like object's vertical faces from its cloud (N, 3), or None
+    when its vertical surfaces do not face four ways 90° apart. Any visible side faces tell it, so
+    two cameras that see different faces of one cabinet agree on it to a degree or so, where ICP on
+    the faces both see (a thin frame, a top seen at a grazing angle) leaves 5–15°."""
+    if len(cloud_m) < MIN_SIDE_POINTS:
+        return None
+    n = _normals(cloud_m, 0.03, 60)
+    n = n[np.abs(n[:, 2]) < 0.3]
+    if len(n) < MIN_SIDE_POINTS:
+        return None
+    z = np.mean(np.exp(4j * np.arctan2(n[:, 1], n[:, 0])))
+    return float(np.angle(z) / 4) if abs(z) >= FACE_CLUSTER_MIN else None
+
+
+def _face_refine(source_m: np.ndarray, target_m: np.ndarray, T: np.ndarray, mutual: "_MutualView | None", max_corr_m: float = 0.02) -> np.ndarray:
+    """``T`` with its yaw set by the two clouds' face yaws (the multiple of 90° nearest ``T``'s yaw) and
+    its translation refit, when both clouds are box-like and the correction is under 30°; else ``T``."""
+    phi_s, phi_t = face_yaw(source_m), face_yaw(target_m)
+    if phi_s is None or phi_t is None:
+        return T
+    yaw0 = float(np.arctan2(T[1, 0], T[0, 0]))
+    d = phi_t - phi_s
+    yaw = d + np.pi / 2 * np.round((yaw0 - d) / (np.pi / 2))
+    if abs(np.angle(np.exp(1j * (yaw - yaw0)))) > MAX_FACE_CORRECTION_RAD:
+        return T
+    src, tgt = source_m, target_m
+    if mutual is not None:
+        seen_s, seen_t = mutual.seen(T)
+        if seen_s.sum() >= mutual.min_points and seen_t.sum() >= mutual.min_points:
+            src, tgt = source_m[seen_s], target_m[seen_t]
+    R = _yaw(yaw)
+    c = src.mean(axis=0)  # keep the source's centroid where T put it, then refit the translation under the corrected yaw
+    return _fit_translation_to_planes(src, tgt, R, T[:3, :3] @ c + T[:3, 3] - R @ c, max_corr_m)
+
+
+def _fit_translation_to_planes(source_m: np.ndarray, target_m: np.ndarray, R: np.ndarray, t0: np.ndarray, max_corr_m: float,
+                               rounds: int = 5) -> np.ndarray:
+    """(4, 4) rotation ``R`` with the translation (from ``t0``) that puts the rotated source points on
+    the target's local planes (point-to-plane least squares over neighbours within ``max_corr_m``,
+    damped towards the current translation along directions no plane constrains). A face only one
+    cloud has — a drawer pulled out further than in the demo — then cannot drag the fit along the
+    faces it lies beside, as nearest-neighbour averaging does."""
+    tree = cKDTree(target_m)
+    n_t = _normals(target_m, 0.03, 60)
+    moved = source_m @ R.T
+    t = np.asarray(t0, dtype=np.float64).copy()
+    for _ in range(rounds):
+        d, idx = tree.query(moved + t, k=1)
+        near = d < max_corr_m
+        if near.sum() < 3:
+            break
+        A = n_t[idx[near]]
+        r = np.sum(A * (target_m[idx[near]] - moved[near] - t), axis=1)
+        step = np.linalg.solve(A.T @ A + 1e-2 * np.eye(3), A.T @ r)
+        t = t + step
+        if np.linalg.norm(step) < 1e-4:
+            break
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, t
+    return T
+
+
 def register(source_m: np.ndarray, target_m: np.ndarray, around_yaw: float | None = None, source_eye_m: np.ndarray | None = None,
              target_eye_m: np.ndarray | None = None) -> tuple[np.ndarray, float, bool]:
     """(4, 4) translation + yaw taking ``source`` onto ``target``, its fitness, and whether the object is
@@ -211,8 +287,13 @@ def register(source_m: np.ndarray, target_m: np.ndarray, around_yaw: float | Non
     surfaces both cameras see when their positions are given."""
     a_src, a_tgt = vertical_axis(source_m), vertical_axis(target_m)
     if a_src is None or a_tgt is None:
-        T, fit = register_yaw(source_m, target_m, around_yaw=around_yaw, source_eye_m=source_eye_m, target_eye_m=target_eye_m)
-        return T, fit, False
+        T, _ = register_yaw(source_m, target_m, around_yaw=around_yaw, source_eye_m=source_eye_m, target_eye_m=target_eye_m)
+        mutual = None
+        if source_eye_m is not None and target_eye_m is not None:
+            mutual = _MutualView(source_m, target_m, np.asarray(source_eye_m, dtype=np.float64), np.asarray(target_eye_m, dtype=np.float64))
+        T = _face_refine(source_m, target_m, T, mutual)
+        d, _ = cKDTree(target_m).query(source_m @ T[:3, :3].T + T[:3, 3], k=1)
+        return T, float(np.mean(d < 0.02)), False
     T = np.eye(4)
     T[:2, 3] = a_tgt - a_src
     T[2, 3] = np.percentile(target_m[:, 2], 95) - np.percentile(source_m[:, 2], 95)

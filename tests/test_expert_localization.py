@@ -7,7 +7,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from okami_expert.localization import GroundTruthLocaliser, _yaw, register, register_yaw, vertical_axis
+from okami_expert.localization import GroundTruthLocaliser, _yaw, face_yaw, register, register_yaw, vertical_axis
 from okami_expert.planner import Planner
 
 
@@ -38,10 +38,14 @@ def _cylinder(centre_xy, radius_m: float, height_m: float, eye: np.ndarray, step
     return _seen_from(side, n, eye)
 
 
-def _box(centre_xy, size_m, yaw_rad: float, eye: np.ndarray, step_m: float = 0.006) -> np.ndarray:
-    """The points of a box's four side faces (on the table, z = 1) that face ``eye``."""
+def _box(centre_xy, size_m, yaw_rad: float, eye: np.ndarray, step_m: float = 0.006, top: bool = False) -> np.ndarray:
+    """The points of a box's four side faces (on the table, z = 1) — and its top, with ``top`` — that face ``eye``."""
     sx, sy, sz = size_m
     pts, nrm = [], []
+    if top:
+        X, Y = np.meshgrid(np.arange(-sx / 2, sx / 2, step_m), np.arange(-sy / 2, sy / 2, step_m))
+        pts.append(np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, 1.0 + sz)]))
+        nrm.append(np.tile([0.0, 0.0, 1.0], (X.size, 1)))
     for axis, sign in ((0, 1), (0, -1), (1, 1), (1, -1)):
         u = np.arange(-(sy if axis == 0 else sx) / 2, (sy if axis == 0 else sx) / 2, step_m)
         z = np.arange(0.0, sz, step_m)
@@ -72,6 +76,24 @@ def test_an_axisymmetric_object_is_found_by_its_axis_without_a_turn():
     # a box has faces, not an axis: registered with its yaw
     assert vertical_axis(_box((-0.2, 0.0), (0.3, 0.22, 0.18), 0.2, demo_eye)) is None
     assert vertical_axis(_box((-0.2, 0.0), (0.06, 0.04, 0.1), 0.5, head_eye)) is None
+
+
+def test_a_box_seen_on_different_faces_gets_its_yaw_from_its_faces():
+    """Two cameras that share only the top and one side of a box: the yaw comes from the faces' directions (every
+    visible face tells it modulo 90°), the translation from fitting the faces' planes."""
+    demo_eye, head_eye = np.array([-0.5, -1.3, 1.5]), np.array([-0.9, 0.1, 1.6])
+    size = (0.22, 0.30, 0.18)
+    demo = _box((-0.1, -0.05), size, np.pi + 0.10, demo_eye, top=True)
+    assert abs(np.angle(np.exp(4j * (face_yaw(demo) - (np.pi + 0.10))))) < np.deg2rad(2.0)
+    assert face_yaw(_cylinder((-0.25, -0.2), 0.04, 0.12, demo_eye)) is None
+    for turn_deg, shift in ((12.0, (0.03, 0.08)), (-17.0, (-0.04, -0.06))):
+        test = _box((-0.1 + shift[0], -0.05 + shift[1]), size, np.pi + 0.10 + np.deg2rad(turn_deg), head_eye, top=True)
+        T, _, symmetric = register(demo, test, source_eye_m=demo_eye, target_eye_m=head_eye)
+        assert not symmetric
+        err = np.arctan2(T[1, 0], T[0, 0]) - np.deg2rad(turn_deg)
+        assert abs(np.angle(np.exp(2j * err))) / 2 < np.deg2rad(1.5)  # a plain box looks the same turned by 180°
+        centre = np.array([-0.1, -0.05, 1.09])
+        np.testing.assert_allclose(T[:3, :3] @ centre + T[:3, 3], centre + [shift[0], shift[1], 0.0], atol=0.012)  # ~1 cm: the shared faces leave it
 
 
 def test_ground_truth_localiser_on_the_demo_layout_and_another(record_demo, drawer_env):
