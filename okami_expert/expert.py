@@ -40,7 +40,7 @@ from okami_expert.hand_retarget import hand_frame, inspire_closures
 from okami_expert.kinematics import SIDES, ArmKinematics
 from okami_expert.localization import MIN_POINTS, GroundTruthLocaliser, NotVisible, VisionLocaliser
 from okami_expert.plan import Plan, PlanStep, mirror_plan
-from okami_expert.retarget import ArmIK, ArmTargets, human_arm_targets, robot_palm_offset
+from okami_expert.retarget import ArmIK, ArmTargets, grasp_palm_offset, human_arm_targets, robot_palm_offset
 from okami_expert.warping import warp_trajectory, warp_weights
 
 METHODS: tuple[str, ...] = ("okami", "orion")
@@ -57,6 +57,9 @@ MAX_GRASP_TILT_DEG: float = 30.0
 """Without vision, an object the hand was to take that tipped further than this ends the episode."""
 HELD_CLOSURE: float = 0.5
 """A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
+IK_TOL_M: float = 0.001
+"""Per control step, pink iterates twice, or once when that brings the palm within this of its target
+(holding still, following a slow stretch): IK ≤ 1 ms per step on average."""
 SETTLE_FRACTION: float = 0.35
 """The warp is complete this share of a step before its end, so a final approach follows the demo's
 motion relative to the object (a start offset still fading out would sweep the hand into the bottle)."""
@@ -87,10 +90,15 @@ def _hand_poses(kps: np.ndarray, side: str, offset_m: np.ndarray = np.zeros(3), 
     return out
 
 
+def _mean_closure(kp: np.ndarray, side: str) -> float:
+    """Mean finger closure (four fingers, 0 open … 1 closed) of (21, 3) keypoints of the ``side`` hand."""
+    return float(np.mean(inspire_closures(kp, side)[:4]))
+
+
 def _starts_closed(kps: np.ndarray, side: str) -> bool:
     """Whether the ``side`` hand of a step's (n, 2, 21, 3) keypoints starts closed (holding something):
     its mean finger closure in the first frame exceeds ``HELD_CLOSURE``."""
-    return float(np.mean(inspire_closures(kps[0, skeleton.HANDS.index(side)], side)[:4])) > HELD_CLOSURE
+    return _mean_closure(kps[0, skeleton.HANDS.index(side)], side) > HELD_CLOSURE
 
 
 def _resample_poses(X: np.ndarray, n: int) -> np.ndarray:
@@ -203,16 +211,23 @@ class OkamiExpert:
                 T_delta = self._delta(name, cloud, reuse=True)
             except (NotVisible, _GraspFailed):
                 return None
-            ends = {s: T_delta @ self._demo_palm(KP[:, skeleton.HANDS.index(s)], s)[-1] for s in sides}
+            ends = {s: T_delta @ self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"])[-1] for s in sides}
             miss = self._end_miss(ends, sides, (self.ik.q_ready, self.q_cmd))
             if miss > UNREACHABLE_M:
                 return i, f"step {i}: the {'/'.join(sides)} palm would miss its warped end pose by {miss:.3f} m"
         return None
 
-    def _demo_palm(self, kps: np.ndarray, side: str) -> np.ndarray:
-        """(n, 4, 4) the demo hand's palm path in the robot palm's convention (ORION: at the fingers' centroid)."""
-        centre = kps[:, 1:].mean(axis=1) if self.method == "orion" else None
-        return _hand_poses(kps, side, robot_palm_offset(kps, side), centre=centre)
+    def _demo_palm(self, kps: np.ndarray, side: str, grasped_cloud_m: np.ndarray | None = None) -> np.ndarray:
+        """(n, 4, 4) the demo hand's palm path in the robot palm's convention (ORION: at the fingers'
+        centroid). ``grasped_cloud_m``: the demo cloud of the object an open hand closes on at the end
+        (OKAMI): the robot's palm then goes where the Inspire holds that object
+        (:func:`~okami_expert.retarget.grasp_palm_offset`)."""
+        if self.method == "orion":
+            return _hand_poses(kps, side, robot_palm_offset(kps, side), centre=kps[:, 1:].mean(axis=1))
+        closes = _mean_closure(kps[0], side) <= HELD_CLOSURE < _mean_closure(kps[-1], side)
+        if grasped_cloud_m is not None and closes and len(grasped_cloud_m) >= MIN_POINTS:
+            return _hand_poses(kps, side, grasp_palm_offset(kps[-1], side, grasped_cloud_m))
+        return _hand_poses(kps, side, robot_palm_offset(kps, side))
 
     def _end_miss(self, ends: dict[str, np.ndarray], sides: tuple[str, ...], q_starts) -> float:
         """The least, over IK started from each of ``q_starts``, of the worst palm position miss (m)."""
@@ -262,7 +277,7 @@ class OkamiExpert:
         targets = ArmTargets({s: r.palm[s][r.k] for s in r.sides}, {}, {})
         t0 = time.perf_counter()
         costs = (1.0, 0.0) if self.method == "orion" else (1.0, 0.08)
-        q = self.ik.solve(self.q_cmd, targets, r.sides, q_posture=r.q_posture[r.k], hand_costs=costs, iters=2)
+        q = self.ik.solve(self.q_cmd, targets, r.sides, q_posture=r.q_posture[r.k], hand_costs=costs, iters=2, tol_m=IK_TOL_M)
         self.ik_time_s += time.perf_counter() - t0
         self.ik_calls += 1
         self.q_cmd = self.q_cmd + np.clip(q - self.q_cmd, -self.max_step_rad, self.max_step_rad)
@@ -329,7 +344,7 @@ class OkamiExpert:
         q_now = self.q_cmd.copy()
         # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention
         q_ret = np.tile(q_now, (n, 1))
-        palm = {s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s) for s in sides}
+        palm = {s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"]) for s in sides}
         if self.method == "okami":
             targets = human_arm_targets(J, KP, self.ik, self.torso_R0)
             q = q_now

@@ -29,6 +29,7 @@ from okami_envs import robot as gr1
 from okami_envs.human import skeleton
 from okami_expert.hand_retarget import hand_frame, inspire_closures
 from okami_expert.kinematics import SIDES, ArmKinematics
+from okami_expert.localization import vertical_axis
 
 HAND_POSITION_COST, HAND_ORIENTATION_COST = 1.0, 0.08
 SHOULDER_ORIENTATION_COST, ELBOW_ORIENTATION_COST = 0.04, 0.04
@@ -55,6 +56,39 @@ def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
         return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side)[:4]))
     ends = inspire_closures(kp[[0, -1]], side)[:, :4].mean(axis=1)
     return HUMAN_TO_ROBOT_PALM_M * float(ends.max())
+
+
+INSPIRE_GRASP_ALONG_M: float = 0.012
+"""Where the Inspire hand holds a wrapped object firmly: its centre (a bottle's axis) this far along the
+fingers from the robot's palm centre (m). The grasp grid behind ``HUMAN_TO_ROBOT_PALM_M`` held the
+bottle from ≈ 0.5 to ≈ 2 cm; demonstrators 1 and 2 put it at 0.9 and 1.7 cm and both grasps hold."""
+
+
+def object_centre_along(cloud_m: np.ndarray, origin_m: np.ndarray, axis: np.ndarray) -> float:
+    """The centre of an object along a direction (m from ``origin_m`` along unit ``axis``), from its
+    partial cloud (N, 3): for a surface of revolution about a vertical axis, that axis (a camera sees
+    one side of a bottle, whose points lie a radius off its centre); else the middle of the cloud's
+    extent along ``axis`` (5th–95th percentile; a convex object's extremes across the view are on
+    its silhouette, which the camera sees)."""
+    axis_xy = vertical_axis(cloud_m)
+    if axis_xy is not None:
+        centre = np.array([axis_xy[0], axis_xy[1], origin_m[2]])  # the axis's point nearest the origin
+        return float(axis @ (centre - origin_m))
+    s = (np.asarray(cloud_m) - origin_m) @ axis
+    lo, hi = np.percentile(s, [5, 95])
+    return float(0.5 * (lo + hi))
+
+
+def grasp_palm_offset(kp: np.ndarray, side: str, object_cloud_m: np.ndarray) -> np.ndarray:
+    """(3,) the hand-frame offset from the human's palm centre to the robot's for a hand that closes on
+    an object: along the fingers, so that the object's centre (from its demo cloud, world frame, m)
+    lands ``INSPIRE_GRASP_ALONG_M`` along the robot's fingers, wherever the person held it (a big hand
+    holds a bottle near its heel, a small one near the finger bases); out of the palm and sideways,
+    ``HUMAN_TO_ROBOT_PALM_M``. ``kp``: (21, 3) keypoints of the ``side`` hand at the grasp."""
+    R, c = hand_frame(np.asarray(kp, dtype=np.float64), side)
+    off = HUMAN_TO_ROBOT_PALM_M.copy()
+    off[0] = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, R[:, 0]) - INSPIRE_GRASP_ALONG_M
+    return off * float(np.mean(inspire_closures(kp, side)[:4]))
 
 
 def limb_frames(shoulder: np.ndarray, elbow: np.ndarray, wrist: np.ndarray, prev_normal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -106,6 +140,9 @@ class ArmIK:
                 fr = model.frames[fid]
                 kin.frame_ids[f"{side}_{name}"] = model.addFrame(pin.Frame(f"{side}_{name}", fr.parentJoint, fr.placement * offset, pin.FrameType.OP_FRAME))
         kin.data = model.createData()
+        self._ik_data = model.createData()
+        self._tasks: dict[str, FrameTask] = {}  # built once: a task per frame, its target set per call
+        self._posture = PostureTask(cost=POSTURE_COST)
         self.limits = [ConfigurationLimit(model)]
         self.arm_length_m = {}
         kin.forward(np.zeros(model.nq))
@@ -117,31 +154,47 @@ class ArmIK:
         for side in SIDES:
             self.shoulder_m[side] = kin.pose(f"{side}_shoulder")[:3, 3].copy()
 
+    def _task(self, frame: str, orientation_cost: float = 1.0) -> FrameTask:
+        """The (reused) pink task on ``frame``; limb tasks are orientation-only with a fixed cost."""
+        if frame not in self._tasks:
+            self._tasks[frame] = FrameTask(frame, position_cost=0.0, orientation_cost=orientation_cost)
+        return self._tasks[frame]
+
     def solve(self, q0: np.ndarray, targets: ArmTargets, sides: tuple[str, ...], q_posture: np.ndarray | None = None,
-              hand_costs: tuple[float, float] = (HAND_POSITION_COST, HAND_ORIENTATION_COST), iters: int = 4, dt: float = 0.05) -> np.ndarray:
-        """Joint angles (14,) near ``q0`` meeting ``targets`` for the arms in ``sides`` (the others keep ``q0``)."""
+              hand_costs: tuple[float, float] = (HAND_POSITION_COST, HAND_ORIENTATION_COST), iters: int = 4, dt: float = 0.05,
+              tol_m: float = 0.0) -> np.ndarray:
+        """Joint angles (14,) near ``q0`` meeting ``targets`` for the arms in ``sides`` (the others keep ``q0``):
+        ``iters`` pink iterations, fewer once every palm is within ``tol_m`` (m) of its target."""
         q0 = np.clip(np.asarray(q0, dtype=np.float64), self.kin.lower, self.kin.upper)  # measured angles can sit a hair past a limit
-        cfg = pink.Configuration(self.kin.model, self.kin.data, q0.copy())
+        cfg = pink.Configuration(self.kin.model, self._ik_data, q0.copy(), copy_data=False)  # IK's own data: no copy per call
         tasks = []
         for side in sides:
-            t = FrameTask(f"{side}_palm", position_cost=hand_costs[0], orientation_cost=hand_costs[1])
+            t = self._task(f"{side}_palm")
+            t.set_position_cost(hand_costs[0])
+            t.set_orientation_cost(hand_costs[1])
             t.set_target(pin.SE3(targets.T_world_palm[side][:3, :3], targets.T_world_palm[side][:3, 3]))
             tasks.append(t)
             for name, cost, R in (("upper_arm", SHOULDER_ORIENTATION_COST, targets.R_upper_arm.get(side)), ("forearm", ELBOW_ORIENTATION_COST, targets.R_forearm.get(side))):
                 if R is not None and cost > 0:
-                    lt = FrameTask(f"{side}_{name}", position_cost=0.0, orientation_cost=cost)
+                    lt = self._task(f"{side}_{name}", cost)
                     lt.set_target(pin.SE3(R, np.zeros(3)))
                     tasks.append(lt)
-        post = PostureTask(cost=POSTURE_COST)
-        post.set_target(np.asarray(q0 if q_posture is None else q_posture, dtype=np.float64))
-        tasks.append(post)
+        self._posture.set_target(np.asarray(q0 if q_posture is None else q_posture, dtype=np.float64))
+        tasks.append(self._posture)
         frozen = [i for i, n in enumerate(gr1.ARM_JOINTS) if not any(n.startswith(f"robot0_{s[0]}_") for s in sides)]
         q_keep = cfg.q[frozen].copy()
-        for _ in range(iters):
+        q = cfg.q.copy()
+        for it in range(iters):
             v = pink.solve_ik(cfg, tasks, dt, solver=self.solver, limits=self.limits, safety_break=False)
             v[frozen] = 0.0
-            cfg.integrate_inplace(v, dt)
-        q = cfg.q.copy()
+            if it == iters - 1:
+                q = pin.integrate(self.kin.model, cfg.q, v * dt)  # the last: no kinematics needed
+                break
+            cfg.integrate_inplace(v, dt)  # integrates and runs kinematics for the next iteration
+            q = cfg.q.copy()
+            if tol_m > 0 and all(np.linalg.norm(cfg.get_transform_frame_to_world(f"{s}_palm").translation - targets.T_world_palm[s][:3, 3]) < tol_m
+                                 for s in sides):
+                break
         q[frozen] = q_keep
         return np.clip(q, self.kin.lower, self.kin.upper)
 
