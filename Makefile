@@ -24,6 +24,7 @@ bench: setup
 	.venv/bin/python benchmarks/env_speed.py
 	.venv/bin/python benchmarks/plan_accuracy.py
 	.venv/bin/python benchmarks/expert_ik_speed.py
+	.venv/bin/python benchmarks/localization_accuracy.py
 
 clean:
 	rm -rf out .pytest_cache

@@ -38,6 +38,7 @@ def _first_clouds(plan) -> dict[str, "object"]:
 
 def main(argv: list[str] | None = None) -> int:
     import numpy as np
+    from tqdm import tqdm
 
     import okami_envs
     from okami_envs.human.record import default_demo_path, record
@@ -66,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
             symmetric = {n: vertical_axis(c) is not None for n, c in clouds.items()}
             localisers = {"ground truth": GroundTruthLocaliser(e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"]),
                           "head camera": VisionLocaliser(e, plan.demo["T_world_camera"])}
-            for seed in range(1, args.seeds + 1):
+            for seed in tqdm(range(1, args.seeds + 1), desc=f"{task} demonstrator {demonstrator}", unit="layout"):
                 env.reset(seed=seed)
                 for name, cloud in clouds.items():
                     truth = e.object_pose(name) @ np.linalg.inv(T_demo[name])

@@ -60,8 +60,9 @@ def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
 
 INSPIRE_GRASP_ALONG_M: float = 0.012
 """Where the Inspire hand holds a wrapped object firmly: its centre (a bottle's axis) this far along the
-fingers from the robot's palm centre (m). The grasp grid behind ``HUMAN_TO_ROBOT_PALM_M`` held the
-bottle from ≈ 0.5 to ≈ 2 cm; demonstrators 1 and 2 put it at 0.9 and 1.7 cm and both grasps hold."""
+fingers from the robot's palm centre (m): between where the palm offset ``HUMAN_TO_ROBOT_PALM_M``
+put the bottle for demonstrators 1 and 2, whose grasps both hold; demonstrator 3's big hand put it
+1–2 cm nearer the wrist, where the fingertips met it first and tipped it."""
 
 
 def object_centre_along(cloud_m: np.ndarray, origin_m: np.ndarray, axis: np.ndarray) -> float:
@@ -84,7 +85,8 @@ def grasp_palm_offset(kp: np.ndarray, side: str, object_cloud_m: np.ndarray) -> 
     an object: along the fingers, so that the object's centre (from its demo cloud, world frame, m)
     lands ``INSPIRE_GRASP_ALONG_M`` along the robot's fingers, wherever the person held it (a big hand
     holds a bottle near its heel, a small one near the finger bases); out of the palm and sideways,
-    ``HUMAN_TO_ROBOT_PALM_M``. ``kp``: (21, 3) keypoints of the ``side`` hand at the grasp."""
+    ``HUMAN_TO_ROBOT_PALM_M``; all scaled by the hand's closure, as in :func:`robot_palm_offset`.
+    ``kp``: (21, 3) keypoints of the ``side`` hand at the grasp."""
     R, c = hand_frame(np.asarray(kp, dtype=np.float64), side)
     off = HUMAN_TO_ROBOT_PALM_M.copy()
     off[0] = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, R[:, 0]) - INSPIRE_GRASP_ALONG_M
