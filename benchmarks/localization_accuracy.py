@@ -19,10 +19,12 @@ import os
 import sys
 from pathlib import Path
 
+import numpy as np
+
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 
-def _first_clouds(plan) -> dict[str, "object"]:
+def _first_clouds(plan) -> dict[str, np.ndarray]:
     """Each object's first cloud in the plan, the one the expert localises with: the static part of the
     step's anchor (the cabinet without its drawer) when there is one, else the whole cloud."""
     from okami_expert.localization import MIN_POINTS
@@ -37,7 +39,6 @@ def _first_clouds(plan) -> dict[str, "object"]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    import numpy as np
     from tqdm import tqdm
 
     import okami_envs
