@@ -220,7 +220,7 @@ def face_yaw(cloud_m: np.ndarray) -> float | None:
     """The yaw (rad, modulo 90°) of a box-like object's vertical faces from its cloud (N, 3), or None
     when its vertical surfaces do not face four ways 90° apart. Any visible side faces tell it, so
     two cameras that see different faces of one cabinet agree on it to a degree or so, where ICP on
-    the faces both see (a thin frame, a top seen at a grazing angle) leaves 5–15°."""
+    the faces both see (a thin frame, a top seen at a grazing angle) left 5–17°."""
     if len(cloud_m) < MIN_SIDE_POINTS:
         return None
     n = _normals(cloud_m, 0.03, 60)
