@@ -25,16 +25,15 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 def _first_clouds(plan) -> dict[str, np.ndarray]:
-    """Each object's first cloud in the plan, the one the expert localises with: the static part of the
-    step's anchor (the cabinet without its drawer) when there is one, else the whole cloud."""
-    from okami_expert.localization import MIN_POINTS
+    """Each object's first cloud in the plan, as the expert localises with it
+    (:func:`okami_expert.expert.localisation_cloud`: the cabinet without its drawer)."""
+    from okami_expert.expert import localisation_cloud
 
     out = {}
     for step in plan.steps:
         for role, name in (("target", step.target_object), ("reference", step.reference_object)):
             if name and name not in out:
-                static = step.arrays.get(f"{role}_static_start")
-                out[name] = static if static is not None and len(static) >= MIN_POINTS else step.arrays[f"{role}_cloud_start"]
+                out[name] = localisation_cloud(step, role)
     return out
 
 

@@ -74,3 +74,8 @@ it within 0.3 s of sim time)."""
 BASE_POS_M: np.ndarray = np.array([-0.52, 0.0, 0.95])
 """Robot base (pelvis) position in the world frame: 12 cm behind the table's front edge (x = -0.4 m),
 3 cm closer than robosuite's default placement, which leaves the chest just clear of the table."""
+
+
+def side_of(p_world_m: np.ndarray) -> str:
+    """The hand ('right' or 'left') on the side of the robot a world point (m) lies: y < 0 is the robot's right."""
+    return "right" if p_world_m[1] < 0 else "left"

@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 
 from okami_envs import ik
+from okami_envs import robot as gr1
 from okami_envs.geometry import min_jerk, rotation_about
 
 KNUCKLE_TO_WRIST_M: float = 0.106
@@ -131,7 +132,7 @@ def drawer_script(env, approach_deg: float = 35.0) -> WaypointScript:
     push_dir = p_end - p_start
     push_dir[2] = 0.0
     push_dir /= np.linalg.norm(push_dir)
-    side = "right" if p_start[1] < 0 else "left"
+    side = gr1.side_of(p_start)
     knuckle, wrist = ik.KNUCKLE_SITES[side], ik.WRIST_SITES[side]
     outward = np.array([0.0, -1.0 if side == "right" else 1.0, 0.0])
     outward -= push_dir * (outward @ push_dir)

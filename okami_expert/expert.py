@@ -101,6 +101,14 @@ def _starts_closed(kps: np.ndarray, side: str) -> bool:
     return _mean_closure(kps[0, skeleton.HANDS.index(side)], side) > HELD_CLOSURE
 
 
+def localisation_cloud(step: PlanStep, role: str) -> np.ndarray:
+    """The plan's cloud of a step's ``role`` ('target' or 'reference') object at the step's start that the
+    object is localised with: its static part, so that a drawer opened more or less than in the demo
+    does not shift its cabinet (the whole start cloud when the static part is too small to register)."""
+    static = step.arrays.get(f"{role}_static_start")
+    return static if static is not None and len(static) >= MIN_POINTS else step.arrays[f"{role}_cloud_start"]
+
+
 def _resample_poses(X: np.ndarray, n: int) -> np.ndarray:
     N = X.shape[0]
     if N == 1:
@@ -319,12 +327,9 @@ class OkamiExpert:
         return T
 
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:
-        """The object the step's warp follows, which warp, and the plan's cloud of it at the step's start:
-        its static part, so that a drawer opened more or less than in the demo does not shift its cabinet."""
+        """The object the step's warp follows, which warp, and the plan's cloud of it to localise with."""
         role = "reference" if step.segment_type == "manipulation" and step.reference_object else "target"
-        static = step.arrays.get(f"{role}_static_start")
-        cloud = static if static is not None and len(static) >= MIN_POINTS else step.arrays[f"{role}_cloud_start"]
-        return (step.reference_object if role == "reference" else step.target_object), role, cloud
+        return (step.reference_object if role == "reference" else step.target_object), role, localisation_cloud(step, role)
 
     def _begin(self, i: int) -> _StepRun:
         step = self.plan.steps[i]

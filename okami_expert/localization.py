@@ -97,16 +97,16 @@ def _fit_translation(source_m: np.ndarray, target_m: np.ndarray, R: np.ndarray, 
 
 def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, max_corr_m: float = 0.02, iters: int = 30,
                  around_yaw: float | None = None, prefer_yaw: float = 0.0, source_eye_m: np.ndarray | None = None,
-                 target_eye_m: np.ndarray | None = None) -> tuple[np.ndarray, float]:
+                 target_eye_m: np.ndarray | None = None, mutual: _MutualView | None = None) -> tuple[np.ndarray, float]:
     """(4, 4) translation + yaw taking ``source`` (N, 3) onto ``target`` (M, 3), and its fitness (share of
     source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
-    near this yaw (a previous estimate), not the full circle. With the two cameras' positions, every
-    hypothesis is refined and scored on the surfaces both cameras see (:class:`_MutualView`)."""
+    near this yaw (a previous estimate), not the full circle. With the two cameras' positions (or their
+    ``mutual`` view, already built), every hypothesis is refined and scored on the surfaces both
+    cameras see (:class:`_MutualView`)."""
     cs, ct = source_m.mean(axis=0), target_m.mean(axis=0)
     tree = cKDTree(target_m)
-    mutual = None
-    if source_eye_m is not None and target_eye_m is not None:
-        mutual = _MutualView(source_m, target_m, np.asarray(source_eye_m, dtype=np.float64), np.asarray(target_eye_m, dtype=np.float64))
+    if mutual is None:
+        mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
     cands: list[tuple[float, np.ndarray]] = []
     for th in _yaw_inits(n_yaw, around_yaw):
         T0 = np.eye(4)
@@ -117,8 +117,13 @@ def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, ma
             T, score = mutual.refine(T, max_corr_m=max_corr_m)
         cands.append((score, T))
     best, _ = _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
-    d, _ = tree.query(source_m @ best[:3, :3].T + best[:3, 3], k=1)
-    return best, float(np.mean(d < max_corr_m))
+    return best, _fitness(source_m, best, tree, max_corr_m)
+
+
+def _fitness(source_m: np.ndarray, T: np.ndarray, target_tree: cKDTree, max_corr_m: float = 0.02) -> float:
+    """Share of ``source`` points that ``T`` brings within ``max_corr_m`` of the target (its k-d tree)."""
+    d, _ = target_tree.query(source_m @ T[:3, :3].T + T[:3, 3], k=1)
+    return float(np.mean(d < max_corr_m))
 
 
 def _normals(cloud_m: np.ndarray, radius_m: float, max_nn: int) -> np.ndarray:
@@ -147,6 +152,13 @@ class _MutualView:
         self.eye_s, self.eye_t = source_eye_m, target_eye_m
         self.n_src, self.n_tgt = _normals_towards(source_m, source_eye_m), _normals_towards(target_m, target_eye_m)
         self.min_points = min_points
+
+    @classmethod
+    def of(cls, source_m: np.ndarray, target_m: np.ndarray, source_eye_m: np.ndarray | None, target_eye_m: np.ndarray | None) -> _MutualView | None:
+        """The mutual view of two clouds, or None when either camera's position is unknown."""
+        if source_eye_m is None or target_eye_m is None:
+            return None
+        return cls(source_m, target_m, np.asarray(source_eye_m, dtype=np.float64), np.asarray(target_eye_m, dtype=np.float64))
 
     def seen(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Masks of the source and target points the other camera sees too, under ``T``."""
@@ -216,14 +228,15 @@ well (mean resultant length of 4·yaw; uniform directions — a cylinder, a sphe
 MAX_FACE_CORRECTION_RAD: float = np.deg2rad(30.0)
 
 
-def face_yaw(cloud_m: np.ndarray) -> float | None:
-    """The yaw (rad, modulo 90°) of a box-like object's vertical faces from its cloud (N, 3), or None
+def face_yaw(cloud_m: np.ndarray, normals: np.ndarray | None = None) -> float | None:
+    """The yaw (rad, modulo 90°) of a box-like object's vertical faces from its cloud (N, 3) — or from
+    its (N, 3) surface normals (3 cm neighbourhoods, either sign) when given — or None
     when its vertical surfaces do not face four ways 90° apart. Any visible side faces tell it, so
     two cameras that see different faces of one cabinet agree on it to a degree or so, where ICP on
     the faces both see (a thin frame, a top seen at a grazing angle) left 5–17°."""
     if len(cloud_m) < MIN_SIDE_POINTS:
         return None
-    n = _normals(cloud_m, 0.03, 60)
+    n = _normals(cloud_m, 0.03, 60) if normals is None else normals
     n = n[np.abs(n[:, 2]) < 0.3]
     if len(n) < MIN_SIDE_POINTS:
         return None
@@ -231,10 +244,11 @@ def face_yaw(cloud_m: np.ndarray) -> float | None:
     return float(np.angle(z) / 4) if abs(z) >= FACE_CLUSTER_MIN else None
 
 
-def _face_refine(source_m: np.ndarray, target_m: np.ndarray, T: np.ndarray, mutual: "_MutualView | None", max_corr_m: float = 0.02) -> np.ndarray:
+def _face_refine(source_m: np.ndarray, target_m: np.ndarray, T: np.ndarray, mutual: _MutualView | None, max_corr_m: float = 0.02) -> np.ndarray:
     """``T`` with its yaw set by the two clouds' face yaws (the multiple of 90° nearest ``T``'s yaw) and
     its translation refit, when both clouds are box-like and the correction is under 30°; else ``T``."""
-    phi_s, phi_t = face_yaw(source_m), face_yaw(target_m)
+    phi_s = face_yaw(source_m, None if mutual is None else mutual.n_src)  # the mutual view's normals, turned to a camera
+    phi_t = face_yaw(target_m, None if mutual is None else mutual.n_tgt)
     if phi_s is None or phi_t is None:
         return T
     yaw0 = float(np.arctan2(T[1, 0], T[0, 0]))
@@ -286,19 +300,16 @@ def register(source_m: np.ndarray, target_m: np.ndarray, around_yaw: float | Non
     one axis to the other (z from the clouds' tops), no yaw; else :func:`register_yaw`, refined on the
     surfaces both cameras see when their positions are given."""
     a_src, a_tgt = vertical_axis(source_m), vertical_axis(target_m)
+    tree = cKDTree(target_m)
     if a_src is None or a_tgt is None:
-        T, _ = register_yaw(source_m, target_m, around_yaw=around_yaw, source_eye_m=source_eye_m, target_eye_m=target_eye_m)
-        mutual = None
-        if source_eye_m is not None and target_eye_m is not None:
-            mutual = _MutualView(source_m, target_m, np.asarray(source_eye_m, dtype=np.float64), np.asarray(target_eye_m, dtype=np.float64))
+        mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
+        T, _ = register_yaw(source_m, target_m, around_yaw=around_yaw, mutual=mutual)
         T = _face_refine(source_m, target_m, T, mutual)
-        d, _ = cKDTree(target_m).query(source_m @ T[:3, :3].T + T[:3, 3], k=1)
-        return T, float(np.mean(d < 0.02)), False
+        return T, _fitness(source_m, T, tree), False
     T = np.eye(4)
     T[:2, 3] = a_tgt - a_src
     T[2, 3] = np.percentile(target_m[:, 2], 95) - np.percentile(source_m[:, 2], 95)
-    d, _ = cKDTree(target_m).query(source_m + T[:3, 3], k=1)
-    return T, float(np.mean(d < 0.02)), True
+    return T, _fitness(source_m, T, tree), True
 
 
 class GroundTruthLocaliser:

@@ -396,7 +396,7 @@ class _Clouds:
         for t in range(0, self.demo.n_frames, step):
             other = self.get(name, t, clean=False)
             if len(other) >= 5:
-                moved |= self._moved_mask(pts, other, t, name, MOVED_M)
+                moved |= self._moved_mask(pts, other, t, name, MOVED_M)[0]
         return pts[~moved] if np.mean(~moved) >= min_share else pts
 
     def moved_share(self, name: str, a: int, b: int, moved_m: float) -> float:
@@ -411,12 +411,12 @@ class _Clouds:
         return max(self._moved_from(pb, pa, a, name, moved_m), self._moved_from(pa, pb, b, name, moved_m))
 
     def _moved_from(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float) -> float:
-        moved, seen = self._moved_mask(pts, other, t_other, name, moved_m, with_seen=True)
+        moved, seen = self._moved_mask(pts, other, t_other, name, moved_m)
         return float(np.mean(moved[seen])) if seen.sum() >= 5 else 0.0
 
-    def _moved_mask(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float, with_seen: bool = False):
-        """Per point of ``pts``: farther than ``moved_m`` from ``other`` (the cloud of frame ``t_other``) and
-        not hidden there behind something nearer the camera; with ``with_seen``, also the not-hidden mask."""
+    def _moved_mask(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float) -> tuple[np.ndarray, np.ndarray]:
+        """Per point of ``pts``: moved (farther than ``moved_m`` from ``other``, the cloud of frame ``t_other``,
+        and not hidden there behind something nearer the camera), and seen (not hidden)."""
         d = self.demo
         far = cKDTree(other).query(pts, k=1)[0] > moved_m
         T_cw = np.linalg.inv(d.T_world_camera)
@@ -428,7 +428,7 @@ class _Clouds:
         hidden = np.zeros(len(pts), bool)
         hidden[inside] = self._nearest_other(name, t_other)[v[inside], u[inside]] < pc[inside, 2] - HIDDEN_GAP_M
         seen = ~hidden
-        return (far & seen, seen) if with_seen else far & seen
+        return far & seen, seen
 
 
 def _moving_arm(hand_speed: np.ndarray, moving_m_s: float) -> str:

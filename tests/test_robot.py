@@ -22,3 +22,8 @@ def test_ready_posture_is_mirror_symmetric_and_open_handed():
 def test_hand_actuator_dof_map_covers_every_dof():
     assert len(gr1.HAND_ACTUATOR_DOF) == 12
     assert set(gr1.HAND_ACTUATOR_DOF.tolist()) == set(range(6))
+
+
+def test_side_of_a_point_is_the_robots_hand_on_that_side():
+    assert gr1.side_of(np.array([-0.2, -0.01, 1.0])) == "right"
+    assert gr1.side_of(np.array([-0.2, 0.01, 1.0])) == "left"

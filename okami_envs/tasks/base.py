@@ -14,6 +14,8 @@ from typing import Any, ClassVar
 import mujoco
 import numpy as np
 
+from okami_envs.robot import side_of
+
 
 @dataclass(frozen=True)
 class Placement:
@@ -98,7 +100,7 @@ class Task(ABC):
     def interaction_sides(self, points: dict[str, np.ndarray]) -> dict[str, str]:
         """The hand ('right' or 'left') that reaches each of :meth:`interaction_points`: by default the
         one on the point's side of the robot (world y < 0 is the robot's right)."""
-        return {name: "right" if p[1] < 0 else "left" for name, p in points.items()}
+        return {name: side_of(p) for name, p in points.items()}
 
     def human_demo_script(self, scene) -> list:
         """The person's demonstration as a list of :class:`okami_envs.human.subgoals.Subgoal`, relative to

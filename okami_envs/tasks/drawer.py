@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from okami_envs import objects
+from okami_envs.robot import side_of
 from okami_envs.tasks.base import Placement, Task
 
 CLOSED_TOL_M: float = 0.01
@@ -84,7 +85,7 @@ class DrawerTask(Task):
         push = end - start
         push[2] = 0.0
         push /= np.linalg.norm(push)
-        side = "right" if start[1] < 0 else "left"
+        side = side_of(start)
         up = np.array([0.0, 0.0, 1.0])
         R = hand_frame(up, push)
         palm_half_m = 0.014

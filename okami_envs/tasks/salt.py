@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 
 from okami_envs import objects
+from okami_envs.robot import side_of
 from okami_envs.tasks.base import Placement, Task
 
 N_GRAINS: int = 20
@@ -189,7 +190,7 @@ class SaltTask(Task):
 
     def interaction_sides(self, points: dict[str, np.ndarray]) -> dict[str, str]:
         """The hand that takes the bottle also pours: both points belong to the bottle's side."""
-        side = "right" if points["bottle/grasp"][1] < 0 else "left"
+        side = side_of(points["bottle/grasp"])
         return {name: side for name in points}
 
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
