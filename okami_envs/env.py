@@ -16,7 +16,8 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from okami_envs import layout, objects, robot as gr1, scene
+from okami_envs import layout, objects, scene
+from okami_envs import robot as gr1
 from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
 from okami_envs.tasks.base import Task
 
@@ -38,6 +39,15 @@ TABLE_APPEARANCES: dict[str, tuple[float, float, float, float] | None] = {
 }
 
 MAX_DISTRACTORS: int = 8
+MAX_IMAGE_PX: int = 4096
+"""Largest image side (pixels) of any camera; the offscreen buffer is sized to the largest requested."""
+PHYSICS_FAULTS: tuple[mujoco.mjtWarning, ...] = (
+    mujoco.mjtWarning.mjWARN_BADQACC,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+)
+"""MuJoCo warnings raised when the state became NaN/Inf/huge: MuJoCo then resets its own state (objects
+at the world origin), so the episode ends there."""
 SETTLE_STEPS: int = 2
 """Control steps of physics run at reset with the robot holding its ready posture, so objects rest."""
 
@@ -66,46 +76,61 @@ class OkamiEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
     control_freq_hz: int = 20
 
-    def __init__(self, task: type[Task], **kwargs: Any) -> None:
-        valid = {
-            "obs_type": "pixels_agent_pos",
-            "render_mode": None,
-            "width": 224,
-            "height": 224,
-            "render_width": 480,
-            "render_height": 360,
-            "distractors": 0,
-            "distractor_seed": 0,
-            "instance": "default",
-            "table": "default",
-        }
-        unknown = sorted(set(kwargs) - set(valid))
-        if unknown:
-            raise ValueError(f"{task.env_id}: unknown keyword(s) {unknown}; valid: {sorted(valid)}")
-        cfg = {**valid, **kwargs}
-        if cfg["obs_type"] not in OBS_TYPES:
-            raise ValueError(f"obs_type {cfg['obs_type']!r} not in {OBS_TYPES}")
-        if cfg["render_mode"] not in (None, "rgb_array"):
-            raise ValueError(f"render_mode {cfg['render_mode']!r} not in [None, 'rgb_array']")
-        if cfg["table"] not in TABLE_APPEARANCES:
-            raise ValueError(f"unknown table {cfg['table']!r}; valid: {sorted(TABLE_APPEARANCES)}")
-        if not 0 <= int(cfg["distractors"]) <= MAX_DISTRACTORS:
-            raise ValueError(f"distractors={cfg['distractors']} must be in [0, {MAX_DISTRACTORS}]")
-        self.task: Task = task(instance=cfg["instance"])
-        self.obs_type: str = cfg["obs_type"]
-        self.render_mode: str | None = cfg["render_mode"]
-        self.width, self.height = int(cfg["width"]), int(cfg["height"])
-        self.render_width, self.render_height = int(cfg["render_width"]), int(cfg["render_height"])
-        self.n_distractors = int(cfg["distractors"])
+    def __init__(
+        self,
+        task: str | type[Task],
+        *,
+        obs_type: str = "pixels_agent_pos",
+        render_mode: str | None = None,
+        width: int = 224,
+        height: int = 224,
+        render_width: int = 480,
+        render_height: int = 360,
+        distractors: int = 0,
+        distractor_seed: int = 0,
+        instance: str = "default",
+        table: str = "default",
+    ) -> None:
+        from okami_envs.tasks import TASKS
+
+        if isinstance(task, str):
+            if task not in TASKS:
+                raise ValueError(f"unknown task {task!r}; valid: {sorted(TASKS)}")
+            task = TASKS[task]
+        if obs_type not in OBS_TYPES:
+            raise ValueError(f"obs_type {obs_type!r} not in {OBS_TYPES}")
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode {render_mode!r} not in [None, 'rgb_array']")
+        if table not in TABLE_APPEARANCES:
+            raise ValueError(f"unknown table {table!r}; valid: {sorted(TABLE_APPEARANCES)}")
+        for name, px in (
+            ("width", width),
+            ("height", height),
+            ("render_width", render_width),
+            ("render_height", render_height),
+        ):
+            _check_int(name, px, 1, MAX_IMAGE_PX)
+        _check_int("distractors", distractors, 0, MAX_DISTRACTORS)
+        _check_int("distractor_seed", distractor_seed, 0, None)
+        self.task: Task = task(instance=instance)
+        self.obs_type: str = obs_type
+        self.render_mode: str | None = render_mode
+        self.width, self.height = int(width), int(height)
+        self.render_width, self.render_height = int(render_width), int(render_height)
+        self.n_distractors = int(distractors)
         self.action_names: tuple[str, ...] = gr1.ACTION_NAMES
 
         # --- build and compile the scene once ---
-        spec = scene.robot_scene_spec(TABLE_APPEARANCES[cfg["table"]])
+        spec = scene.robot_scene_spec(TABLE_APPEARANCES[table])
         eye = np.array([0.15, -0.95, 1.55])
-        spec.worldbody.add_camera(name=VIDEO_CAMERA, pos=eye, quat=look_at_quat(eye, np.array([-0.3, 0.0, 1.1])), fovy=50)
+        spec.worldbody.add_camera(
+            name=VIDEO_CAMERA, pos=eye, quat=look_at_quat(eye, np.array([-0.3, 0.0, 1.1])), fovy=50
+        )
         self._exclude_forearm_palm_contacts(spec)
         self.task.build(spec)
-        self._distractor_specs = layout.add_distractors(spec, self.n_distractors, np.random.default_rng(cfg["distractor_seed"]))
+        self._distractor_specs = layout.add_distractors(
+            spec, self.n_distractors, np.random.default_rng(distractor_seed)
+        )
         spec.visual.quality.offsamples = 0  # no MSAA: llvmpipe renders 1.7× faster (92 → 54 ms at 224², measured)
         spec.visual.global_.offwidth = max(640, self.width, self.render_width)
         spec.visual.global_.offheight = max(480, self.height, self.render_height)
@@ -119,26 +144,41 @@ class OkamiEnv(gym.Env):
         self._substeps = int(round(1.0 / (self.control_freq_hz * self.model.opt.timestep)))
         self._aim_head_camera()
         self._hand_dof_idx = gr1.HAND_ACTUATOR_DOF
-        self._hand_joint_qpos = self.model.jnt_qposadr[self.model.actuator_trnid[self.index.hand_actuators, 0]]  # (2, 12)
+        self._hand_joint_qpos = self.model.jnt_qposadr[
+            self.model.actuator_trnid[self.index.hand_actuators, 0]
+        ]  # (2, 12)
 
         # segmentation ids: 0 background, 1 table, 2 robot, then task objects, then distractors
-        self.instance_names: tuple[str, ...] = ("background", "table", "robot") + self.task.object_names + tuple(d["name"] for d in self._distractor_specs)
+        self.instance_names: tuple[str, ...] = (
+            ("background", "table", "robot") + self.task.object_names + tuple(d.name for d in self._distractor_specs)
+        )
         self._object_body_ids = {n: self.model.body(n).id for n in self.instance_names[3:]}
         self._renderer = MultiRenderer(self.model, self._geom_instance_table())
 
         lo, hi = self.index.arm_limits_rad[:, 0], self.index.arm_limits_rad[:, 1]
         self.action_space = spaces.Box(
-            low=np.concatenate([lo, np.zeros(12)]).astype(np.float32), high=np.concatenate([hi, np.ones(12)]).astype(np.float32), dtype=np.float32
+            low=np.concatenate([lo, np.zeros(12)]).astype(np.float32),
+            high=np.concatenate([hi, np.ones(12)]).astype(np.float32),
+            dtype=np.float32,
         )
         self.observation_space = self._make_observation_space()
         self._clip_count = 0
+        self._rate_limited_count = 0
+        self._arm_cmd_rad = gr1.READY_ARM_QPOS_RAD.copy()
+        self._hand_cmd = np.zeros(12)
+        self._needs_reset = True
 
     # ------------------------------------------------------------------------------------------------
     # construction helpers
     @staticmethod
     def _exclude_forearm_palm_contacts(spec: mujoco.MjSpec) -> None:
         for side, s in (("right", "r"), ("left", "l")):
-            for arm_body in (f"robot0_{s}_lower_arm_pitch", f"robot0_{s}_hand_yaw", f"robot0_{s}_hand_roll", f"robot0_{s}_hand_pitch"):
+            for arm_body in (
+                f"robot0_{s}_lower_arm_pitch",
+                f"robot0_{s}_hand_yaw",
+                f"robot0_{s}_hand_roll",
+                f"robot0_{s}_hand_pitch",
+            ):
                 for hand_body in (f"gripper0_{side}_{side}_hand", f"gripper0_{side}_{s}_palm"):
                     spec.add_exclude(bodyname1=arm_body, bodyname2=hand_body)
 
@@ -177,11 +217,16 @@ class OkamiEnv(gym.Env):
         base = {"pixels": spaces.Dict({HEAD_CAMERA_KEY: img}), "agent_pos": agent_pos}
         if self.obs_type == "rgbd":
             base["depth"] = spaces.Dict({HEAD_CAMERA_KEY: spaces.Box(0, np.inf, (self.height, self.width), np.float32)})
-            base["segmentation"] = spaces.Dict({HEAD_CAMERA_KEY: spaces.Box(0, len(self.instance_names) - 1, (self.height, self.width), np.int32)})
+            base["segmentation"] = spaces.Dict(
+                {HEAD_CAMERA_KEY: spaces.Box(0, len(self.instance_names) - 1, (self.height, self.width), np.int32)}
+            )
             base["camera"] = spaces.Dict(
                 {
                     HEAD_CAMERA_KEY: spaces.Dict(
-                        {"K": spaces.Box(0, np.inf, (3, 3), np.float32), "T_world_camera": spaces.Box(-np.inf, np.inf, (4, 4), np.float32)}
+                        {
+                            "K": spaces.Box(0, np.inf, (3, 3), np.float32),
+                            "T_world_camera": spaces.Box(-np.inf, np.inf, (4, 4), np.float32),
+                        }
                     )
                 }
             )
@@ -194,6 +239,8 @@ class OkamiEnv(gym.Env):
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         d.qpos[self.index.arm_qpos] = gr1.READY_ARM_QPOS_RAD
+        self._arm_cmd_rad = gr1.READY_ARM_QPOS_RAD.copy()
+        self._hand_cmd = np.zeros(12)
         self._apply_action(gr1.READY_ACTION)
         self._place_objects(self.np_random)
         self.task.reset(m, d, self.np_random)
@@ -201,12 +248,27 @@ class OkamiEnv(gym.Env):
         for _ in range(SETTLE_STEPS):
             self._physics_step()
         self._clip_count = 0
+        self._rate_limited_count = 0
+        if self._physics_fault():
+            raise RuntimeError(f"{self.task.env_id}: the physics went unstable while the layout of seed {seed} settled")
+        self._needs_reset = False
         return self._observation(), self._info()
 
     def step(self, action: np.ndarray) -> tuple[Any, float, bool, bool, dict]:
+        """One 20 Hz control step. A physics fault (MuJoCo found the state NaN/Inf/huge and reset it)
+        ends the episode: ``truncated``, ``info["physics_unstable"]``, never a success; stepping on
+        after it, or before the first ``reset``, raises ``gymnasium.error.ResetNeeded``."""
+        if self._needs_reset:
+            raise gym.error.ResetNeeded(
+                f"{self.task.env_id}: call reset() before step() (at the start, and after a physics fault)"
+            )
         action = self._validate_action(action)
         self._apply_action(action)
         self._physics_step()
+        if self._physics_fault():
+            self._needs_reset = True
+            info = {**self._info(), "is_success": False, "physics_unstable": True}
+            return self._observation(), 0.0, False, True, info
         info = self._info()
         success = bool(info["is_success"])
         return self._observation(), float(success), success, False, info
@@ -225,26 +287,45 @@ class OkamiEnv(gym.Env):
         a = np.asarray(action, dtype=np.float64)
         if a.shape != (gr1.ACTION_DIM,):
             raise ValueError(
-                f"action must have shape ({gr1.ACTION_DIM},) = [right arm 7, left arm 7, right hand 6, left hand 6]; got shape {a.shape}"
+                f"action must have shape ({gr1.ACTION_DIM},) = [right arm 7, left arm 7, right hand 6, left hand 6]; "
+                f"got shape {a.shape}"
             )
         bad = np.flatnonzero(~np.isfinite(a))
         if bad.size:
             i = int(bad[0])
-            raise ValueError(f"action[{i}] ({gr1.ACTION_NAMES[i]}) is {a[i]}; all {gr1.ACTION_DIM} entries must be finite")
+            raise ValueError(
+                f"action[{i}] ({gr1.ACTION_NAMES[i]}) is {a[i]}; all {gr1.ACTION_DIM} entries must be finite"
+            )
         return a
 
     def _apply_action(self, a: np.ndarray) -> None:
+        """Clip arm targets to the joint limits, then move each commanded joint target at most
+        ``ARM_MAX_SPEED_RAD_S`` and each hand closure at most ``HAND_MAX_CLOSURE_PER_S`` per second of
+        control from where it was last commanded (both counted in ``info``)."""
         lo, hi = self.index.arm_limits_rad[:, 0], self.index.arm_limits_rad[:, 1]
         q_target = a[gr1.ARM_SLICE]
         self._clip_count += int(np.count_nonzero((q_target < lo) | (q_target > hi)))
-        self.data.ctrl[self.index.arm_actuators] = np.clip(q_target, lo, hi)
-        for k, sl in enumerate((gr1.RIGHT_HAND_SLICE, gr1.LEFT_HAND_SLICE)):
-            closure = np.clip(a[sl], 0.0, 1.0)[self._hand_dof_idx]
-            self.data.ctrl[self.index.hand_actuators[k]] = self.index.hand_ctrl_lo[k] + closure * (self.index.hand_ctrl_hi[k] - self.index.hand_ctrl_lo[k])
+        step_rad = np.clip(q_target, lo, hi) - self._arm_cmd_rad
+        max_rad = gr1.ARM_MAX_SPEED_RAD_S / self.control_freq_hz
+        self._rate_limited_count += int(np.count_nonzero(np.abs(step_rad) > max_rad + 1e-9))
+        self._arm_cmd_rad = self._arm_cmd_rad + np.clip(step_rad, -max_rad, max_rad)
+        self.data.ctrl[self.index.arm_actuators] = self._arm_cmd_rad
+        hand = np.clip(np.concatenate([a[gr1.RIGHT_HAND_SLICE], a[gr1.LEFT_HAND_SLICE]]), 0.0, 1.0)
+        max_closure = gr1.HAND_MAX_CLOSURE_PER_S / self.control_freq_hz
+        self._hand_cmd = self._hand_cmd + np.clip(hand - self._hand_cmd, -max_closure, max_closure)
+        for k in range(2):
+            closure = self._hand_cmd[6 * k : 6 * k + 6][self._hand_dof_idx]
+            self.data.ctrl[self.index.hand_actuators[k]] = self.index.hand_ctrl_lo[k] + closure * (
+                self.index.hand_ctrl_hi[k] - self.index.hand_ctrl_lo[k]
+            )
 
     def _physics_step(self) -> None:
         scene.set_arm_servo_gains(self.model, self.data, self.index)
         mujoco.mj_step(self.model, self.data, nstep=self._substeps)
+
+    def _physics_fault(self) -> bool:
+        """Whether MuJoCo flagged the state as NaN/Inf/huge since the last ``mj_resetData``."""
+        return any(self.data.warning[w].number > 0 for w in PHYSICS_FAULTS)
 
     # ------------------------------------------------------------------------------------------------
     # layout
@@ -271,15 +352,25 @@ class OkamiEnv(gym.Env):
         """Ground-truth ``T_world_object`` (4, 4) of every task object and distractor."""
         return {n: self.object_pose(n) for n in self._object_body_ids}
 
-    def camera_params(self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None) -> CameraParams:
+    def camera_params(
+        self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None
+    ) -> CameraParams:
         """Intrinsics and ``T_world_camera`` of ``camera`` (default: the head camera at obs resolution)."""
         return camera_params(self.model, self.data, camera, width or self.width, height or self.height)
 
     def render_camera(
-        self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None, depth: bool = False, segmentation: bool = False, rgb: bool = True
+        self,
+        camera: str = HEAD_CAMERA,
+        width: int | None = None,
+        height: int | None = None,
+        depth: bool = False,
+        segmentation: bool = False,
+        rgb: bool = True,
     ) -> dict[str, np.ndarray]:
         """Render any camera of the scene; see :meth:`okami_envs.camera.MultiRenderer.render`."""
-        return self._renderer.render(self.data, camera, width or self.width, height or self.height, depth, segmentation, rgb)
+        return self._renderer.render(
+            self.data, camera, width or self.width, height or self.height, depth, segmentation, rgb
+        )
 
     def agent_pos(self) -> np.ndarray:
         """(26,) measured robot state in action layout: arm joint angles [rad], hand closures [0, 1]."""
@@ -293,7 +384,9 @@ class OkamiEnv(gym.Env):
             poses = []
             for b in self._object_body_ids.values():
                 poses += [self.data.xpos[b], self.data.xquat[b]]
-            return np.concatenate([self.agent_pos(), *poses, self.task.extra_state(self.model, self.data)]).astype(np.float32)
+            return np.concatenate([self.agent_pos(), *poses, self.task.extra_state(self.model, self.data)]).astype(
+                np.float32
+            )
         rgbd = self.obs_type == "rgbd"
         frame = self.render_camera(depth=rgbd, segmentation=rgbd)
         if self.obs_type == "pixels":
@@ -303,10 +396,33 @@ class OkamiEnv(gym.Env):
             cam = self.camera_params()
             obs["depth"] = {HEAD_CAMERA_KEY: frame["depth"]}
             obs["segmentation"] = {HEAD_CAMERA_KEY: frame["segmentation"]}
-            obs["camera"] = {HEAD_CAMERA_KEY: {"K": cam.K.astype(np.float32), "T_world_camera": cam.T_world_camera.astype(np.float32)}}
+            obs["camera"] = {
+                HEAD_CAMERA_KEY: {
+                    "K": cam.K.astype(np.float32),
+                    "T_world_camera": cam.T_world_camera.astype(np.float32),
+                }
+            }
         return obs
 
     def _info(self) -> dict[str, Any]:
-        info: dict[str, Any] = {"is_success": bool(self.task.success(self.model, self.data)), "n_clipped_arm_targets": self._clip_count}
+        info: dict[str, Any] = {
+            "is_success": bool(self.task.success(self.model, self.data)),
+            "n_clipped_arm_targets": self._clip_count,
+            "n_rate_limited_arm_targets": self._rate_limited_count,
+            "physics_unstable": False,
+        }
         info.update(self.task.metrics(self.model, self.data))
         return info
+
+
+def _check_int(name: str, value: Any, lo: int, hi: int | None) -> None:
+    """Raise ``ValueError`` naming ``name`` unless ``value`` is an integer in [lo, hi] (hi None: no bound)."""
+    ok = (
+        isinstance(value, (int, np.integer))
+        and not isinstance(value, bool)
+        and value >= lo
+        and (hi is None or value <= hi)
+    )
+    if not ok:
+        bound = f"[{lo}, {hi}]" if hi is not None else f">= {lo}"
+        raise ValueError(f"{name}={value!r} must be an integer {bound}")

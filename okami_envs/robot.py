@@ -18,6 +18,10 @@ from __future__ import annotations
 
 import numpy as np
 
+SIDES: tuple[str, ...] = ("right", "left")
+"""The robot's two sides in action order (right arm and hand first); the human motion track keeps its
+own order, :data:`okami_envs.human.skeleton.HANDS` (left first, as MANO's)."""
+
 ARM_JOINT_SUFFIXES: tuple[str, ...] = (
     "shoulder_pitch",
     "shoulder_roll",
@@ -66,6 +70,17 @@ ARM_SERVO_OMEGA_RAD_S: float = float(np.sqrt(1000.0))
 """Natural frequency of the arm joint servos. The gains are set per control step from the joint-space
 inertia (kp = ω² M_ii, kv = 2 ω M_ii), i.e. critically damped, matching robosuite's JOINT_POSITION
 controller with kp=1000, damping_ratio=1, but run inside MuJoCo's integrator instead of Python."""
+
+ARM_MAX_SPEED_RAD_S: np.ndarray = np.tile([1.0, 1.0, 1.0, 1.0, np.pi, np.pi, np.pi], 2)
+"""Fastest each arm joint target may move (rad/s, in ``ARM_JOINTS`` order): the env moves every commanded
+target at most this far per second of control from where it was last commanded. robosuite's GR1 model
+carries no velocity limits; these are ours: 1 rad/s for the shoulder and elbow, which carry the arm's
+mass, π rad/s for the light wrist — the proximal joints of arms are the slow ones. A command can no
+longer whip an arm at 30–40 rad/s and slam a drawer shut in one 50 ms step."""
+
+HAND_MAX_CLOSURE_PER_S: float = 2.0
+"""Fastest a hand closure command may change (per second of control): a full open-to-closed stroke
+takes 0.5 s (our choice, in the range of small servo-driven hands; the model carries no speed)."""
 
 HAND_GAIN_SCALE: float = 10.0
 """Multiplier on the Inspire hand actuators' stock kp (stock gains close the hand in 1–2 s; ×10 closes

@@ -12,7 +12,6 @@ from gymnasium.utils.env_checker import check_env
 
 import okami_envs
 from okami_envs import robot as gr1
-from okami_envs._autoregister import ENV_IDS as AUTO_IDS
 from okami_envs.env import OBS_TYPES
 from okami_envs.tasks import TASKS
 
@@ -40,13 +39,27 @@ def test_pixels_agent_pos_follows_lerobot_convention(salt_env):
     env.close()
 
 
-def test_registration_without_import_and_episode_limits():
-    code = "import gymnasium as gym; e = gym.make('OkamiDrawer-v0', obs_type='state'); print(e.spec.max_episode_steps, e.observation_space.shape)"
+def test_registration_with_and_without_the_import():
+    """``import okami_envs`` registers every task with one entry point and the task's episode limit;
+    ``gym.make("okami_envs:<id>")`` imports it; a bare interpreter imports none of it at start-up."""
+    for name, task in TASKS.items():
+        spec = gym.spec(task.env_id)
+        assert spec.entry_point == okami_envs.ENTRY_POINT and spec.kwargs == {"task": name}
+        assert spec.max_episode_steps == task.max_episode_steps
+    code = (
+        "import sys, gymnasium as gym; assert 'okami_envs' not in sys.modules and 'mujoco' not in sys.modules; "
+        "e = gym.make('okami_envs:OkamiDrawer-v0', obs_type='state'); print(e.spec.max_episode_steps, "
+        "type(e.unwrapped).__name__)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
-    assert out[0] == "200"
-    for task in TASKS.values():
-        assert AUTO_IDS[task.env_id][1] == task.max_episode_steps
-        assert gym.spec(task.env_id).max_episode_steps == task.max_episode_steps
+    assert out == ["200", "OkamiEnv"]
+    bare = subprocess.run(
+        [sys.executable, "-c", "import sys; print('gymnasium' in sys.modules, 'okami_envs' in sys.modules)"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    assert bare == ["False", "False"]
 
 
 def test_time_limit_truncates():
@@ -61,7 +74,10 @@ def test_time_limit_truncates():
 def test_same_seed_same_first_obs_and_rollout(rgbd_envs, task):
     env = rgbd_envs[task]
     rng = np.random.default_rng(0)
-    actions = [np.clip(gr1.READY_ACTION + rng.normal(0, 0.1, 26), env.action_space.low, env.action_space.high) for _ in range(15)]
+    actions = [
+        np.clip(gr1.READY_ACTION + rng.normal(0, 0.1, 26), env.action_space.low, env.action_space.high)
+        for _ in range(15)
+    ]
 
     def rollout(seed):
         obs, _ = env.reset(seed=seed)
@@ -77,7 +93,9 @@ def test_same_seed_same_first_obs_and_rollout(rgbd_envs, task):
     for n in poses_a:
         np.testing.assert_array_equal(poses_a[n], poses_b[n])
     env.reset(seed=12)
-    assert any(not np.allclose(env.object_pose(n), poses_a[n]) for n in poses_a), "a different seed must move the objects"
+    assert any(not np.allclose(env.object_pose(n), poses_a[n]) for n in poses_a), (
+        "a different seed must move the objects"
+    )
 
 
 def test_bad_action_shape_and_values_raise(drawer_env):
@@ -102,15 +120,18 @@ def test_out_of_limit_arm_targets_are_clipped_and_counted(drawer_env):
     a[10] = -9.0  # left elbow, limit [-3, 0]
     _, _, _, _, info = env.step(a)
     assert info["n_clipped_arm_targets"] == 2
+    n = int(np.ceil(abs(gr1.READY_ARM_QPOS_RAD[1]) / (gr1.ARM_MAX_SPEED_RAD_S[1] / env.control_freq_hz)))
+    for _ in range(n):  # the clipped target is approached at the speed cap, then held at the limit
+        env.step(a)
     assert env.data.ctrl[env.index.arm_actuators[1]] == pytest.approx(env.index.arm_limits_rad[1, 1])
     _, _, _, _, info = env.step(gr1.READY_ACTION)
-    assert info["n_clipped_arm_targets"] == 2  # cumulative over the episode
+    assert info["n_clipped_arm_targets"] == 2 * (n + 1)  # cumulative over the episode
     env.reset(seed=0)
     assert env._info()["n_clipped_arm_targets"] == 0
 
 
 def test_unknown_kwargs_and_instances_list_valid_choices():
-    with pytest.raises(ValueError, match=r"unknown keyword\(s\) \['colour'\]; valid: .*'distractors'"):
+    with pytest.raises(TypeError, match="colour"):
         okami_envs.make_env("salt", colour="red")
     with pytest.raises(ValueError, match=r"unknown instance 'huge'.*'default'"):
         okami_envs.make_env("drawer", instance="huge")
@@ -122,32 +143,36 @@ def test_unknown_kwargs_and_instances_list_valid_choices():
         okami_envs.make_env("cook")
 
 
-def test_hand_closes_within_0_3_s(drawer_env):
+def test_hand_closes_at_the_capped_rate(drawer_env):
+    """A full closure command ramps at ``HAND_MAX_CLOSURE_PER_S`` (0.5 s), then the fingers follow within 0.3 s."""
     env = drawer_env
     env.reset(seed=0)
     a = gr1.READY_ACTION.copy()
     a[14:26] = 1.0
-    for _ in range(int(0.3 * env.control_freq_hz)):  # 6 control steps
+    env.step(a)
+    assert env.agent_pos()[14:].max() < 0.25  # one step: the command rose by 0.1 only
+    for _ in range(int((1.0 / gr1.HAND_MAX_CLOSURE_PER_S + 0.3) * env.control_freq_hz) - 1):
         env.step(a)
     closure = env.agent_pos()[14:]
     assert np.all(closure[[0, 1, 2, 3, 5, 6, 7, 8, 9, 11]] > 0.9), closure  # fingers and thumb rotation
     assert np.all(closure[[4, 10]] > 0.8), closure  # thumb bend stops on the closed fingers
     a[14:26] = 0.0
-    for _ in range(6):
+    for _ in range(16):
         env.step(a)
     assert np.all(env.agent_pos()[14:] < 0.1)
 
 
 def test_arm_tracking_is_critically_damped(drawer_env):
-    """A 0.3 rad step in free space: no more than 5% overshoot, within 0.01 rad after 0.25 s."""
+    """The arm servos alone (the speed cap bypassed: targets written to the actuators), a 0.3 rad step in
+    free space: no more than 5% overshoot, within 0.01 rad after 0.25 s."""
     env = drawer_env
     env.reset(seed=0)
-    target = gr1.READY_ACTION.copy()
-    target[0] -= 0.3  # right shoulder pitch: raise the arm forward, away from everything
-    target[7] -= 0.3
+    target = gr1.READY_ARM_QPOS_RAD.copy()
+    target[[0, 7]] -= 0.3  # shoulder pitch: raise both arms forward, away from everything
+    env.data.ctrl[env.index.arm_actuators] = target
     errs = []
     for _ in range(10):
-        env.step(target)
+        env._physics_step()
         errs.append(env.agent_pos()[[0, 7]] - target[[0, 7]])
     errs = np.array(errs)
     assert np.all(np.abs(errs[4:]) < 0.01), errs
@@ -177,16 +202,89 @@ def test_control_frequency_divides_the_sim_rate(drawer_env):
 
 
 def test_distractors_and_variations(tmp_path):
-    env = okami_envs.make_env("salt", obs_type="rgbd", distractors=4, instance="stout_bottle_wide_bowl", table="dark_wood", width=128, height=128)
+    env = okami_envs.make_env(
+        "salt",
+        obs_type="rgbd",
+        distractors=4,
+        instance="stout_bottle_wide_bowl",
+        table="dark_wood",
+        width=128,
+        height=128,
+    )
     obs, _ = env.reset(seed=5)
     assert env.instance_names[-4:] == ("distractor0", "distractor1", "distractor2", "distractor3")
     xy = np.array([T[:2, 3] for T in env.object_poses().values()])
     d = np.linalg.norm(xy[:, None] - xy[None], axis=-1) + np.eye(len(xy))
     assert d.min() > 0.03, "objects overlap"
-    assert env.task.params["bowl"].radius_m == pytest.approx(0.09)
+    assert env.task.params.bowl.radius_m == pytest.approx(0.09)
     colours_a = env.model.geom_rgba[env.model.body("distractor0").geomadr[0]].copy()
     env.reset(seed=6)
     assert not np.allclose(colours_a, env.model.geom_rgba[env.model.body("distractor0").geomadr[0]])
-    with pytest.raises(ValueError, match=r"distractors=9 must be in \[0, 8\]"):
-        okami_envs.make_env("salt", distractors=9)
     env.close()
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"distractors": 9}, r"distractors=9 must be an integer \[0, 8\]"),
+        ({"distractors": 2.7}, r"distractors=2.7 must be an integer"),
+        ({"width": 0}, r"width=0 must be an integer \[1, 4096\]"),
+        ({"height": -4}, r"height=-4"),
+        ({"render_width": 10_000}, r"render_width=10000"),
+        ({"render_height": 240.5}, r"render_height=240.5"),
+        ({"distractor_seed": -1}, r"distractor_seed=-1 must be an integer >= 0"),
+    ],
+)
+def test_bad_sizes_and_counts_raise_naming_the_argument(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        okami_envs.make_env("drawer", **kwargs)
+
+
+def test_step_before_reset_raises():
+    env = okami_envs.make_env("drawer", obs_type="state")
+    with pytest.raises(gym.error.ResetNeeded):
+        env.step(gr1.READY_ACTION)
+    env.reset(seed=0)
+    env.step(gr1.READY_ACTION)
+    env.close()
+
+
+def test_a_physics_fault_ends_the_episode_and_is_never_a_success(drawer_env):
+    """A huge velocity makes MuJoCo reset its own state, which closes the drawer (slide at 0): without the
+    fault check that read as a success."""
+    env = drawer_env
+    env.reset(seed=0)
+    assert env.task.drawer_open_m(env.data) > 0.09
+    env.data.qvel[env.task._slide_dof] = 1e12
+    _, reward, terminated, truncated, info = env.step(gr1.READY_ACTION)
+    assert env.task.drawer_open_m(env.data) == 0.0  # MuJoCo reset the state
+    assert (reward, terminated, truncated, info["is_success"], info["physics_unstable"]) == (
+        0.0,
+        False,
+        True,
+        False,
+        True,
+    )
+    with pytest.raises(gym.error.ResetNeeded):
+        env.step(gr1.READY_ACTION)
+    env.reset(seed=0)
+    assert env.step(gr1.READY_ACTION)[4]["physics_unstable"] is False
+
+
+def test_arm_targets_move_at_most_the_speed_cap(drawer_env):
+    """A target 1 rad away is approached at ``ARM_MAX_SPEED_RAD_S``: the commanded target moves that far
+    per step, and the rate-limited targets are counted."""
+    env = drawer_env
+    env.reset(seed=0)
+    a = gr1.READY_ACTION.copy()
+    a[0] -= 1.0  # right shoulder pitch: raise the arm forward
+    per_step = gr1.ARM_MAX_SPEED_RAD_S[0] / env.control_freq_hz
+    commanded = []
+    for _ in range(3):
+        info = env.step(a)[4]
+        commanded.append(env.data.ctrl[env.index.arm_actuators[0]])
+    np.testing.assert_allclose(np.diff([gr1.READY_ARM_QPOS_RAD[0], *commanded]), -per_step, atol=1e-9)
+    assert info["n_rate_limited_arm_targets"] == 3
+    for _ in range(int(np.ceil(1.0 / per_step))):
+        env.step(a)
+    assert env.data.ctrl[env.index.arm_actuators[0]] == pytest.approx(a[0])
