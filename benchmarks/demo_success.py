@@ -31,7 +31,9 @@ def main() -> None:
                 scene.reset(seed)
                 t = time.perf_counter()
                 try:
-                    demo, _ = Recorder(scene, PRESETS[preset], show_progress=False).run(scene.task.human_demo_script(scene))
+                    demo, _ = Recorder(scene, PRESETS[preset], show_progress=False).run(
+                        scene.task.human_demo_script(scene)
+                    )
                 except RuntimeError as e:  # target out of reach
                     fails.append(f"{seed} ({e})")
                     continue
@@ -42,7 +44,11 @@ def main() -> None:
                 else:
                     fails.append(str(seed))
             scene.close()
-            print(f"{task:8s} {preset:6d} {ok:4d}/{len(args.seeds):<4d} {rec_s / max(demo_s, 1e-9):15.2f}  {', '.join(fails) or '-'}", flush=True)
+            print(
+                f"{task:8s} {preset:6d} {ok:4d}/{len(args.seeds):<4d} {rec_s / max(demo_s, 1e-9):15.2f}  "
+                f"{', '.join(fails) or '-'}",
+                flush=True,
+            )
 
 
 if __name__ == "__main__":

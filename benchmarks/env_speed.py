@@ -38,7 +38,10 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
     env = okami_envs.make_env(task, obs_type="state")
     env.reset(seed=0)
     rng = np.random.default_rng(0)
-    actions = [np.clip(gr1.READY_ACTION + rng.normal(0, 0.05, 26), env.action_space.low, env.action_space.high) for _ in range(steps)]
+    actions = [
+        np.clip(gr1.READY_ACTION + rng.normal(0, 0.05, 26), env.action_space.low, env.action_space.high)
+        for _ in range(steps)
+    ]
     it = iter(actions * 2)
     step_ms = _time(lambda: env.step(next(it)), steps)
     env.reset(seed=0)
@@ -52,7 +55,12 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
         "rgbd_seg": _time(lambda: env.render_camera(depth=True, segmentation=True), 20),
     }
     env.close()
-    return {"step_ms": step_ms, "physics_ms": physics_ms, "reset_ms": reset_ms, **{f"cam_{k}_ms": v for k, v in cam.items()}}
+    return {
+        "step_ms": step_ms,
+        "physics_ms": physics_ms,
+        "reset_ms": reset_ms,
+        **{f"cam_{k}_ms": v for k, v in cam.items()},
+    }
 
 
 def bench_robosuite_stock(steps: int) -> float:
@@ -61,23 +69,45 @@ def bench_robosuite_stock(steps: int) -> float:
     from robosuite.models.arenas import TableArena
     from robosuite.models.tasks import ManipulationTask
 
-    arm = {"type": "JOINT_POSITION", "input_type": "absolute", "input_max": 3.2, "input_min": -3.2, "output_max": 3.2, "output_min": -3.2,
-           "kp": 1000, "damping_ratio": 1, "impedance_mode": "fixed", "kp_limits": [0, 1000], "interpolation": None, "ramp_ratio": 0.2,
-           "gripper": {"type": "GRIP", "use_action_scaling": True}}
+    arm = {
+        "type": "JOINT_POSITION",
+        "input_type": "absolute",
+        "input_max": 3.2,
+        "input_min": -3.2,
+        "output_max": 3.2,
+        "output_min": -3.2,
+        "kp": 1000,
+        "damping_ratio": 1,
+        "impedance_mode": "fixed",
+        "kp_limits": [0, 1000],
+        "interpolation": None,
+        "ramp_ratio": 0.2,
+        "gripper": {"type": "GRIP", "use_action_scaling": True},
+    }
 
     class Bare(ManipulationEnv):
         def _load_model(self):
             super()._load_model()
             self.robots[0].robot_model.set_base_xpos(gr1.BASE_POS_M)
             arena = TableArena(table_full_size=(0.8, 1.2, 0.05), table_offset=(0, 0, 1.0))
-            self.model = ManipulationTask(mujoco_arena=arena, mujoco_robots=[r.robot_model for r in self.robots], mujoco_objects=[])
+            self.model = ManipulationTask(
+                mujoco_arena=arena, mujoco_robots=[r.robot_model for r in self.robots], mujoco_objects=[]
+            )
 
         def reward(self, action=None):
             return 0.0
 
-    env = Bare(robots="GR1ArmsOnly", controller_configs={"type": "BASIC", "body_parts": {"right": dict(arm), "left": dict(arm)}},
-               gripper_types=[["InspireRightHand", "InspireLeftHand"]], has_renderer=False, has_offscreen_renderer=False,
-               use_camera_obs=False, hard_reset=False, control_freq=20, ignore_done=True)
+    env = Bare(
+        robots="GR1ArmsOnly",
+        controller_configs={"type": "BASIC", "body_parts": {"right": dict(arm), "left": dict(arm)}},
+        gripper_types=[["InspireRightHand", "InspireLeftHand"]],
+        has_renderer=False,
+        has_offscreen_renderer=False,
+        use_camera_obs=False,
+        hard_reset=False,
+        control_freq=20,
+        ignore_done=True,
+    )
     env.reset()
     a = np.zeros(env.action_dim)
     a[:14] = gr1.READY_ARM_QPOS_RAD
@@ -92,11 +122,17 @@ def main() -> None:
     p.add_argument("--no-robosuite", action="store_true", help="skip the stock robosuite reference")
     args = p.parse_args()
     print(f"env speed, {os.cpu_count()} CPU cores, MUJOCO_GL={os.environ['MUJOCO_GL']}, head camera 224x224")
-    print(f"{'task':8s} {'step':>8s} {'physics':>9s} {'ratio':>6s} {'reset':>8s} {'RGB':>8s} {'RGB-D':>8s} {'RGB-D+seg':>10s}   (ms)")
+    print(
+        f"{'task':8s} {'step':>8s} {'physics':>9s} {'ratio':>6s} {'reset':>8s} {'RGB':>8s} {'RGB-D':>8s} "
+        f"{'RGB-D+seg':>10s}   (ms)"
+    )
     for task in ("salt", "drawer"):
         r = bench_task(task, args.steps)
-        print(f"{task:8s} {r['step_ms']:8.2f} {r['physics_ms']:9.2f} {r['step_ms'] / r['physics_ms']:6.2f} {r['reset_ms']:8.2f} "
-              f"{r['cam_rgb_ms']:8.1f} {r['cam_rgbd_ms']:8.1f} {r['cam_rgbd_seg_ms']:10.1f}")
+        print(
+            f"{task:8s} {r['step_ms']:8.2f} {r['physics_ms']:9.2f} {r['step_ms'] / r['physics_ms']:6.2f} "
+            f"{r['reset_ms']:8.2f} "
+            f"{r['cam_rgb_ms']:8.1f} {r['cam_rgbd_ms']:8.1f} {r['cam_rgbd_seg_ms']:10.1f}"
+        )
     if not args.no_robosuite:
         ms = bench_robosuite_stock(args.steps)
         print(f"robosuite stock env.step (same robot, JOINT_POSITION controllers, empty table): {ms:.2f} ms")

@@ -19,10 +19,11 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 def main(argv: list[str] | None = None) -> int:
     import okami_envs
-    from okami_envs.human.record import default_demo
+    from okami_envs.human.bundled import default_demo
+    from okami_envs.rollout import rollout
+    from okami_expert.arm_ik import ArmTargets
     from okami_expert.expert import OkamiExpert
     from okami_expert.planner import Planner
-    from okami_expert.retarget import ArmTargets
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--episodes", type=int, default=3)
@@ -33,28 +34,9 @@ def main(argv: list[str] | None = None) -> int:
         plan = Planner().plan_file(default_demo(task))
         env = okami_envs.make_env(task, obs_type="state")
         ex = OkamiExpert(plan, env, vision=False)
-        begin_s, n_begin = 0.0, 0
-        orig_begin = ex._begin
-
-        def timed_begin(i, _orig=orig_begin):
-            nonlocal begin_s, n_begin
-            t0 = time.perf_counter()
-            try:
-                return _orig(i)
-            finally:
-                begin_s += time.perf_counter() - t0
-                n_begin += 1
-
-        ex._begin = timed_begin
         steps = 0
         for ep in range(args.episodes):
-            obs, _ = env.reset(seed=ep)
-            ex.reset(obs)
-            for _ in range(int(okami_envs.TASKS[task].max_episode_steps)):
-                obs, _, term, _, _ = env.step(ex.act(obs))
-                steps += 1
-                if term or ex.done:
-                    break
+            steps += rollout(env, ex, seed=ep).steps
         per_step_ms = 1000 * ex.ik_time_s / max(ex.ik_calls, 1)
         # one pink iteration, isolated
         q = ex.kin.q_from_qpos(env.unwrapped.data.qpos)
@@ -66,9 +48,12 @@ def main(argv: list[str] | None = None) -> int:
             ex.ik.solve(q, ArmTargets({"right": T}, {}, {}), ("right",), iters=1)
         one_iter_ms = 1000 * (time.perf_counter() - t0) / n
         worst = max(worst, per_step_ms)
-        print(f"{task:7s} {args.episodes} episodes, {steps} control steps: IK {per_step_ms:.2f} ms per control step "
-              f"({100 * per_step_ms / 50:.1f}% of the 50 ms period; target ≤ 1 ms: {per_step_ms / 1.0:.2f}× the target), "
-              f"step start (body retargeting + reach check) {1000 * begin_s / max(n_begin, 1):.0f} ms × {n_begin}, one pink iteration {one_iter_ms:.3f} ms")
+        print(
+            f"{task:7s} {args.episodes} episodes, {steps} control steps: IK {per_step_ms:.2f} ms per control step "
+            f"({100 * per_step_ms / 50:.1f}% of the 50 ms period; target ≤ 1 ms: {per_step_ms / 1.0:.2f}× the target), "
+            f"step start (body retargeting + reach check) {1000 * ex.begin_time_s / max(ex.begin_calls, 1):.0f} ms × "
+            f"{ex.begin_calls}, one pink iteration {one_iter_ms:.3f} ms"
+        )
         env.close()
     print("PASS" if worst <= 1.0 else "FAIL", f"(worst {worst:.2f} ms per control step)")
     return 0 if worst <= 1.0 else 1

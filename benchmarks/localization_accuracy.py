@@ -1,6 +1,7 @@
 """Test-time localisation accuracy: the plan's object clouds registered to new layouts, against the sim.
 
-    .venv/bin/python benchmarks/localization_accuracy.py                       # drawer + salt, demonstrators 1–3, layouts 1–30
+    .venv/bin/python benchmarks/localization_accuracy.py                       # drawer + salt, demonstrators 1–3,
+    layouts 1–30
     .venv/bin/python benchmarks/localization_accuracy.py --tasks drawer --demonstrators 2 --seeds 30 --json out/loc.json
 
 For each demo (layout = seed 0; the bundled-demo cache, recorded on first use) and each
@@ -41,9 +42,11 @@ def main(argv: list[str] | None = None) -> int:
     from tqdm import tqdm
 
     import okami_envs
-    from okami_envs.human.record import default_demo_path, record
-    from okami_expert.localization import GroundTruthLocaliser, NotVisible, VisionLocaliser, vertical_axis
+    from okami_envs.human.bundled import default_demo_path
+    from okami_envs.human.record import record
+    from okami_expert.localization import GroundTruthLocaliser, NotVisible, VisionLocaliser
     from okami_expert.planner import Planner
+    from okami_expert.registration import vertical_axis
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--tasks", nargs="+", default=["drawer", "salt"])
@@ -65,8 +68,12 @@ def main(argv: list[str] | None = None) -> int:
             env.reset(seed=0)
             T_demo = {n: e.object_pose(n) for n in clouds}
             symmetric = {n: vertical_axis(c) is not None for n, c in clouds.items()}
-            localisers = {"ground truth": GroundTruthLocaliser(e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"]),
-                          "head camera": VisionLocaliser(e, plan.demo["T_world_camera"])}
+            localisers = {
+                "ground truth": GroundTruthLocaliser(
+                    e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"]
+                ),
+                "head camera": VisionLocaliser(e, plan.demo["T_world_camera"]),
+            }
             for seed in tqdm(range(1, args.seeds + 1), desc=f"{task} demonstrator {demonstrator}", unit="layout"):
                 env.reset(seed=seed)
                 for name, cloud in clouds.items():
@@ -76,25 +83,72 @@ def main(argv: list[str] | None = None) -> int:
                         try:
                             D = loc.delta(name, cloud)
                         except NotVisible as err:
-                            rows.append({"task": task, "demonstrator": demonstrator, "seed": seed, "object": name, "localiser": kind, "error": str(err)})
+                            rows.append(
+                                {
+                                    "task": task,
+                                    "demonstrator": demonstrator,
+                                    "seed": seed,
+                                    "object": name,
+                                    "localiser": kind,
+                                    "error": str(err),
+                                }
+                            )
                             continue
                         pos = float(np.linalg.norm(D[:3, :3] @ o + D[:3, 3] - (truth[:3, :3] @ o + truth[:3, 3])))
-                        yaw = float(np.degrees(abs(np.angle(np.exp(1j * (np.arctan2(D[1, 0], D[0, 0]) - np.arctan2(truth[1, 0], truth[0, 0])))))))
-                        rows.append({"task": task, "demonstrator": demonstrator, "seed": seed, "object": name, "localiser": kind,
-                                     "pos_err_m": pos, "yaw_err_deg": None if symmetric[name] else yaw})
+                        yaw = float(
+                            np.degrees(
+                                abs(
+                                    np.angle(
+                                        np.exp(
+                                            1j * (np.arctan2(D[1, 0], D[0, 0]) - np.arctan2(truth[1, 0], truth[0, 0]))
+                                        )
+                                    )
+                                )
+                            )
+                        )
+                        rows.append(
+                            {
+                                "task": task,
+                                "demonstrator": demonstrator,
+                                "seed": seed,
+                                "object": name,
+                                "localiser": kind,
+                                "pos_err_m": pos,
+                                "yaw_err_deg": None if symmetric[name] else yaw,
+                            }
+                        )
         env.close()
 
-    print(f"{'task':7s} {'object':8s} {'localiser':13s} {'demo':>4s} {'n':>3s}  position error (m): median / p90 / max   yaw error (deg): median / p90 / max   > 2 cm or > 5°")
+    print(
+        f"{'task':7s} {'object':8s} {'localiser':13s} {'demo':>4s} {'n':>3s}  position error (m): median / p90 / max  "
+        " yaw error (deg): median / p90 / max   > 2 cm or > 5°"
+    )
     keys = sorted({(r["task"], r["object"], r["localiser"], r["demonstrator"]) for r in rows})
     for task, obj, kind, dem in keys:
-        sel = [r for r in rows if (r["task"], r["object"], r["localiser"], r["demonstrator"]) == (task, obj, kind, dem) and "pos_err_m" in r]
-        lost = sum(1 for r in rows if (r["task"], r["object"], r["localiser"], r["demonstrator"]) == (task, obj, kind, dem) and "error" in r)
+        sel = [
+            r
+            for r in rows
+            if (r["task"], r["object"], r["localiser"], r["demonstrator"]) == (task, obj, kind, dem)
+            and "pos_err_m" in r
+        ]
+        lost = sum(
+            1
+            for r in rows
+            if (r["task"], r["object"], r["localiser"], r["demonstrator"]) == (task, obj, kind, dem) and "error" in r
+        )
         pe = np.array([r["pos_err_m"] for r in sel])
         ye = np.array([r["yaw_err_deg"] for r in sel if r["yaw_err_deg"] is not None])
         bad = sum(1 for r in sel if r["pos_err_m"] > 0.02 or (r["yaw_err_deg"] or 0.0) > 5.0)
-        yaw_txt = f"{np.median(ye):5.1f} / {np.percentile(ye, 90):5.1f} / {ye.max():5.1f}" if len(ye) else "   (axisymmetric: no yaw)"
-        print(f"{task:7s} {obj:8s} {kind:13s} {dem:4d} {len(sel):3d}  {np.median(pe):.4f} / {np.percentile(pe, 90):.4f} / {pe.max():.4f}          "
-              f"{yaw_txt:26s}            {bad}{f' (+{lost} not visible)' if lost else ''}")
+        yaw_txt = (
+            f"{np.median(ye):5.1f} / {np.percentile(ye, 90):5.1f} / {ye.max():5.1f}"
+            if len(ye)
+            else "   (axisymmetric: no yaw)"
+        )
+        print(
+            f"{task:7s} {obj:8s} {kind:13s} {dem:4d} {len(sel):3d}  {np.median(pe):.4f} / {np.percentile(pe, 90):.4f} "
+            f"/ {pe.max():.4f}          "
+            f"{yaw_txt:26s}            {bad}{f' (+{lost} not visible)' if lost else ''}"
+        )
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(rows, indent=1))

@@ -22,8 +22,9 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 def main(argv: list[str] | None = None) -> int:
+    from okami_envs.human.bundled import cache_dir
     from okami_envs.human.demo_file import read_ground_truth
-    from okami_envs.human.record import cache_dir, record
+    from okami_envs.human.record import record
     from okami_envs.tasks import TASKS
     from okami_expert.planner import Planner
     from okami_expert.scoring import score_plan
@@ -46,42 +47,82 @@ def main(argv: list[str] | None = None) -> int:
             for seed in args.seeds:
                 path = args.cache / f"{task}_d{preset}_s{seed}_x{args.distractors}_n{args.noise:g}.hdf5"
                 if not path.exists():
-                    record(task, preset, seed, path, show_progress=False, noise=args.noise, distractors=args.distractors)
+                    record(
+                        task, preset, seed, path, show_progress=False, noise=args.noise, distractors=args.distractors
+                    )
                 t0 = time.perf_counter()
                 plan = planner.plan_file(path)
                 dt = time.perf_counter() - t0
                 gt = read_ground_truth(path)
                 disturbed = gt.get("disturbed_distractors", [])
                 sc = score_plan(plan, gt, tolerance=args.tolerance)
-                rows.append({"task": task, "demonstrator": preset, "seed": seed, "frames": plan.demo["n_frames"], "plan_s": round(dt, 3),
-                             "boundaries": sc.n_true, "found": sc.n_found, "spurious": sc.n_spurious, "offsets": sc.offsets,
-                             "steps_right": sc.steps_right, "errors": sc.errors, "timing_s": plan.info["timing_s"], "disturbed_distractors": disturbed})
+                rows.append(
+                    {
+                        "task": task,
+                        "demonstrator": preset,
+                        "seed": seed,
+                        "frames": plan.demo["n_frames"],
+                        "plan_s": round(dt, 3),
+                        "boundaries": sc.n_true,
+                        "found": sc.n_found,
+                        "spurious": sc.n_spurious,
+                        "offsets": sc.offsets,
+                        "steps_right": sc.steps_right,
+                        "errors": sc.errors,
+                        "timing_s": plan.info["timing_s"],
+                        "disturbed_distractors": disturbed,
+                    }
+                )
                 r = rows[-1]
-                print(f"{task:7s} d{preset} s{seed:<3d} {r['frames']:4d} frames  {dt:5.2f} s  boundaries {sc.n_found}/{sc.n_true}  "
-                      f"spurious {sc.n_spurious}  offsets {sc.offsets}  steps {'right' if sc.steps_right else 'WRONG ' + '; '.join(sc.errors)}"
-                      + (f"  [the person knocked {', '.join(disturbed)}]" if disturbed else ""), flush=True)
+                print(
+                    f"{task:7s} d{preset} s{seed:<3d} {r['frames']:4d} frames  {dt:5.2f} s  boundaries "
+                    f"{sc.n_found}/{sc.n_true}  "
+                    f"spurious {sc.n_spurious}  offsets {sc.offsets}  steps "
+                    f"{'right' if sc.steps_right else 'WRONG ' + '; '.join(sc.errors)}"
+                    + (f"  [the person knocked {', '.join(disturbed)}]" if disturbed else ""),
+                    flush=True,
+                )
     n_true = sum(r["boundaries"] for r in rows)
     recall = sum(r["found"] for r in rows) / max(n_true, 1)
     worst_spurious = max(r["spurious"] for r in rows)
     steps_right = sum(r["steps_right"] for r in rows)
     per_300 = [r["plan_s"] / r["frames"] * 300 for r in rows]
     summary = {
-        "demos": len(rows), "noise": args.noise, "distractors": args.distractors, "tolerance_frames": args.tolerance,
-        "boundary_recall": round(recall, 4), "max_spurious_per_demo": worst_spurious, "demos_with_all_steps_right": steps_right,
+        "demos": len(rows),
+        "noise": args.noise,
+        "distractors": args.distractors,
+        "tolerance_frames": args.tolerance,
+        "boundary_recall": round(recall, 4),
+        "max_spurious_per_demo": worst_spurious,
+        "demos_with_all_steps_right": steps_right,
         "plan_s_per_300_frames": {"mean": round(sum(per_300) / len(per_300), 2), "max": round(max(per_300), 2)},
     }
     ok = recall >= 0.9 and worst_spurious <= 1 and steps_right == len(rows) and max(per_300) <= 10.0
     clean = [r for r in rows if not r["disturbed_distractors"]]
     if len(clean) < len(rows):
-        print(f"\n{len(rows) - len(clean)} demos in which the person's hand knocked a distractor (the ground truth does not know); "
-              f"on the other {len(clean)}: boundaries {sum(r['found'] for r in clean)}/{sum(r['boundaries'] for r in clean)}, "
-              f"worst spurious {max([r['spurious'] for r in clean], default=0)}, all steps right in {sum(r['steps_right'] for r in clean)}/{len(clean)}")
-        summary["undisturbed"] = {"demos": len(clean), "boundary_recall": round(sum(r["found"] for r in clean) / max(1, sum(r["boundaries"] for r in clean)), 4),
-                                  "max_spurious_per_demo": max([r["spurious"] for r in clean], default=0), "demos_with_all_steps_right": sum(r["steps_right"] for r in clean)}
-    print(f"\n{len(rows)} demos (noise {args.noise:g}, {args.distractors} distractors): boundaries within ±{args.tolerance} frames "
-          f"{sum(r['found'] for r in rows)}/{n_true} = {100 * recall:.1f}%, worst spurious keyframes per demo {worst_spurious}, "
-          f"all steps right in {steps_right}/{len(rows)}; plan time per 300 frames mean {summary['plan_s_per_300_frames']['mean']} s, "
-          f"max {summary['plan_s_per_300_frames']['max']} s  →  {'PASS' if ok else 'FAIL'}")
+        print(
+            f"\n{len(rows) - len(clean)} demos in which the person's hand knocked a distractor (the ground truth does "
+            "not know); "
+            f"on the other {len(clean)}: boundaries "
+            f"{sum(r['found'] for r in clean)}/{sum(r['boundaries'] for r in clean)}, "
+            f"worst spurious {max([r['spurious'] for r in clean], default=0)}, all steps right in "
+            f"{sum(r['steps_right'] for r in clean)}/{len(clean)}"
+        )
+        summary["undisturbed"] = {
+            "demos": len(clean),
+            "boundary_recall": round(sum(r["found"] for r in clean) / max(1, sum(r["boundaries"] for r in clean)), 4),
+            "max_spurious_per_demo": max([r["spurious"] for r in clean], default=0),
+            "demos_with_all_steps_right": sum(r["steps_right"] for r in clean),
+        }
+    print(
+        f"\n{len(rows)} demos (noise {args.noise:g}, {args.distractors} distractors): boundaries within "
+        f"±{args.tolerance} frames "
+        f"{sum(r['found'] for r in rows)}/{n_true} = {100 * recall:.1f}%, worst spurious keyframes per demo "
+        f"{worst_spurious}, "
+        f"all steps right in {steps_right}/{len(rows)}; plan time per 300 frames mean "
+        f"{summary['plan_s_per_300_frames']['mean']} s, "
+        f"max {summary['plan_s_per_300_frames']['max']} s  →  {'PASS' if ok else 'FAIL'}"
+    )
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps({"summary": summary, "demos": rows}, indent=2))

@@ -8,13 +8,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import mujoco
 import numpy as np
 
 from okami_envs import ik
 from okami_envs import robot as gr1
-from okami_envs.geometry import min_jerk, rotation_about
+from okami_envs.geometry import hand_frame, min_jerk, palm_normal, rotation_about
+from okami_envs.rollout import Status
 
 KNUCKLE_TO_WRIST_M: float = 0.106
 FIST: np.ndarray = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 0.0])
@@ -47,8 +49,9 @@ class WaypointScript:
         self._t = 0
         self._start: dict[str, np.ndarray] = {}
         self._start_closure = OPEN.copy()
-        self._q = None
-        self._scratch = None
+        self._q = np.zeros(14)  # commanded arm angles, from the measured ones at the first act()
+        self._closure = np.zeros(12)
+        self._scratch: mujoco.MjData | None = None
         self.max_ik_err_m = 0.0
 
     @property
@@ -57,7 +60,7 @@ class WaypointScript:
 
     def act(self, env) -> np.ndarray:
         m, d = env.model, env.data
-        if self._q is None:
+        if self._scratch is None:
             self._q = env.agent_pos()[:14].astype(np.float64)
             self._closure = env.agent_pos()[14:].astype(np.float64)
             self._scratch = mujoco.MjData(m)
@@ -99,24 +102,22 @@ class HandFrame:
         self.sites = (ik.WRIST_SITES[side], ik.KNUCKLE_SITES[side], ik.PINKY_SITES[side])
         w = m.site(self.sites[0]).id
         R = d.site_xmat[w].reshape(3, 3)
-        local = {n: R.T @ (d.site_xpos[m.site(n).id] - d.site_xpos[w]) for n in self.sites[1:] + (f"gripper0_{side}_site_{s}_index_proximal",)}
-        k = local[self.sites[1]]
-        f = k / np.linalg.norm(k)
+        local = {
+            n: R.T @ (d.site_xpos[m.site(n).id] - d.site_xpos[w])
+            for n in self.sites[1:] + (f"gripper0_{side}_site_{s}_index_proximal",)
+        }
+        f = local[self.sites[1]]
         across = local[f"gripper0_{side}_site_{s}_index_proximal"] - local[self.sites[2]]  # pinky → index
-        n = np.cross(across, f) if side == "right" else np.cross(f, across)
-        n -= f * (n @ f)
-        n /= np.linalg.norm(n)
-        self._H_local = np.stack([f, n, np.cross(f, n)], axis=1)  # columns: fingers, normal, f×n
+        self._H_local = hand_frame(f, palm_normal(f, across, side))  # columns: fingers, normal, f×n
         self._offsets = {name: local[name] for name in self.sites[1:]}
 
-    def targets(self, point_m: np.ndarray, fingers: np.ndarray, normal: np.ndarray, at_fn_m: tuple[float, float] = (0.06, 0.0)) -> dict[str, np.ndarray]:
+    def targets(
+        self, point_m: np.ndarray, fingers: np.ndarray, normal: np.ndarray, at_fn_m: tuple[float, float] = (0.06, 0.0)
+    ) -> dict[str, np.ndarray]:
         """Site targets that put the hand point ``at_fn_m`` = (along the fingers from the wrist, out of the
         palm plane) at ``point_m``, with the hand's fingers and palm normal along the given directions.
         (0.115, 0.048) is where the axis of a 4–5 cm cylinder sits in a power grasp."""
-        f = fingers / np.linalg.norm(fingers)
-        n = normal - f * (normal @ f)
-        n /= np.linalg.norm(n)
-        R = np.stack([f, n, np.cross(f, n)], axis=1) @ self._H_local.T  # world ← wrist-site frame
+        R = hand_frame(fingers, normal) @ self._H_local.T  # world ← wrist-site frame
         p_wrist = point_m - R @ (self._H_local @ np.array([at_fn_m[0], at_fn_m[1], 0.0]))
         out = {self.sites[0]: p_wrist}
         out.update({name: p_wrist + R @ off for name, off in self._offsets.items()})
@@ -217,7 +218,7 @@ class SaltScript(WaypointScript):
         bottle = m.body("bottle").id
         lid0 = d.site_xpos[m.site("bottle_lid").id].copy()
         u0 = d.xmat[bottle].reshape(3, 3)[:, 2].copy()
-        bowl = env.task.params["bowl"]
+        bowl = env.task.params.bowl
         bowl_c = d.xpos[m.body("bowl").id].copy()
         shoulder = d.xpos[m.body("robot0_r_upper_arm_pitch").id]
         to_bowl = bowl_c - shoulder
@@ -225,18 +226,23 @@ class SaltScript(WaypointScript):
         to_bowl /= np.linalg.norm(to_bowl)
         up = np.array([0.0, 0.0, 1.0])
         lever = lid0 - self.lift_point  # hand point → lid, world frame, at the lift pose
-        best = None
+        best: tuple[float, np.ndarray, float, np.ndarray] | None = None
         for tip in (self.approach, to_bowl, _unit(self.approach + to_bowl), _unit(to_bowl - 0.5 * self.approach)):
             u_goal = np.cos(self.pour_rad) * up + np.sin(self.pour_rad) * tip
             axis = np.cross(u0, u_goal)
             angle = float(np.arccos(np.clip(u0 @ u_goal, -1, 1)))
             for shift in (0.0, 0.4):
-                lid_goal = bowl_c - shift * (bowl.radius_m - bowl.wall_m) * to_bowl + np.array([0.0, 0.0, bowl.height_m + 0.04])
+                lid_goal = (
+                    bowl_c
+                    - shift * (bowl.radius_m - bowl.wall_m) * to_bowl
+                    + np.array([0.0, 0.0, bowl.height_m + 0.04])
+                )
                 R = rotation_about(axis, angle)
                 t = self.hand.targets(lid_goal - R @ lever, R @ self.fingers, R @ self.approach, POWER_GRASP_AT_FN_M)
                 err = ik.solve_points_ik(m, d, "right", t, iters=200).err_m
                 if best is None or err < best[0]:
                     best = (err, axis, angle, lid_goal)
+        assert best is not None
         _, axis, angle, lid_goal = best
 
         def pose(lid: np.ndarray, s: float) -> dict[str, np.ndarray]:
@@ -255,15 +261,33 @@ def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
 
-def run_script(env, script: WaypointScript, video: bool = False, max_steps: int = 1000) -> tuple[bool, dict, list[np.ndarray]]:
-    """Step ``env`` (already reset) with ``script`` until it is done or the task succeeds and the script
-    finished. Returns (success at the end, last info, frames if ``video``)."""
-    frames = [env.render()] if video else []
-    info: dict = {}
-    for _ in range(max_steps):
-        if script.done:
-            break
-        _, _, _, _, info = env.step(script.act(env))
-        if video:
-            frames.append(env.render())
-    return bool(info.get("is_success", False)), info, frames
+class ScriptedPolicy:
+    """The ground-truth scripted policy of a task as an :class:`okami_envs.rollout.Policy`: at ``reset`` it
+    builds the task's script from the true layout (fist push for the drawer, power grasp and pour for
+    the salt), then plays it; ``status`` is ``DONE`` once the script has played out."""
+
+    SCRIPTS: dict[str, Callable[[Any], WaypointScript]] = {"drawer": drawer_script, "salt": SaltScript}
+
+    def __init__(self, env) -> None:
+        self.env = env.unwrapped
+        name = self.env.task.name
+        if name not in self.SCRIPTS:
+            raise ValueError(f"no scripted policy for task {name!r}; scripted: {sorted(self.SCRIPTS)}")
+        self._make = self.SCRIPTS[name]
+        self.script: WaypointScript | None = None
+
+    def reset(self, seed: int | None = None) -> None:
+        self.script = self._make(self.env)
+
+    @property
+    def status(self) -> Status:
+        return Status.DONE if self.script is not None and self.script.done else Status.ACTING
+
+    @property
+    def reason(self) -> str | None:
+        return "script complete" if self.status is Status.DONE else None
+
+    def act(self, obs: Any = None) -> np.ndarray:
+        if self.script is None:
+            raise RuntimeError("ScriptedPolicy.act before reset")
+        return self.script.act(self.env)

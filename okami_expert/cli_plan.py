@@ -10,60 +10,75 @@ with the keyframes) and ``keyframes.png`` (a contact sheet with masks and labels
 
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from pathlib import Path
 
+from okami_envs.cli import ArgumentParser
+
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="okami-plan", description=__doc__.splitlines()[0])
+    p = ArgumentParser(prog="okami-plan", description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--demo", type=Path, help="demo file (.hdf5, the OKAMI layout)")
     src.add_argument("--task", help="use the bundled default demo of this task")
     p.add_argument("--out", type=Path, required=True, help="plan directory to write")
-    p.add_argument("--vlm", action="store_true", help="ask a VLM (OKAMI_VLM_BASE_URL, OKAMI_VLM_MODEL, OKAMI_VLM_API_KEY) for objects, targets, references")
+    p.add_argument(
+        "--vlm",
+        action="store_true",
+        help="ask a VLM (OKAMI_VLM_BASE_URL, OKAMI_VLM_MODEL, OKAMI_VLM_API_KEY) for objects, targets, references",
+    )
     p.add_argument("--no-figures", action="store_true", help="skip speed.png and keyframes.png")
     args = p.parse_args(argv)
 
+    from okami_envs.cli import OutputError, check_writable
     from okami_envs.human.demo_file import DemoFileError, read_demo
     from okami_expert.plan import save_plan
     from okami_expert.planner import MasksMissing, Planner
     from okami_expert.vlm import VLMError, VLMNotConfigured
 
     try:
+        check_writable(args.out, "--out", is_dir=True)
         if args.task:
-            from okami_envs.human.record import default_demo
+            from okami_envs.human.bundled import default_demo
 
             demo_path = default_demo(args.task)
         else:
             demo_path = args.demo
-        identifier = None
+        vlm = None
         if args.vlm:
             from okami_expert.identify import VLMObjectIdentifier
 
-            identifier = VLMObjectIdentifier()
+            vlm = VLMObjectIdentifier()
         t0 = time.perf_counter()
         demo = read_demo(demo_path)
-        plan = Planner(identifier=identifier).plan_file(demo_path, demo=demo)
+        plan = Planner(identifier=vlm).plan_file(demo_path, demo=demo)
         dt = time.perf_counter() - t0
-        if args.vlm:
-            plan.info["vlm_log"] = identifier.log
+        if vlm is not None:
+            plan.info["vlm_log"] = vlm.log
         save_plan(plan, args.out)
         if not args.no_figures:
             from okami_expert.plan_figures import contact_sheet, speed_plot
 
             speed_plot(plan, args.out / "speed.png")
             contact_sheet(plan, demo, args.out / "keyframes.png")
-    except (DemoFileError, MasksMissing, VLMNotConfigured, VLMError, ValueError) as e:
+    except (OutputError, DemoFileError, MasksMissing, VLMNotConfigured, VLMError, ValueError) as e:
         print(f"okami-plan: {e}", file=sys.stderr)
         return 2
-    print(f"{demo_path}: {plan.demo['n_frames']} frames at {plan.demo['fps']:g} fps, planned in {dt:.2f} s "
-          f"(task-relevant: {', '.join(plan.task_relevant_objects) or 'none'})")
+    print(
+        f"{demo_path}: {plan.demo['n_frames']} frames at {plan.demo['fps']:g} fps, planned in {dt:.2f} s "
+        f"(task-relevant: {', '.join(plan.task_relevant_objects) or 'none'})"
+    )
     for i, s in enumerate(plan.steps):
         ref = f" → {s.reference_object} ({s.relation})" if s.reference_object else ""
-        print(f"  step {i}: frames {s.start_frame:4d}–{s.end_frame:4d}  {s.segment_type:12s} {s.moving_arm:5s} arm  {s.target_object}{ref}")
-    print(f"plan: {args.out / 'plan.json'}" + ("" if args.no_figures else f", figures: {args.out / 'speed.png'}, {args.out / 'keyframes.png'}"))
+        print(
+            f"  step {i}: frames {s.start_frame:4d}–{s.end_frame:4d}  {s.segment_type:12s} {s.moving_arm:5s} arm  "
+            f"{s.target_object}{ref}"
+        )
+    print(
+        f"plan: {args.out / 'plan.json'}"
+        + ("" if args.no_figures else f", figures: {args.out / 'speed.png'}, {args.out / 'keyframes.png'}")
+    )
     return 0
 
 

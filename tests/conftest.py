@@ -11,8 +11,6 @@ import pytest  # noqa: E402
 import okami_envs  # noqa: E402
 
 
-
-
 def _env(task: str, obs_type: str):
     env = okami_envs.make_env(task, obs_type=obs_type, render_mode="rgb_array")
     yield env
@@ -52,10 +50,30 @@ def rgbd_envs(salt_rgbd, drawer_rgbd):
 
 
 @pytest.fixture(scope="session")
-def record_demo(tmp_path_factory):
-    """``record_demo(task, preset, seed, distractors=0, noise=0.0) -> Path``: a synthetic demo file,
-    recorded once per session and argument set."""
-    from okami_envs.human.record import record
+def performed():
+    """``performed(task, preset, seed, distractors=0) -> Recording``: a synthetic demonstration (scene,
+    script, demo, ground truth), performed once per session and argument set; the scene's renderer is
+    closed, its model and final state kept."""
+    from okami_envs.human.record import perform
+
+    done: dict[tuple, object] = {}
+
+    def get(task: str, preset: int, seed: int, distractors: int = 0):
+        key = (task, preset, seed, distractors)
+        if key not in done:
+            rec = perform(task, preset, seed, show_progress=False, distractors=distractors)
+            rec.scene.close()
+            done[key] = rec
+        return done[key]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def record_demo(tmp_path_factory, performed):
+    """``record_demo(task, preset, seed, distractors=0, noise=0.0) -> Path``: a synthetic demo file, written
+    once per session and argument set from :func:`performed` (each demonstration is performed once)."""
+    from okami_envs.human.record import save
 
     root = tmp_path_factory.mktemp("demos")
     done: dict[tuple, object] = {}
@@ -64,7 +82,7 @@ def record_demo(tmp_path_factory):
         key = (task, preset, seed, distractors, noise)
         if key not in done:
             path = root / f"{task}_d{preset}_s{seed}_x{distractors}_n{noise:g}.hdf5"
-            done[key] = record(task, preset, seed, path, show_progress=False, noise=noise, distractors=distractors)[0]
+            done[key] = save(performed(task, preset, seed, distractors), path, noise=noise)[0]
         return done[key]
 
     return get

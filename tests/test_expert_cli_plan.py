@@ -14,7 +14,9 @@ def test_cli_writes_plan_and_figures(record_demo, tmp_path, capsys):
     assert main(["--demo", str(record_demo("drawer", 1, 0)), "--out", str(out)]) == 0
     doc = json.loads((out / "plan.json").read_text())
     assert [s["segment_type"] for s in doc["steps"]] == ["reach", "manipulation", "release"]
-    assert {"start_frame", "end_frame", "segment_type", "moving_arm", "target_object", "reference_object"} <= set(doc["steps"][0])
+    assert {"start_frame", "end_frame", "segment_type", "moving_arm", "target_object", "reference_object"} <= set(
+        doc["steps"][0]
+    )
     assert iio.imread(out / "speed.png").shape[2] in (3, 4)
     sheet = iio.imread(out / "keyframes.png")
     assert sheet.shape[0] == 3 * 2 * 240  # one row per step, frames shown at 2×

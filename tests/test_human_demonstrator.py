@@ -7,32 +7,30 @@ import numpy as np
 import pytest
 
 from okami_envs.human import read_demo, read_ground_truth, write_demo
-from okami_envs.human.demo_scene import PERSON_ID, DemoScene
-from okami_envs.human.demonstrator import PRESETS, Recorder
-from okami_envs.tasks import TASKS
+from okami_envs.human.demo_scene import PERSON_ID
+from okami_envs.human.demonstrator import PRESETS
 
 
-def _record(task: str, preset: int, seed: int):
-    scene = DemoScene(TASKS[task], PRESETS[preset].shape)
-    scene.reset(seed)
-    script = scene.task.human_demo_script(scene)
-    demo, gt = Recorder(scene, PRESETS[preset], show_progress=False).run(script)
-    return scene, script, demo, gt
+def _record(performed, task: str, preset: int, seed: int):
+    r = performed(task, preset, seed)
+    return r.scene, r.script, r.demo, r.ground_truth
 
 
 def _check_drawer_demo(scene, script, demo, gt, tmp_path=None):
-    assert scene.task.success(scene.model, scene.data), f"drawer still open {scene.task.drawer_open_m(scene.data):.3f} m"
+    assert scene.task.success(scene.model, scene.data), (
+        f"drawer still open {scene.task.drawer_open_m(scene.data):.3f} m"
+    )
     person = (demo.instance_ids == PERSON_ID).reshape(demo.n_frames, -1).sum(axis=1)
     assert person.min() > 1000, "the person must be visible in every frame"
     steps = gt["steps"]
     assert [s["segment"] for s in steps] == ["reach", "manipulation", "release"]
     assert all(s["target"] == "cabinet" for s in steps)
     assert steps[0]["start_frame"] > 0 and steps[-1]["end_frame"] < demo.n_frames - 1
-    assert all(a["end_frame"] + 1 == b["start_frame"] for a, b in zip(steps, steps[1:]))
+    assert all(a["end_frame"] + 1 == b["start_frame"] for a, b in zip(steps, steps[1:], strict=False))
     # the wrist really follows the script: at each step's end it is at that subgoal's target
     side = script[0].side
     wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
-    for g, s in zip(script, steps):
+    for g, s in zip(script, steps, strict=True):
         np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
     # the drawer moves only while the hand pushes it: not during reach or release, not after
     drawer = gt["traj_cabinet_drawer"]
@@ -44,8 +42,8 @@ def _check_drawer_demo(scene, script, demo, gt, tmp_path=None):
     _person_in_frame_throughout(demo)
 
 
-def test_drawer_demo_preset_1_succeeds_and_round_trips(tmp_path):
-    scene, script, demo, gt = _record("drawer", 1, seed=0)
+def test_drawer_demo_preset_1_succeeds_and_round_trips(tmp_path, performed):
+    scene, script, demo, gt = _record(performed, "drawer", 1, seed=0)
     _check_drawer_demo(scene, script, demo, gt)
     assert demo.rgb.shape[1:] == (240, 320, 3) and demo.fps == 30
     path = write_demo(tmp_path / "drawer.hdf5", demo, ground_truth=gt)
@@ -56,8 +54,8 @@ def test_drawer_demo_preset_1_succeeds_and_round_trips(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("preset, seed", [(2, 3), (3, 4), (1, 11), (2, 12), (3, 13)])
-def test_drawer_demo_other_presets_and_layouts(preset, seed):
-    _check_drawer_demo(*_record("drawer", preset, seed))
+def test_drawer_demo_other_presets_and_layouts(performed, preset, seed):
+    _check_drawer_demo(*_record(performed, "drawer", preset, seed))
 
 
 def test_preset_2_is_about_40_percent_faster():
@@ -66,28 +64,14 @@ def test_preset_2_is_about_40_percent_faster():
     assert min(heights) >= 1.5 and max(heights) <= 1.95 and len(set(heights)) == 3
 
 
-def test_record_cli_writes_demo_preview_and_contact_sheet(tmp_path, capsys, monkeypatch):
-    from okami_envs.human import record
-    from okami_envs.video import read_mp4
-
-    out = tmp_path / "demos" / "drawer.hdf5"
-    assert record.main(["--task", "drawer", "--demonstrator", "2", "--seed", "3", "--out", str(out)]) == 0
-    assert "success True" in capsys.readouterr().out
-    demo = read_demo(out)
-    assert read_mp4(out.with_suffix(".mp4")).shape[0] == demo.n_frames
-    assert (tmp_path / "demos" / "drawer_sheet.png").stat().st_size > 10_000
-    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path / "cache"))
-    assert record.default_demo_path("drawer").parent == tmp_path / "cache" / "demos"
-    with pytest.raises(ValueError, match="unknown demonstrator 7"):
-        record.record("drawer", 7, 0, tmp_path / "x.hdf5")
-
-
 def _person_in_frame_throughout(demo):
     """Head, wrists and ankles project inside the image in every frame."""
     from okami_envs.camera import CameraParams
     from okami_envs.human import skeleton
 
-    cam = CameraParams("demo", demo.rgb.shape[2], demo.rgb.shape[1], demo.fx, demo.fy, demo.cx, demo.cy, demo.T_world_camera)
+    cam = CameraParams(
+        "demo", demo.rgb.shape[2], demo.rgb.shape[1], demo.fx, demo.fy, demo.cx, demo.cy, demo.T_world_camera
+    )
     idx = [skeleton.SMPLH_JOINTS.index(j) for j in ("head", "left_wrist", "right_wrist", "left_ankle", "right_ankle")]
     uv = cam.project(demo.joints_T_world[:, idx, :3, 3].reshape(-1, 3))
     assert np.all((uv >= 0) & (uv < [cam.width, cam.height])), uv.min(axis=0)
@@ -112,11 +96,11 @@ def _check_salt_demo(scene, script, demo, gt):
     _person_in_frame_throughout(demo)
 
 
-def test_salt_demo_preset_1_pours_salt_into_the_bowl():
-    _check_salt_demo(*_record("salt", 1, seed=0))
+def test_salt_demo_preset_1_pours_salt_into_the_bowl(performed):
+    _check_salt_demo(*_record(performed, "salt", 1, seed=0))
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("preset, seed", [(2, 4), (3, 4), (1, 21)])
-def test_salt_demo_other_presets_and_layouts(preset, seed):
-    _check_salt_demo(*_record("salt", preset, seed))
+def test_salt_demo_other_presets_and_layouts(performed, preset, seed):
+    _check_salt_demo(*_record(performed, "salt", preset, seed))

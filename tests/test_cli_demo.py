@@ -1,6 +1,6 @@
 import json
 
-from okami_envs import demo
+from okami_envs import cli_demo as demo
 
 
 def test_demo_closes_the_drawer_and_writes_results(tmp_path, capsys):

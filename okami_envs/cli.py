@@ -1,0 +1,80 @@
+"""What the command-line tools share: argument types, and output files checked before any work starts and
+written atomically."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, NoReturn
+
+EXIT_USAGE: int = 2
+"""Exit status on bad input (argparse's own)."""
+EXIT_INTERRUPTED: int = 130
+"""Exit status after Ctrl-C (128 + SIGINT)."""
+
+
+class ArgumentParser(argparse.ArgumentParser):
+    """argparse's parser, but a usage error is one line (``prog: message (see --help)``) and exit status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USAGE, f"{self.prog}: {message} (see --help)\n")
+
+
+def positive_int(text: str) -> int:
+    """argparse type: an integer ≥ 1 (episode counts)."""
+    v = int(text)
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {v}")
+    return v
+
+
+def non_negative_int(text: str) -> int:
+    """argparse type: an integer ≥ 0 (layout seeds)."""
+    v = int(text)
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must be 0 or more, got {v}")
+    return v
+
+
+class OutputError(ValueError):
+    """An output path that cannot be written; the message names it and why."""
+
+
+def check_writable(path: Path, what: str, is_dir: bool = False) -> None:
+    """Raise :class:`OutputError` unless ``path`` (a file, or a directory with ``is_dir``) can be created or
+    overwritten: its nearest existing ancestor must be a writable directory, and nothing in the way may be
+    a file. Nothing is created. ``what`` names the option in the message (e.g. ``"--json"``)."""
+    path = Path(path)
+    if path.exists():
+        if is_dir != path.is_dir():
+            raise OutputError(f"{what} {path}: exists and is {'a file' if is_dir else 'a directory'}")
+        target = path if is_dir else path.parent
+        if not os.access(target, os.W_OK | os.X_OK):
+            raise OutputError(f"{what} {path}: {target} is not writable")
+        return
+    parent = path.parent
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise OutputError(f"{what} {path}: {parent} is a file, not a directory")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise OutputError(f"{what} {path}: {parent} is not writable")
+
+
+def write_json(path: Path, doc: Any) -> Path:
+    """Write ``doc`` as indented JSON to ``path`` atomically (a temporary file in the same folder, then
+    renamed): a reader never sees half a file, and a crash leaves the previous one intact."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".partial", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as f:
+            json.dump(doc, f, indent=2)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path

@@ -1,0 +1,40 @@
+"""The bundled default demos: one per task (demonstrator 1, layout seed 0), recorded deterministically on
+first use into a cache (``$OKAMI_CACHE/demos`` or ``~/.cache/okami/demos``) and reused after."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+
+def cache_dir() -> Path:
+    return Path(os.environ.get("OKAMI_CACHE", Path.home() / ".cache" / "okami")) / "demos"
+
+
+def default_demo_path(task: str, demonstrator: int = 1, seed: int = 0) -> Path:
+    """Where the cached demo of (task, demonstrator, seed) lives; the name carries the file format version
+    and the demo scene's revision, so a change to either records anew."""
+    from okami_envs.human.demo_file import FORMAT_VERSION
+    from okami_envs.human.demo_scene import SCENE_REVISION
+
+    return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}r{SCENE_REVISION}.hdf5"
+
+
+def default_demo(task: str) -> Path:
+    """The bundled default demo of ``task``, recorded on first use (to a temporary name, then renamed, so
+    an interrupted recording never leaves a half-written demo in the cache)."""
+    from okami_envs.human.record import record
+
+    path = default_demo_path(task)
+    if not path.exists():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.stem}.{os.getpid()}.hdf5")
+        try:
+            record(task, 1, 0, tmp)
+            for suffix in (".hdf5", ".mp4"):
+                tmp.with_suffix(suffix).replace(path.with_suffix(suffix))
+            tmp.with_name(tmp.stem + "_sheet.png").replace(path.with_name(path.stem + "_sheet.png"))
+        finally:
+            for leftover in (tmp, tmp.with_suffix(".mp4"), tmp.with_name(tmp.stem + "_sheet.png")):
+                leftover.unlink(missing_ok=True)
+    return path

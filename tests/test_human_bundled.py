@@ -1,0 +1,52 @@
+"""The bundled default demos: cached by task, format and scene revision; an interrupted recording leaves nothing."""
+
+from __future__ import annotations
+
+import pytest
+
+from okami_envs.human import bundled
+
+
+def test_cache_location_and_name(tmp_path, monkeypatch):
+    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path / "cache"))
+    path = bundled.default_demo_path("drawer", 2, 5)
+    assert (
+        path.parent == tmp_path / "cache" / "demos"
+        and path.name.startswith("drawer_d2_s5_v")
+        and path.suffix == ".hdf5"
+    )
+
+
+def test_an_interrupted_recording_leaves_no_half_written_demo(tmp_path, monkeypatch):
+    from okami_envs.human import record
+
+    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path))
+
+    def interrupted(task, demonstrator, seed, out, **kwargs):
+        out.write_bytes(b"half an hdf5 file")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(record, "record", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        bundled.default_demo("drawer")
+    assert list((tmp_path / "demos").iterdir()) == []
+
+
+def test_a_finished_recording_lands_under_its_name(tmp_path, monkeypatch):
+    from okami_envs.human import record
+
+    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path))
+    calls = []
+
+    def fake(task, demonstrator, seed, out, **kwargs):
+        calls.append(out)
+        for p in (out, out.with_suffix(".mp4"), out.with_name(out.stem + "_sheet.png")):
+            p.write_bytes(b"x")
+
+    monkeypatch.setattr(record, "record", fake)
+    path = bundled.default_demo("salt")
+    assert path == bundled.default_demo_path("salt") and path.read_bytes() == b"x"
+    assert sorted(p.name for p in path.parent.iterdir()) == sorted(
+        [path.name, path.stem + ".mp4", path.stem + "_sheet.png"]
+    )
+    assert bundled.default_demo("salt") == path and len(calls) == 1, "cached: recorded once"
