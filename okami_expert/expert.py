@@ -10,13 +10,14 @@ Per plan step, at its start:
    forearm poses, relative to the torso and scaled to the robot's arms → robot joint angles with pink:
    the arm posture along the step;
 3. warp the human's palm path (world frame: the robot stands where the person stood; mapped onto the
-   robot's palm, :func:`~okami_expert.retarget.robot_palm_offset`) with :mod:`okami_expert.warping` to
+   robot's palm, :func:`~okami_expert.grasp.robot_palm_offset`) with :mod:`okami_expert.warping` to
    start at the robot's palm and end where the object's motion takes the demo's end pose. (Warping
    the scaled, torso-relative path instead turned a person's forward lean into a different approach
    direction: the hand came at the bottle from beyond it and knocked it over.)
 4. replay it at the control rate with the human's timing: per control step, pink IK on the warped
    palm pose (position 1.0, rotation 0.08) with the retargeted angles as the posture, joint steps
-   capped at ``max_joint_speed_rad_s``; the hands follow the human's finger keypoints
+   capped at ``max_joint_speed_rad_s`` (default: the env's own cap, ``okami_envs.robot.ARM_MAX_SPEED_RAD_S``); the
+   hands follow the human's finger keypoints
    (:mod:`okami_expert.hand_retarget`).
 
 ORION (``method='orion'``): the palm path is the centroid of the human's finger keypoints, warped the
@@ -35,15 +36,21 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
+from okami_envs import robot as gr1
 from okami_envs.human import skeleton
+from okami_envs.robot import SIDES
+from okami_envs.rollout import Status
+from okami_expert.arm_ik import ArmIK, ArmTargets
+from okami_expert.grasp import grasp_palm_offset, robot_palm_offset
 from okami_expert.hand_retarget import hand_frame, inspire_closures
-from okami_expert.kinematics import SIDES, ArmKinematics
+from okami_expert.kinematics import ArmKinematics
 from okami_expert.localization import MIN_POINTS, GroundTruthLocaliser, NotVisible, VisionLocaliser
+from okami_expert.methods import METHODS, RetargetingMethod
 from okami_expert.plan import Plan, PlanStep, mirror_plan
-from okami_expert.retarget import ArmIK, ArmTargets, grasp_palm_offset, human_arm_targets, robot_palm_offset
+from okami_expert.retarget import human_arm_targets
+from okami_expert.sim_env import SimEnv
 from okami_expert.warping import warp_trajectory, warp_weights
 
-METHODS: tuple[str, ...] = ("okami", "orion")
 UNREACHABLE_M: float = 0.07
 """A warped end pose the IK misses by more than this is unreachable."""
 CLOSE_WHEN_WITHIN_M: float = 0.008
@@ -79,14 +86,16 @@ class _StepRun:
     ik_err_m: list[float] = field(default_factory=list)
 
 
-def _hand_poses(kps: np.ndarray, side: str, offset_m: np.ndarray = np.zeros(3), centre: np.ndarray | None = None) -> np.ndarray:
+def _hand_poses(
+    kps: np.ndarray, side: str, offset_m: np.ndarray | None = None, centre: np.ndarray | None = None
+) -> np.ndarray:
     """(n, 4, 4) world poses of a human hand from (n, 21, 3) keypoints: the hand frame
     (:func:`~okami_expert.hand_retarget.hand_frame`) at the palm centre (or ``centre`` (n, 3)), moved by
     ``offset_m`` in the hand frame."""
     R, c = hand_frame(kps, side)
     out = np.tile(np.eye(4), (len(kps), 1, 1))
     out[:, :3, :3] = R
-    out[:, :3, 3] = (c if centre is None else centre) + R @ offset_m
+    out[:, :3, 3] = (c if centre is None else centre) + (0.0 if offset_m is None else R @ offset_m)
     return out
 
 
@@ -109,54 +118,100 @@ def localisation_cloud(step: PlanStep, role: str) -> np.ndarray:
     return static if static is not None and len(static) >= MIN_POINTS else step.arrays[f"{role}_cloud_start"]
 
 
-def _resample_poses(X: np.ndarray, n: int) -> np.ndarray:
+def _resample_poses(X: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """(len(at), 4, 4) poses of the (N, 4, 4) path ``X`` at fractional frame indices ``at`` (positions
+    interpolated, rotations slerped)."""
     N = X.shape[0]
     if N == 1:
-        return np.repeat(X, n, axis=0)
-    s = np.linspace(0, N - 1, n)
-    out = np.tile(np.eye(4), (n, 1, 1))
+        return np.repeat(X, len(at), axis=0)
+    out = np.tile(np.eye(4), (len(at), 1, 1))
     for k in range(3):
-        out[:, k, 3] = np.interp(s, np.arange(N), X[:, k, 3])
-    out[:, :3, :3] = Slerp(np.arange(N), Rotation.from_matrix(X[:, :3, :3]))(s).as_matrix()
+        out[:, k, 3] = np.interp(at, np.arange(N), X[:, k, 3])
+    out[:, :3, :3] = Slerp(np.arange(N), Rotation.from_matrix(X[:, :3, :3]))(at).as_matrix()
     return out
 
 
-def _resample(a: np.ndarray, n: int) -> np.ndarray:
+def _resample(a: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """``a`` (N, …) linearly interpolated at fractional frame indices ``at``."""
     N = a.shape[0]
-    s = np.linspace(0, N - 1, n)
     flat = a.reshape(N, -1)
-    return np.stack([np.interp(s, np.arange(N), flat[:, j]) for j in range(flat.shape[1])], axis=1).reshape((n,) + a.shape[1:])
+    return np.stack([np.interp(at, np.arange(N), flat[:, j]) for j in range(flat.shape[1])], axis=1).reshape(
+        (len(at),) + a.shape[1:]
+    )
+
+
+def control_samples(
+    n_frames: int,
+    fps: float,
+    control_hz: float,
+    q_path: np.ndarray | None = None,
+    max_speed_rad_s: np.ndarray | None = None,
+    speed: float = 1.0,
+) -> np.ndarray:
+    """The fractional demo-frame index of each control step of a step's replay: the human's timing
+    (``speed`` > 1 faster), slowed where the joint path ``q_path`` (n_frames, 14) would outrun the
+    robot's joint speed limits ``max_speed_rad_s`` (14,) — each frame interval takes at least as long as
+    its largest joint move needs."""
+    dt_human_s = 1.0 / (fps * speed)
+    extra_s = 0.0
+    t_s = np.arange(n_frames) * dt_human_s
+    if q_path is not None and max_speed_rad_s is not None and n_frames > 1:
+        need_s = (np.abs(np.diff(q_path, axis=0)) / max_speed_rad_s).max(axis=1)
+        dt_s = np.maximum(dt_human_s, need_s)
+        extra_s = float(np.sum(dt_s - dt_human_s))
+        t_s = np.concatenate([[0.0], np.cumsum(dt_s)])
+    m = max(1, int(round((n_frames * dt_human_s + extra_s) * control_hz)))
+    return np.interp(np.linspace(0.0, t_s[-1], m), t_s, np.arange(n_frames, dtype=np.float64))
 
 
 class OkamiExpert:
-    """Scripted expert from a plan. ``env``: an Okami env (wrapped or not); ``vision``: localise objects
-    with the head camera (else ground truth); ``speed``: >1 replays faster than the human."""
+    """Scripted expert from a plan, an :class:`okami_envs.rollout.Policy`. ``env``: an Okami env (wrapped or
+    not), whose privileged state it reads (:class:`~okami_expert.sim_env.SimEnv`); ``vision``: localise
+    objects with the head camera (else ground truth); ``speed``: >1 replays faster than the human."""
 
-    def __init__(self, plan: Plan, env, vision: bool = True, method: str = "okami", speed: float = 1.0, max_joint_speed_rad_s: float = 3.0) -> None:
-        if method not in METHODS:
-            raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    def __init__(
+        self,
+        plan: Plan,
+        env,
+        vision: bool = True,
+        method: str | RetargetingMethod = "okami",
+        speed: float = 1.0,
+        max_joint_speed_rad_s: float | np.ndarray | None = None,
+    ) -> None:
+        if isinstance(method, str):
+            if method not in METHODS:
+                raise ValueError(f"method must be one of {sorted(METHODS)}, got {method!r}")
+            method = METHODS[method]
         if not plan.steps:
             raise ValueError("the plan has no steps")
-        self.plan, self.method, self.vision, self.speed = plan, method, vision, speed
+        self.plan, self.vision, self.speed = plan, vision, speed
+        self.strategy: RetargetingMethod = method
+        self.method: str = method.name
         self.plans = [plan, mirror_plan(plan)]  # the demo, and its mirror image for layouts on the other side
-        self.env = env.unwrapped
+        self.env: SimEnv = env.unwrapped
         self.kin = ArmKinematics.from_mujoco(self.env.model)
         self.ik = ArmIK(self.kin)
         self.control_hz = float(self.env.control_freq_hz)
-        self.max_step_rad = max_joint_speed_rad_s / self.control_hz
+        speed_rad_s = gr1.ARM_MAX_SPEED_RAD_S if max_joint_speed_rad_s is None else max_joint_speed_rad_s
+        self.max_step_rad = np.broadcast_to(np.asarray(speed_rad_s, dtype=np.float64), (14,)) / self.control_hz
         spine = skeleton.SMPLH_JOINTS.index("spine3")
         self.torso_R0 = plan.steps[0].arrays["joints_T_world"][0, spine, :3, :3].astype(np.float64)
         self.ik_time_s = 0.0
         self.ik_calls = 0
+        self.begin_time_s = 0.0
+        """Seconds spent starting plan steps (localisation, body retargeting, warp, reach check), all episodes."""
+        self.begin_calls = 0
         self.reset()
 
     # --- episode ---------------------------------------------------------------------------------
-    def reset(self, obs: Any = None) -> None:
+    def reset(self, seed: int | None = None) -> None:
+        """Start an episode (after ``env.reset``): the demo's plan, nothing localised yet. ``seed`` is unused
+        (the expert is deterministic); it is there for :class:`okami_envs.rollout.Policy`."""
         self.plan = self.plans[0]
         self.chosen = False
         self.step_i = 0
         self.run: _StepRun | None = None
-        self.done = False
+        self.status = Status.ACTING
         self.reason: str | None = None
         self.q_cmd: np.ndarray | None = None
         self.hand_cmd = np.zeros(12)
@@ -171,16 +226,25 @@ class OkamiExpert:
         return GroundTruthLocaliser(self.env, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
 
     @property
+    def done(self) -> bool:
+        return self.status is not Status.ACTING
+
+    @property
     def info(self) -> dict[str, Any]:
-        return {"expert_step": self.step_i, "expert_done": self.done, "expert_reason": self.reason, "expert_mirrored": bool(self.plan.info.get("mirrored")),
-                "expert_log": self.log}
+        return {
+            "expert_step": self.step_i,
+            "expert_done": self.done,
+            "expert_reason": self.reason,
+            "expert_mirrored": bool(self.plan.info.get("mirrored")),
+            "expert_log": self.log,
+        }
 
     def _choose(self) -> _StepRun:
         """The demo's arm, or the mirror-image plan's when the demo's cannot reach step 0 or the end of a
         later step anchored on an object that stands still until then (a push's end, beyond the reach:
         a cabinet on the left, demonstrated with the right hand). When neither reaches everything, the
         plan that gets further starts, and the episode ends at the step it cannot reach."""
-        tries = []
+        tries: list[tuple[int, str, Plan, _StepRun | None, dict[str, tuple[np.ndarray, np.ndarray]]]] = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
             self._deltas.clear()
@@ -194,19 +258,19 @@ class OkamiExpert:
             if blocked is None:
                 return run
             tries.append((blocked[0], blocked[1], plan, run, deltas))
-        _, _, plan, run, deltas = max(tries, key=lambda t: t[0])
-        if run is None:
+        _, _, plan, best, deltas = max(tries, key=lambda t: t[0])
+        if best is None:
             self.plan, self.localiser = self.plans[0], self._localiser(self.plans[0])
             raise _Unreachable(" / mirrored: ".join(t[1] for t in tries))
         self.plan, self.localiser, self._deltas = plan, self._localiser(plan), deltas
-        return run
+        return best
 
     def _first_unreachable_later_step(self) -> tuple[int, str] | None:
         """(index, reason) of the first step after 0 whose end, warped with its anchor object as localised
         now, the arm cannot reach — only steps the hand does not carry anything through (reaches, pushes,
         open-handed releases); None when all of those are reachable. (ORION keeps the palm's orientation,
         known only when a step starts: its reach is checked then.)"""
-        if self.method == "orion":
+        if not self.strategy.checks_later_reach:
             return None
         for i in range(1, len(self.plan.steps)):
             step = self.plan.steps[i]
@@ -219,7 +283,10 @@ class OkamiExpert:
                 T_delta = self._delta(name, cloud, reuse=True)
             except (NotVisible, _GraspFailed):
                 return None
-            ends = {s: T_delta @ self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"])[-1] for s in sides}
+            ends = {
+                s: T_delta @ self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"])[-1]
+                for s in sides
+            }
             miss = self._end_miss(ends, sides, (self.ik.q_ready, self.q_cmd))
             if miss > UNREACHABLE_M:
                 return i, f"step {i}: the {'/'.join(sides)} palm would miss its warped end pose by {miss:.3f} m"
@@ -229,8 +296,8 @@ class OkamiExpert:
         """(n, 4, 4) the demo hand's palm path in the robot palm's convention (ORION: at the fingers'
         centroid). ``grasped_cloud_m``: the demo cloud of the object an open hand closes on at the end
         (OKAMI): the robot's palm then goes where the Inspire holds that object
-        (:func:`~okami_expert.retarget.grasp_palm_offset`)."""
-        if self.method == "orion":
+        (:func:`~okami_expert.grasp.grasp_palm_offset`)."""
+        if self.strategy.palm_at_finger_centroid:
             return _hand_poses(kps, side, robot_palm_offset(kps, side), centre=kps[:, 1:].mean(axis=1))
         closes = _mean_closure(kps[0], side) <= HELD_CLOSURE < _mean_closure(kps[-1], side)
         if grasped_cloud_m is not None and closes and len(grasped_cloud_m) >= MIN_POINTS:
@@ -241,10 +308,13 @@ class OkamiExpert:
         """The least, over IK started from each of ``q_starts``, of the worst palm position miss (m)."""
         miss = np.inf
         for q0 in q_starts:
-            q_end = self.ik.solve(q0, ArmTargets(ends, {}, {}), sides, q_posture=q0, iters=40,
-                                  hand_costs=(1.0, 0.0) if self.method == "orion" else (1.0, 0.08))
+            q_end = self.ik.solve(
+                q0, ArmTargets(ends, {}, {}), sides, q_posture=q0, iters=40, hand_costs=self.strategy.palm_costs
+            )
             self.kin.forward(q_end)
-            miss = min(miss, max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - ends[s][:3, 3])) for s in sides))
+            miss = min(
+                miss, max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - ends[s][:3, 3])) for s in sides)
+            )
         return miss
 
     def _measured_q(self) -> np.ndarray:
@@ -254,8 +324,8 @@ class OkamiExpert:
         q = self.q_cmd if self.q_cmd is not None else self._measured_q()
         return np.concatenate([q, self.hand_cmd]).astype(np.float32)
 
-    def _stop(self, reason: str) -> np.ndarray:
-        self.done = True
+    def _stop(self, reason: str, status: Status = Status.FAILED) -> np.ndarray:
+        self.status = status
         self.reason = reason
         return self._hold()
 
@@ -268,12 +338,23 @@ class OkamiExpert:
         try:
             while self.run is None or self.run.k >= len(self.run.q_posture):
                 if self.run is not None:
-                    self.log.append({"step": self.run.index, "anchor": self.run.anchor, "warp": self.run.warp,
-                                     "ik_err_m": float(np.max(self.run.ik_err_m)) if self.run.ik_err_m else 0.0})
+                    self.log.append(
+                        {
+                            "step": self.run.index,
+                            "anchor": self.run.anchor,
+                            "warp": self.run.warp,
+                            "ik_err_m": float(np.max(self.run.ik_err_m)) if self.run.ik_err_m else 0.0,
+                        }
+                    )
                     self.step_i += 1
                 if self.step_i >= len(self.plan.steps):
-                    return self._stop("plan complete")
-                self.run = self._begin(self.step_i) if self.chosen else self._choose()
+                    return self._stop("plan complete", Status.DONE)
+                t0 = time.perf_counter()
+                try:
+                    self.run = self._begin(self.step_i) if self.chosen else self._choose()
+                finally:
+                    self.begin_time_s += time.perf_counter() - t0
+                    self.begin_calls += 1
                 self.chosen = True
         except NotVisible as e:
             return self._stop(f"step {self.step_i}: not visible: {e}")
@@ -284,8 +365,15 @@ class OkamiExpert:
         r = self.run
         targets = ArmTargets({s: r.palm[s][r.k] for s in r.sides}, {}, {})
         t0 = time.perf_counter()
-        costs = (1.0, 0.0) if self.method == "orion" else (1.0, 0.08)
-        q = self.ik.solve(self.q_cmd, targets, r.sides, q_posture=r.q_posture[r.k], hand_costs=costs, iters=2, tol_m=IK_TOL_M)
+        q = self.ik.solve(
+            self.q_cmd,
+            targets,
+            r.sides,
+            q_posture=r.q_posture[r.k],
+            hand_costs=self.strategy.palm_costs,
+            iters=2,
+            tol_m=IK_TOL_M,
+        )
         self.ik_time_s += time.perf_counter() - t0
         self.ik_calls += 1
         self.q_cmd = self.q_cmd + np.clip(q - self.q_cmd, -self.max_step_rad, self.max_step_rad)
@@ -301,7 +389,9 @@ class OkamiExpert:
             want = np.maximum(want, r.closures[-1])
         if to_end > CLOSE_WHEN_WITHIN_M:
             want = np.minimum(want, np.maximum(self.hand_cmd, r.closures[0]))
-        self.hand_cmd = self.hand_cmd + np.clip(want - self.hand_cmd, -1.0, MAX_CLOSE_PER_STEP)  # wrap gently; open at once
+        self.hand_cmd = self.hand_cmd + np.clip(
+            want - self.hand_cmd, -1.0, MAX_CLOSE_PER_STEP
+        )  # wrap gently; open at once
         behind = bool(np.any(r.closures[-1] - self.hand_cmd > 0.02))
         if last and r.waited < MAX_WAIT_STEPS and (behind or to_end > CLOSE_WHEN_WITHIN_M):
             r.waited += 1
@@ -328,8 +418,9 @@ class OkamiExpert:
 
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:
         """The object the step's warp follows, which warp, and the plan's cloud of it to localise with."""
-        role = "reference" if step.segment_type == "manipulation" and step.reference_object else "target"
-        return (step.reference_object if role == "reference" else step.target_object), role, localisation_cloud(step, role)
+        if step.segment_type == "manipulation" and step.reference_object:
+            return step.reference_object, "reference", localisation_cloud(step, "reference")
+        return step.target_object, "target", localisation_cloud(step, "target")
 
     def _begin(self, i: int) -> _StepRun:
         step = self.plan.steps[i]
@@ -340,28 +431,38 @@ class OkamiExpert:
         closed_at_start = _starts_closed(KP, sides[0])
         held = step.segment_type == "manipulation" and closed_at_start
         letting_go = step.segment_type == "release" and closed_at_start and bool(self.grasp_G)
-        if held and self.method == "okami" and not step.reference_object:
+        carried = held and self.strategy.carries_in_hand
+        if carried and not step.reference_object:
             anchor, warp, T_delta = step.target_object, "in-hand", None  # relative to where the hand holds it now
         elif letting_go:
             anchor, warp, T_delta = step.target_object, "in-hand", None  # the object is where the hand let it go
         else:
             T_delta = self._delta(anchor, cloud)
+        assert self.q_cmd is not None, "a step begins from the first act(), which sets q_cmd"
         q_now = self.q_cmd.copy()
         # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention
         q_ret = np.tile(q_now, (n, 1))
         palm = {s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"]) for s in sides}
-        if self.method == "okami":
+        if self.strategy.retargets_body:
             targets = human_arm_targets(J, KP, self.ik, self.torso_R0)
             q = q_now
             for k in range(n):  # body retargeting: the posture the robot's arm takes along the step
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)
                 q_ret[k] = q
         self.kin.forward(q_now)
-        m = max(1, int(round(n / self.plan.demo["fps"] * self.control_hz / self.speed)))
+        # the human's timing, slowed where the retargeted arm would outrun the robot's joint speed limits
+        at = control_samples(
+            n,
+            self.plan.demo["fps"],
+            self.control_hz,
+            q_ret if self.strategy.retargets_body else None,
+            self.max_step_rad * self.control_hz,
+            self.speed,
+        )
         warped = {}
         for s in sides:
             S = self.kin.pose(f"{s}_palm")
-            if held and self.method == "okami":
+            if carried:
                 # the grasp G = the robot's palm in the human palm's frame, fixed when the object was taken:
                 # X(t) = H(t) · G moves the held object along the demo object's path, in the robot's actual grasp
                 H = _hand_poses(KP[:, skeleton.HANDS.index(s)], s)
@@ -369,23 +470,28 @@ class OkamiExpert:
                     T_tgt = self._delta(step.target_object, step.arrays["target_cloud_start"], reuse=True)
                     self.grasp_G[s] = np.linalg.inv(H[0]) @ np.linalg.inv(T_tgt) @ S
                 palm[s] = H @ self.grasp_G[s]
-            if self.method == "orion":  # position only: keep the robot's palm orientation
+            if self.strategy.keeps_robot_palm_orientation:
                 palm[s][:, :3, :3] = S[:3, :3]
             if T_delta is None:  # in-hand: the demo's motion from here on, relative to where the hand is
                 end = S @ np.linalg.inv(palm[s][0]) @ palm[s][-1]
             else:  # the demo's end pose, moved with the anchor object
                 end = T_delta @ palm[s][-1]
             alpha = warp_weights(len(palm[s]), settle_fraction=SETTLE_FRACTION)
-            warped[s] = _resample_poses(warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end), m)
+            warped[s] = _resample_poses(warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end), at)
         # reachability of the step's end, from the retargeted posture and from where the arm is
         miss = self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now))
         if miss > UNREACHABLE_M:
             raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {miss:.3f} m")
         if letting_go:
             self.grasp_G.clear()
-        closures = np.concatenate([inspire_closures(KP[:, skeleton.HANDS.index("right")], "right"),
-                                   inspire_closures(KP[:, skeleton.HANDS.index("left")], "left")], axis=1)
-        return _StepRun(i, sides, warped, _resample(q_ret, m), _resample(closures, m), anchor, warp)
+        closures = np.concatenate(
+            [
+                inspire_closures(KP[:, skeleton.HANDS.index("right")], "right"),
+                inspire_closures(KP[:, skeleton.HANDS.index("left")], "left"),
+            ],
+            axis=1,
+        )
+        return _StepRun(i, sides, warped, _resample(q_ret, at), _resample(closures, at), anchor, warp)
 
 
 class _Unreachable(RuntimeError):
@@ -394,4 +500,3 @@ class _Unreachable(RuntimeError):
 
 class _GraspFailed(RuntimeError):
     pass
-

@@ -5,7 +5,8 @@ human's grasp timing carries over.
 Finger flexion is read from keypoint angles: for each finger the sum of the bends at its three joints
 (successive bone vectors, wrist → base → … → tip, compared in the hand's flexion plane so that the
 splay of an open hand does not count), scaled so that a wrapping power grasp (≈ 2.5 rad) reads 1.
-The constants are calibrated on the demonstrator's hand model (open, flat, power, pinch, fist). The thumb's bend is the sum of its two distal bends;
+The constants are calibrated on the demonstrator's hand model (open, flat, power, pinch, fist). The thumb's bend is
+the sum of its two distal bends;
 its rotation is the opposition angle of the thumb's metacarpal out of the palm plane, towards the
 palm. Also: the hand frame (fingers, palm normal, lateral) and palm centre from the keypoints, in the
 convention of :mod:`okami_expert.kinematics` (the robot's ``{side}_palm`` frame).
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from okami_envs import geometry
 from okami_envs.human import skeleton
 
 K = {n: i for i, n in enumerate(skeleton.MANO_KEYPOINTS)}
@@ -42,11 +44,7 @@ def hand_frame(kp: np.ndarray, side: str) -> tuple[np.ndarray, np.ndarray]:
     bases = kp[..., [K["index_1"], K["middle_1"], K["ring_1"], K["pinky_1"]], :]
     f = kp[..., K["middle_1"], :] - w
     f = f / np.linalg.norm(f, axis=-1, keepdims=True)
-    across = kp[..., K["index_1"], :] - kp[..., K["pinky_1"], :]
-    n = np.cross(across, f) if side == "right" else np.cross(f, across)
-    n = n - f * np.sum(n * f, axis=-1, keepdims=True)
-    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
-    R = np.stack([f, n, np.cross(f, n)], axis=-1)
+    R = geometry.hand_frame(f, geometry.palm_normal(f, kp[..., K["index_1"], :] - kp[..., K["pinky_1"], :], side))
     centre = (w + bases.sum(axis=-2)) / 5.0
     return R, centre
 
@@ -60,7 +58,10 @@ def inspire_closures(kp: np.ndarray, side: str) -> np.ndarray:
     for finger in FINGERS_INSPIRE_ORDER:
         p = [w] + [kp[..., K[f"{finger}_{k}"], :] for k in ("1", "2", "3", "tip")]
         # each bone's angle in the flexion plane (fingers axis, palm normal): the splay of an open hand drops out
-        phi = [np.arctan2(np.sum((p[i + 1] - p[i]) * n_ax, axis=-1), np.sum((p[i + 1] - p[i]) * f_ax, axis=-1)) for i in range(4)]
+        phi = [
+            np.arctan2(np.sum((p[i + 1] - p[i]) * n_ax, axis=-1), np.sum((p[i + 1] - p[i]) * f_ax, axis=-1))
+            for i in range(4)
+        ]
         flex = sum(np.angle(np.exp(1j * (phi[i + 1] - phi[i]))) for i in range(3))
         out.append(np.clip(flex / FLEX_CLOSED_RAD, 0.0, 1.0))
     t = [kp[..., K[f"thumb_{k}"], :] for k in ("1", "2", "3", "tip")]
@@ -68,6 +69,14 @@ def inspire_closures(kp: np.ndarray, side: str) -> np.ndarray:
     out.append(np.clip((_bend(tb[0], tb[1]) + _bend(tb[1], tb[2])) / THUMB_FLEX_CLOSED_RAD, 0.0, 1.0))
     n = n_ax
     meta = tb[0] / np.linalg.norm(tb[0], axis=-1, keepdims=True)
-    opposition = np.arcsin(np.clip(np.sum(meta * n, axis=-1), -1.0, 1.0))  # out of the palm plane, towards the palm side
-    out.append(np.clip((opposition - THUMB_OPPOSITION_OPEN_RAD) / (THUMB_OPPOSITION_CLOSED_RAD - THUMB_OPPOSITION_OPEN_RAD), 0.0, 1.0))
+    opposition = np.arcsin(
+        np.clip(np.sum(meta * n, axis=-1), -1.0, 1.0)
+    )  # out of the palm plane, towards the palm side
+    out.append(
+        np.clip(
+            (opposition - THUMB_OPPOSITION_OPEN_RAD) / (THUMB_OPPOSITION_CLOSED_RAD - THUMB_OPPOSITION_OPEN_RAD),
+            0.0,
+            1.0,
+        )
+    )
     return np.stack(out, axis=-1)

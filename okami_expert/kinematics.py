@@ -25,9 +25,8 @@ import numpy as np
 import pinocchio as pin
 
 from okami_envs import robot as gr1
-from okami_envs.tasks.base import quat_to_mat
+from okami_envs.geometry import hand_frame, palm_normal, quat_to_mat
 
-SIDES: tuple[str, ...] = ("right", "left")
 ARM_JOINTS: tuple[str, ...] = tuple(gr1.RIGHT_ARM_JOINTS) + tuple(gr1.LEFT_ARM_JOINTS)
 FINGER_BASE_SITES = ("index_proximal", "middle_proximal", "ring_proximal", "pinky_proximal")
 
@@ -46,7 +45,7 @@ class ArmKinematics:
     frame_ids: dict[str, int]
 
     @classmethod
-    def from_mujoco(cls, m: mujoco.MjModel, d: mujoco.MjData | None = None) -> "ArmKinematics":
+    def from_mujoco(cls, m: mujoco.MjModel, d: mujoco.MjData | None = None) -> ArmKinematics:
         """Build from a compiled model of an Okami env (``d``: the state the hands are read in, open by default)."""
         if d is None:
             d = mujoco.MjData(m)
@@ -70,8 +69,16 @@ class ArmKinematics:
                     raise ValueError(f"arm joint {arm[j]} must be the only hinge of body {m.body(b).name}")
                 anchor = _se3(np.eye(3), m.jnt_pos[j])
                 lo, hi = m.jnt_range[j]
-                jid = model.addJoint(jp, pin.JointModelRevoluteUnaligned(*m.jnt_axis[j]), T * anchor, arm[j],
-                                     np.array([100.0]), np.array([10.0]), np.array([lo]), np.array([hi]))
+                jid = model.addJoint(
+                    jp,
+                    pin.JointModelRevoluteUnaligned(*m.jnt_axis[j]),
+                    T * anchor,
+                    arm[j],
+                    np.array([100.0]),
+                    np.array([10.0]),
+                    np.array([lo]),
+                    np.array([hi]),
+                )
                 model.appendBodyToJoint(jid, pin.Inertia.Random(), pin.SE3.Identity())
                 placed[b] = (jid, anchor.inverse())
                 qadr[arm[j]] = int(m.jnt_qposadr[j])
@@ -90,27 +97,32 @@ class ArmKinematics:
             return model.addFrame(pin.Frame(name, jid, T_jb * T_body_frame, pin.FrameType.OP_FRAME))
 
         frame_ids = {}
-        for side in SIDES:
+        for side in gr1.SIDES:
             s = side[0]
-            frame_ids[f"{side}_shoulder"] = add(f"{side}_shoulder", m.body(f"robot0_{s}_upper_arm_yaw").id, pin.SE3.Identity())
-            frame_ids[f"{side}_elbow"] = add(f"{side}_elbow", m.body(f"robot0_{s}_lower_arm_pitch").id, pin.SE3.Identity())
+            frame_ids[f"{side}_shoulder"] = add(
+                f"{side}_shoulder", m.body(f"robot0_{s}_upper_arm_yaw").id, pin.SE3.Identity()
+            )
+            frame_ids[f"{side}_elbow"] = add(
+                f"{side}_elbow", m.body(f"robot0_{s}_lower_arm_pitch").id, pin.SE3.Identity()
+            )
             w = m.site(f"gripper0_{side}_grip_site").id
             wb = int(m.site_bodyid[w])
             T_b_w = _se3(quat_to_mat(m.site_quat[w]), m.site_pos[w])
             frame_ids[f"{side}_wrist"] = add(f"{side}_wrist", wb, T_b_w)
             # the hand frame from the finger-base sites, in the wrist site's frame (hand as in `d`)
             R_w = d.site_xmat[w].reshape(3, 3)
-            loc = {n: R_w.T @ (d.site_xpos[m.site(f"gripper0_{side}_site_{s}_{n}").id] - d.site_xpos[w]) for n in FINGER_BASE_SITES}
-            f = loc["middle_proximal"] / np.linalg.norm(loc["middle_proximal"])
-            across = loc["index_proximal"] - loc["pinky_proximal"]
-            n = np.cross(across, f) if side == "right" else np.cross(f, across)
-            n -= f * (n @ f)
-            n /= np.linalg.norm(n)
-            R_w_h = np.stack([f, n, np.cross(f, n)], axis=1)
+            loc = {
+                n: R_w.T @ (d.site_xpos[m.site(f"gripper0_{side}_site_{s}_{n}").id] - d.site_xpos[w])
+                for n in FINGER_BASE_SITES
+            }
+            f = loc["middle_proximal"]
+            R_w_h = hand_frame(f, palm_normal(f, loc["index_proximal"] - loc["pinky_proximal"], side))
             frame_ids[f"{side}_hand"] = add(f"{side}_hand", wb, T_b_w * _se3(R_w_h, np.zeros(3)))
             palm = np.mean([np.zeros(3)] + list(loc.values()), axis=0)
             frame_ids[f"{side}_palm"] = add(f"{side}_palm", wb, T_b_w * _se3(R_w_h, palm))
-        return cls(model=model, data=model.createData(), qpos_adr=np.array([qadr[n] for n in ARM_JOINTS]), frame_ids=frame_ids)
+        return cls(
+            model=model, data=model.createData(), qpos_adr=np.array([qadr[n] for n in ARM_JOINTS]), frame_ids=frame_ids
+        )
 
     # --- queries ----------------------------------------------------------------------------------
     def q_from_qpos(self, qpos: np.ndarray) -> np.ndarray:

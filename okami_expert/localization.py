@@ -8,308 +8,24 @@ an object from where it was in the demo to where it is now.
 * :class:`GroundTruthLocaliser` — no vision: the object in its true state, rendered from the demo
   camera's viewpoint with the robot hidden, registered to the plan's cloud the same way.
 
-An object symmetric about a vertical axis (a bottle, a bowl, a cup: :func:`vertical_axis`) has no
-observable yaw: registering two partial views of it from different viewpoints turns it by the angle
-between the viewpoints (up to a half-turn under vision), which would swing a warped pour pose round
-the bowl. Such an object is localised by its axis alone (:func:`register`): translation, no turn.
-
-Both raise :class:`NotVisible` when the object cannot be seen (too few points).
+The registration itself is pure geometry (:mod:`okami_expert.registration`). Both raise :class:`NotVisible` when the
+object cannot be seen (too few points).
 """
 
 from __future__ import annotations
 
 import mujoco
 import numpy as np
-import open3d as o3d
-from scipy.optimize import least_squares
-from scipy.spatial import cKDTree
 
-from okami_envs.geometry import rotation_about
 from okami_expert.point_clouds import backproject, clean_cloud
+from okami_expert.registration import register
+from okami_expert.sim_env import SimEnv
 
 MIN_POINTS: int = 15
-SCORE_TIE: float = 0.03
-"""Registrations scoring within this of the best are equally good (a cylinder fits at every yaw); the
-one closest to the preferred yaw wins — the smallest turn explains the view."""
-
-
-YAW_PENALTY: float = 0.3
-"""Score lost per half-turn away from the preferred yaw: a partial view of a near-symmetric object
-(a bottle, a bowl, a box) fits several yaws almost equally; the least turn wins unless clearly worse."""
-
-
-def _pick(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
-    dist = lambda T: abs(np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - prefer_yaw))))  # noqa: E731
-    adj = [(c[0] - YAW_PENALTY * dist(c[1]) / np.pi, c) for c in cands]
-    best = max(a for a, _ in adj)
-    ties = [c for a, c in adj if a >= best - SCORE_TIE]
-    score, T = min(ties, key=lambda c: dist(c[1]))
-    return T, score
 
 
 class NotVisible(RuntimeError):
     """An object the plan needs is not (enough) in view."""
-
-
-def _yaw(theta: float) -> np.ndarray:
-    """3×3 rotation about world z."""
-    return rotation_about(np.array([0.0, 0.0, 1.0]), theta)
-
-
-def _yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:
-    """Yaw hypotheses: the full circle, or ``n_yaw`` around a previous estimate."""
-    if around is None:
-        return np.linspace(0.0, 2 * np.pi, n_yaw, endpoint=False)
-    return around + np.linspace(-window_rad, window_rad, 5)
-
-
-def _icp_yaw(source_m: np.ndarray, target_m: np.ndarray, T0: np.ndarray, max_corr_m: float, iters: int,
-             tree: cKDTree | None = None) -> tuple[np.ndarray, float]:
-    """Point-to-point ICP (open3d) from ``T0``, projected to translation + yaw; the result (4, 4) and its
-    score (share of source points within ``max_corr_m`` minus their normalised mean distance)."""
-    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source_m))
-    tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target_m))
-    tree = cKDTree(target_m) if tree is None else tree
-    crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters)
-    res = o3d.pipelines.registration.registration_icp(src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit)
-    R = np.asarray(res.transformation)[:3, :3]
-    return _fit_translation(source_m, target_m, _yaw(np.arctan2(R[1, 0], R[0, 0])), np.asarray(res.transformation)[:3, 3], max_corr_m, tree)
-
-
-def _fit_translation(source_m: np.ndarray, target_m: np.ndarray, R: np.ndarray, t0: np.ndarray, max_corr_m: float,
-                     tree: cKDTree | None = None) -> tuple[np.ndarray, float]:
-    """The translation for rotation ``R`` that brings ``source`` onto ``target`` (nearest neighbours within
-    2 × ``max_corr_m``, three rounds from ``t0``): (4, 4) and the score of :func:`_icp_yaw`."""
-    tree = cKDTree(target_m) if tree is None else tree
-    moved = source_m @ R.T
-    t = np.asarray(t0, dtype=np.float64).copy()
-    for _ in range(3):
-        d, idx = tree.query(moved + t, k=1)
-        near = d < 2 * max_corr_m
-        if near.sum() < 3:
-            break
-        t = np.mean(target_m[idx[near]] - moved[near], axis=0)
-    d, _ = tree.query(moved + t, k=1)
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = R, t
-    return T, float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, max_corr_m))) / max_corr_m
-
-
-def register_yaw(source_m: np.ndarray, target_m: np.ndarray, n_yaw: int = 12, max_corr_m: float = 0.02, iters: int = 30,
-                 around_yaw: float | None = None, prefer_yaw: float = 0.0, source_eye_m: np.ndarray | None = None,
-                 target_eye_m: np.ndarray | None = None, mutual: _MutualView | None = None) -> tuple[np.ndarray, float]:
-    """(4, 4) translation + yaw taking ``source`` (N, 3) onto ``target`` (M, 3), and its fitness (share of
-    source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
-    near this yaw (a previous estimate), not the full circle. With the two cameras' positions (or their
-    ``mutual`` view, already built), every hypothesis is refined and scored on the surfaces both
-    cameras see (:class:`_MutualView`)."""
-    cs, ct = source_m.mean(axis=0), target_m.mean(axis=0)
-    tree = cKDTree(target_m)
-    if mutual is None:
-        mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
-    cands: list[tuple[float, np.ndarray]] = []
-    for th in _yaw_inits(n_yaw, around_yaw):
-        T0 = np.eye(4)
-        T0[:3, :3] = _yaw(th)
-        T0[:3, 3] = ct - _yaw(th) @ cs
-        T, score = _icp_yaw(source_m, target_m, T0, max_corr_m, iters, tree)
-        if mutual is not None:
-            T, score = mutual.refine(T, max_corr_m=max_corr_m)
-        cands.append((score, T))
-    best, _ = _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
-    return best, _fitness(source_m, best, tree, max_corr_m)
-
-
-def _fitness(source_m: np.ndarray, T: np.ndarray, target_tree: cKDTree, max_corr_m: float = 0.02) -> float:
-    """Share of ``source`` points that ``T`` brings within ``max_corr_m`` of the target (its k-d tree)."""
-    d, _ = target_tree.query(source_m @ T[:3, :3].T + T[:3, 3], k=1)
-    return float(np.mean(d < max_corr_m))
-
-
-def _normals(cloud_m: np.ndarray, radius_m: float, max_nn: int) -> np.ndarray:
-    """(N, 3) unit surface normals of a cloud (open3d, unoriented) from neighbourhoods of ``radius_m``."""
-    pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(cloud_m, dtype=np.float64)))
-    pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius_m, max_nn=max_nn))
-    return np.asarray(pcd.normals)
-
-
-def _normals_towards(cloud_m: np.ndarray, eye_m: np.ndarray) -> np.ndarray:
-    """(N, 3) unit surface normals of a cloud (3 cm neighbourhoods: a far camera's cloud comes in rows
-    ~1 cm apart, too sparse for smaller ones), turned towards the camera at ``eye_m``."""
-    n = _normals(cloud_m, 0.03, 60)
-    return n * np.where(np.sum(n * (eye_m - cloud_m), axis=1) < 0, -1.0, 1.0)[:, None]
-
-
-class _MutualView:
-    """Two partial views of one object taken by cameras at ``source_eye_m`` and ``target_eye_m`` (world),
-    registered on the surfaces both cameras see: source points whose surface, moved by the current
-    ``T``, faces the target's camera, and target points whose surface, moved back, faces the source's.
-    A face only one camera sees (a cabinet's top from the head camera, its side from the tripod) would
-    otherwise pull the fit towards it by centimetres and turn it by degrees."""
-
-    def __init__(self, source_m: np.ndarray, target_m: np.ndarray, source_eye_m: np.ndarray, target_eye_m: np.ndarray, min_points: int = 30) -> None:
-        self.src, self.tgt = source_m, target_m
-        self.eye_s, self.eye_t = source_eye_m, target_eye_m
-        self.n_src, self.n_tgt = _normals_towards(source_m, source_eye_m), _normals_towards(target_m, target_eye_m)
-        self.min_points = min_points
-
-    @classmethod
-    def of(cls, source_m: np.ndarray, target_m: np.ndarray, source_eye_m: np.ndarray | None, target_eye_m: np.ndarray | None) -> _MutualView | None:
-        """The mutual view of two clouds, or None when either camera's position is unknown."""
-        if source_eye_m is None or target_eye_m is None:
-            return None
-        return cls(source_m, target_m, np.asarray(source_eye_m, dtype=np.float64), np.asarray(target_eye_m, dtype=np.float64))
-
-    def seen(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Masks of the source and target points the other camera sees too, under ``T``."""
-        R, t = T[:3, :3], T[:3, 3]
-        seen_s = np.sum((self.n_src @ R.T) * (self.eye_t - (self.src @ R.T + t)), axis=1) > 0
-        seen_t = np.sum((self.n_tgt @ R) * (self.eye_s - (self.tgt - t) @ R), axis=1) > 0
-        return seen_s, seen_t
-
-    def refine(self, T: np.ndarray, rounds: int = 2, max_corr_m: float = 0.02) -> tuple[np.ndarray, float]:
-        """``T`` refit on the mutually seen points, and its score: the lesser of the shares of mutually
-        seen source and target points matched within ``max_corr_m``, less their mean distance (normalised)."""
-        for _ in range(rounds):
-            seen_s, seen_t = self.seen(T)
-            if seen_s.sum() < self.min_points or seen_t.sum() < self.min_points:
-                return T, -1.0
-            T, _ = _icp_yaw(self.src[seen_s], self.tgt[seen_t], T, max_corr_m, 30)
-        seen_s, seen_t = self.seen(T)
-        if seen_s.sum() < self.min_points or seen_t.sum() < self.min_points:
-            return T, -1.0
-        s, t = self.src[seen_s] @ T[:3, :3].T + T[:3, 3], self.tgt[seen_t]
-        d_s, _ = cKDTree(t).query(s, k=1)
-        d_t, _ = cKDTree(s).query(t, k=1)
-        fit = min(float(np.mean(d_s < max_corr_m)), float(np.mean(d_t < max_corr_m)))
-        return T, fit - float(np.mean(np.minimum(np.concatenate([d_s, d_t]), max_corr_m))) / max_corr_m
-
-
-AXIS_MAX_SPREAD_M: float = 0.002
-"""A cloud lies on a surface of revolution when its side points' distance from the fitted vertical axis
-varies by at most this (median absolute deviation per 1 cm height band; a box's side faces spread
-over centimetres)."""
-MIN_SIDE_POINTS: int = 20
-
-
-def vertical_axis(cloud_m: np.ndarray, band_m: float = 0.01) -> np.ndarray | None:
-    """(2,) world xy of the vertical axis the object's surface revolves about, or None when the cloud
-    (N, 3) is not (part of) a surface of revolution about a vertical axis.
-
-    Only side surfaces count (normals within 45° of horizontal: a top face or a floor is a disc to
-    any shape); the axis is the least-squares centre whose distance to the points is constant within
-    each height band. Accepted when that distance varies by ≤ ``AXIS_MAX_SPREAD_M`` and the radius is
-    no larger than the cloud is wide (a flat face fits a huge circle equally well)."""
-    if len(cloud_m) < MIN_SIDE_POINTS:
-        return None
-    P = np.asarray(cloud_m)[np.abs(_normals(cloud_m, 0.015, 30)[:, 2]) < np.sqrt(0.5)]
-    if len(P) < MIN_SIDE_POINTS:
-        return None
-    band = np.unique(np.floor((P[:, 2] - P[:, 2].min()) / band_m).astype(int), return_inverse=True)[1]
-    count = np.bincount(band)
-
-    def residual(c: np.ndarray) -> np.ndarray:
-        r = np.hypot(P[:, 0] - c[0], P[:, 1] - c[1])
-        return r - (np.bincount(band, r) / count)[band]
-
-    c0 = P[:, :2].mean(axis=0)
-    fits = [least_squares(residual, c0 + d) for d in 0.03 * np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1]])]
-    c = min(fits, key=lambda f: f.cost).x
-    radius = float(np.median(np.hypot(P[:, 0] - c[0], P[:, 1] - c[1])))
-    width = float(np.ptp(P[:, :2], axis=0).max())
-    if np.median(np.abs(residual(c))) > AXIS_MAX_SPREAD_M or radius > width:
-        return None
-    return c
-
-
-FACE_CLUSTER_MIN: float = 0.6
-"""A cloud has box-like faces when the yaws of its vertical faces' normals, taken modulo 90°, agree this
-well (mean resultant length of 4·yaw; uniform directions — a cylinder, a sphere — give ≈ 0)."""
-MAX_FACE_CORRECTION_RAD: float = np.deg2rad(30.0)
-
-
-def face_yaw(cloud_m: np.ndarray, normals: np.ndarray | None = None) -> float | None:
-    """The yaw (rad, modulo 90°) of a box-like object's vertical faces from its cloud (N, 3) — or from
-    its (N, 3) surface normals (3 cm neighbourhoods, either sign) when given — or None
-    when its vertical surfaces do not face four ways 90° apart. Any visible side faces tell it, so
-    two cameras that see different faces of one cabinet agree on it to a degree or so, where ICP on
-    the faces both see (a thin frame, a top seen at a grazing angle) left 5–17°."""
-    if len(cloud_m) < MIN_SIDE_POINTS:
-        return None
-    n = _normals(cloud_m, 0.03, 60) if normals is None else normals
-    n = n[np.abs(n[:, 2]) < 0.3]
-    if len(n) < MIN_SIDE_POINTS:
-        return None
-    z = np.mean(np.exp(4j * np.arctan2(n[:, 1], n[:, 0])))
-    return float(np.angle(z) / 4) if abs(z) >= FACE_CLUSTER_MIN else None
-
-
-def _face_refine(source_m: np.ndarray, target_m: np.ndarray, T: np.ndarray, mutual: _MutualView | None, max_corr_m: float = 0.02) -> np.ndarray:
-    """``T`` with its yaw set by the two clouds' face yaws (the multiple of 90° nearest ``T``'s yaw) and
-    its translation refit, when both clouds are box-like and the correction is under 30°; else ``T``."""
-    phi_s = face_yaw(source_m, None if mutual is None else mutual.n_src)  # the mutual view's normals, turned to a camera
-    phi_t = face_yaw(target_m, None if mutual is None else mutual.n_tgt)
-    if phi_s is None or phi_t is None:
-        return T
-    yaw0 = float(np.arctan2(T[1, 0], T[0, 0]))
-    d = phi_t - phi_s
-    yaw = d + np.pi / 2 * np.round((yaw0 - d) / (np.pi / 2))
-    if abs(np.angle(np.exp(1j * (yaw - yaw0)))) > MAX_FACE_CORRECTION_RAD:
-        return T
-    src, tgt = source_m, target_m
-    if mutual is not None:
-        seen_s, seen_t = mutual.seen(T)
-        if seen_s.sum() >= mutual.min_points and seen_t.sum() >= mutual.min_points:
-            src, tgt = source_m[seen_s], target_m[seen_t]
-    R = _yaw(yaw)
-    c = src.mean(axis=0)  # keep the source's centroid where T put it, then refit the translation under the corrected yaw
-    return _fit_translation_to_planes(src, tgt, R, T[:3, :3] @ c + T[:3, 3] - R @ c, max_corr_m)
-
-
-def _fit_translation_to_planes(source_m: np.ndarray, target_m: np.ndarray, R: np.ndarray, t0: np.ndarray, max_corr_m: float,
-                               rounds: int = 5) -> np.ndarray:
-    """(4, 4) rotation ``R`` with the translation (from ``t0``) that puts the rotated source points on
-    the target's local planes (point-to-plane least squares over neighbours within ``max_corr_m``,
-    damped towards the current translation along directions no plane constrains). A face only one
-    cloud has — a drawer pulled out further than in the demo — then cannot drag the fit along the
-    faces it lies beside, as nearest-neighbour averaging does."""
-    tree = cKDTree(target_m)
-    n_t = _normals(target_m, 0.03, 60)
-    moved = source_m @ R.T
-    t = np.asarray(t0, dtype=np.float64).copy()
-    for _ in range(rounds):
-        d, idx = tree.query(moved + t, k=1)
-        near = d < max_corr_m
-        if near.sum() < 3:
-            break
-        A = n_t[idx[near]]
-        r = np.sum(A * (target_m[idx[near]] - moved[near] - t), axis=1)
-        step = np.linalg.solve(A.T @ A + 1e-2 * np.eye(3), A.T @ r)
-        t = t + step
-        if np.linalg.norm(step) < 1e-4:
-            break
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = R, t
-    return T
-
-
-def register(source_m: np.ndarray, target_m: np.ndarray, around_yaw: float | None = None, source_eye_m: np.ndarray | None = None,
-             target_eye_m: np.ndarray | None = None) -> tuple[np.ndarray, float, bool]:
-    """(4, 4) translation + yaw taking ``source`` onto ``target``, its fitness, and whether the object is
-    axisymmetric. Both clouds on a surface of revolution about a vertical axis: the translation from
-    one axis to the other (z from the clouds' tops), no yaw; else :func:`register_yaw`, refined on the
-    surfaces both cameras see when their positions are given."""
-    a_src, a_tgt = vertical_axis(source_m), vertical_axis(target_m)
-    tree = cKDTree(target_m)
-    if a_src is None or a_tgt is None:
-        mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
-        T, _ = register_yaw(source_m, target_m, around_yaw=around_yaw, mutual=mutual)
-        T = _face_refine(source_m, target_m, T, mutual)
-        return T, _fitness(source_m, T, tree), False
-    T = np.eye(4)
-    T[:2, 3] = a_tgt - a_src
-    T[2, 3] = np.percentile(target_m[:, 2], 95) - np.percentile(source_m[:, 2], 95)
-    return T, _fitness(source_m, T, tree), True
 
 
 class GroundTruthLocaliser:
@@ -318,7 +34,14 @@ class GroundTruthLocaliser:
     stood, and the plan's cloud is registered to that view: the same viewpoint, so the two partial
     clouds show the same sides of the object and translation + yaw come out exact up to its symmetry."""
 
-    def __init__(self, env, demo_K: np.ndarray, demo_T_world_camera: np.ndarray, demo_size_px: tuple[int, int], camera: str = "thirdview") -> None:
+    def __init__(
+        self,
+        env: SimEnv,
+        demo_K: np.ndarray,
+        demo_T_world_camera: np.ndarray,
+        demo_size_px: tuple[int, int],
+        camera: str = "thirdview",
+    ) -> None:
         self.env = env
         self.K = np.asarray(demo_K, dtype=np.float64)
         self.T_world_camera = np.asarray(demo_T_world_camera, dtype=np.float64)
@@ -352,7 +75,9 @@ class GroundTruthLocaliser:
             mujoco.mj_camlight(m, e.data)
         inst = e.instance_names.index(name)
         mask = out["segmentation"] == inst
-        pts = backproject(out["depth"], mask, self.K, self.T_world_camera)  # MuJoCo pixels are square: fx = fy, as in the demo
+        pts = backproject(
+            out["depth"], mask, self.K, self.T_world_camera
+        )  # MuJoCo pixels are square: fx = fy, as in the demo
         return clean_cloud(pts, voxel_m=0.004)
 
     def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
@@ -373,9 +98,11 @@ class VisionLocaliser:
     """The head camera's view of the object registered to the plan's cloud of it (``demo_T_world_camera``:
     the demo camera's pose, to register on the surfaces both cameras see)."""
 
-    def __init__(self, env, demo_T_world_camera: np.ndarray | None = None) -> None:
+    def __init__(self, env: SimEnv, demo_T_world_camera: np.ndarray | None = None) -> None:
         self.env = env
-        self.demo_eye_m = None if demo_T_world_camera is None else np.asarray(demo_T_world_camera, dtype=np.float64)[:3, 3]
+        self.demo_eye_m = (
+            None if demo_T_world_camera is None else np.asarray(demo_T_world_camera, dtype=np.float64)[:3, 3]
+        )
         self.last_fitness: dict[str, float] = {}
         self._last: dict[str, np.ndarray] = {}
 
@@ -394,8 +121,13 @@ class VisionLocaliser:
         if len(demo_cloud_m) < MIN_POINTS:
             raise NotVisible(f"the plan's cloud of {name!r} has {len(demo_cloud_m)} points")
         prev = self._last.get(name)
-        T, fit, _ = register(demo_cloud_m, test, around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])),
-                             source_eye_m=self.demo_eye_m, target_eye_m=self.env.camera_params().T_world_camera[:3, 3])
+        T, fit, _ = register(
+            demo_cloud_m,
+            test,
+            around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])),
+            source_eye_m=self.demo_eye_m,
+            target_eye_m=self.env.camera_params().T_world_camera[:3, 3],
+        )
         self.last_fitness[name] = fit
         self._last[name] = T
         return T

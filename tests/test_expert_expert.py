@@ -6,6 +6,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from okami_envs.rollout import Outcome, Status, rollout
 from okami_expert.expert import OkamiExpert
 from okami_expert.plan import mirror_plan
 from okami_expert.planner import Planner
@@ -16,22 +17,17 @@ def drawer_plan(record_demo):
     return Planner().plan_file(record_demo("drawer", 1, 0))
 
 
-def _episode(env, expert, seed, max_steps=200):
-    obs, info = env.reset(seed=seed)
-    expert.reset(obs)
-    for _ in range(max_steps):
-        a = expert.act(obs)
+def _episode(env, expert, seed):
+    def check(t, obs, a, info):
         assert a.shape == (26,) and np.all(np.isfinite(a))
-        obs, _, terminated, _, info = env.step(a)
-        if terminated or (expert.done and expert.reason != "plan complete"):
-            break
-    return info
+
+    return rollout(env, expert, seed, on_step=check)
 
 
 def test_okami_without_vision_closes_the_drawer(drawer_env, drawer_plan):
     expert = OkamiExpert(drawer_plan, drawer_env, vision=False)
-    info = _episode(drawer_env, expert, seed=0)
-    assert info["is_success"], (info["drawer_open_m"], expert.reason)
+    e = _episode(drawer_env, expert, seed=0)
+    assert e.outcome is Outcome.SUCCESS, (e.final_info["drawer_open_m"], e.reason)
     assert expert.ik_calls > 0 and expert.ik_time_s / expert.ik_calls < 0.02
 
 
@@ -40,29 +36,47 @@ def test_a_layout_on_the_other_side_uses_the_mirrored_plan(drawer_env, drawer_pl
     expert = OkamiExpert(drawer_plan, drawer_env, vision=False)
     drawer_env.reset(seed=1)
     side = "left" if drawer_env.unwrapped.object_pose("cabinet")[1, 3] > 0 else "right"
-    info = _episode(drawer_env, expert, seed=1)
+    e = _episode(drawer_env, expert, seed=1)
     assert expert.plan.steps[0].moving_arm == side
-    assert info["is_success"] or expert.reason, "ends with success or a stated reason"
+    assert e.outcome in (Outcome.SUCCESS, Outcome.POLICY_FAILED) and e.reason, "ends with success or a stated reason"
 
 
 def test_mirroring_twice_is_the_identity(drawer_plan):
     back = mirror_plan(mirror_plan(drawer_plan))
-    for a, b in zip(drawer_plan.steps, back.steps):
+    for a, b in zip(drawer_plan.steps, back.steps, strict=True):
         assert a.moving_arm == b.moving_arm
         for k in a.arrays:
             np.testing.assert_allclose(a.arrays[k], b.arrays[k], atol=1e-6)
     m = mirror_plan(drawer_plan)
     assert m.steps[0].moving_arm != drawer_plan.steps[0].moving_arm
-    np.testing.assert_allclose(m.steps[0].arrays["target_cloud_start"][:, 1], -drawer_plan.steps[0].arrays["target_cloud_start"][:, 1], atol=1e-6)
+    np.testing.assert_allclose(
+        m.steps[0].arrays["target_cloud_start"][:, 1],
+        -drawer_plan.steps[0].arrays["target_cloud_start"][:, 1],
+        atol=1e-6,
+    )
 
 
 def test_an_object_out_of_sight_ends_the_episode_cleanly(drawer_env, drawer_plan):
     expert = OkamiExpert(drawer_plan, drawer_env, vision=True)
     obs, _ = drawer_env.reset(seed=0)
-    expert.reset(obs)
+    expert.reset(0)
     e = drawer_env.unwrapped
     e.set_object_pose("cabinet", np.array([3.0, 3.0, 0.0]), 0.0)  # far outside the head camera's view
     mujoco.mj_forward(e.model, e.data)
     a = expert.act(obs)
-    assert expert.done and "not visible" in expert.reason, expert.reason
+    assert expert.status is Status.FAILED and "not visible" in expert.reason, expert.reason
     assert a.shape == (26,)
+
+
+def test_replay_keeps_the_human_timing_unless_the_joints_would_outrun_their_limits():
+    from okami_expert.expert import control_samples
+
+    at = control_samples(31, fps=30.0, control_hz=20.0)
+    np.testing.assert_allclose(at, np.linspace(0, 30, 21))  # 31 frames at 30 fps: 21 control steps, the human's timing
+    q = np.zeros((31, 14))
+    q[:, 0] = np.linspace(0.0, 3.0, 31)  # 3 rad in one second: three times a 1 rad/s joint's limit
+    cap = np.full(14, 1.0)
+    slow = control_samples(31, 30.0, 20.0, q, cap)
+    per_step = np.abs(np.diff(np.interp(slow, np.arange(31), q[:, 0])))
+    assert len(slow) >= 61 and per_step.max() <= 1.0 / 20.0 + 1e-9
+    assert slow[0] == 0.0 and slow[-1] == 30.0

@@ -20,8 +20,11 @@ def test_fk_matches_mujoco(drawer_env):
     pairs = []
     for side in ("right", "left"):
         s = side[0]
-        pairs += [(f"{side}_shoulder", "body", f"robot0_{s}_upper_arm_yaw"), (f"{side}_elbow", "body", f"robot0_{s}_lower_arm_pitch"),
-                  (f"{side}_wrist", "site", f"gripper0_{side}_grip_site")]
+        pairs += [
+            (f"{side}_shoulder", "body", f"robot0_{s}_upper_arm_yaw"),
+            (f"{side}_elbow", "body", f"robot0_{s}_lower_arm_pitch"),
+            (f"{side}_wrist", "site", f"gripper0_{side}_grip_site"),
+        ]
     worst_p = worst_R = 0.0
     for _ in range(100):
         q = rng.uniform(kin.lower, kin.upper)

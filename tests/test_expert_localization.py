@@ -7,8 +7,10 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from okami_expert.localization import GroundTruthLocaliser, _yaw, face_yaw, register, register_yaw, vertical_axis
+from okami_envs.geometry import yaw_matrix
+from okami_expert.localization import GroundTruthLocaliser
 from okami_expert.planner import Planner
+from okami_expert.registration import face_yaw, register, register_yaw, vertical_axis
 
 
 def test_register_yaw_recovers_a_rigid_motion():
@@ -17,7 +19,7 @@ def test_register_yaw_recovers_a_rigid_motion():
     a = rng.uniform([0, 0, 0], [0.12, 0.03, 0.05], (600, 3))
     b = rng.uniform([0, 0.03, 0], [0.03, 0.10, 0.05], (400, 3))
     src = np.vstack([a, b]) + [0.1, -0.2, 1.0]
-    R, t = _yaw(np.deg2rad(25.0)), np.array([0.04, 0.03, 0.0])
+    R, t = yaw_matrix(np.deg2rad(25.0)), np.array([0.04, 0.03, 0.0])
     tgt = src @ R.T + t
     T, fit = register_yaw(src, tgt)
     assert fit > 0.95
@@ -58,7 +60,7 @@ def _box(centre_xy, size_m, yaw_rad: float, eye: np.ndarray, step_m: float = 0.0
         n[:, axis] = sign
         pts.append(p)
         nrm.append(n)
-    R = _yaw(yaw_rad)
+    R = yaw_matrix(yaw_rad)
     P, N = np.vstack(pts) @ R.T, np.vstack(nrm) @ R.T
     P[:, :2] += centre_xy
     return _seen_from(P, N, eye)
@@ -93,15 +95,23 @@ def test_a_box_seen_on_different_faces_gets_its_yaw_from_its_faces():
         err = np.arctan2(T[1, 0], T[0, 0]) - np.deg2rad(turn_deg)
         assert abs(np.angle(np.exp(2j * err))) / 2 < np.deg2rad(1.5)  # a plain box looks the same turned by 180°
         centre = np.array([-0.1, -0.05, 1.09])
-        np.testing.assert_allclose(T[:3, :3] @ centre + T[:3, 3], centre + [shift[0], shift[1], 0.0], atol=0.012)  # ~1 cm: the shared faces leave it
+        np.testing.assert_allclose(
+            T[:3, :3] @ centre + T[:3, 3], centre + [shift[0], shift[1], 0.0], atol=0.012
+        )  # ~1 cm: the shared faces leave it
 
 
 def test_ground_truth_localiser_on_the_demo_layout_and_another(record_demo, drawer_env):
     plan = Planner().plan_file(record_demo("drawer", 1, 0))
     e = drawer_env.unwrapped
     loc = GroundTruthLocaliser(e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
-    cloud = plan.steps[0].arrays["target_static_start"].astype(np.float64)  # the cabinet without its drawer, as the expert uses it
-    assert 0.5 * len(plan.steps[0].arrays["target_cloud_start"]) < len(cloud) < len(plan.steps[0].arrays["target_cloud_start"])
+    cloud = (
+        plan.steps[0].arrays["target_static_start"].astype(np.float64)
+    )  # the cabinet without its drawer, as the expert uses it
+    assert (
+        0.5 * len(plan.steps[0].arrays["target_cloud_start"])
+        < len(cloud)
+        < len(plan.steps[0].arrays["target_cloud_start"])
+    )
     drawer_env.reset(seed=0)  # the demo was recorded on seed 0's layout
     D = loc.delta("cabinet", cloud)
     assert np.linalg.norm(D[:3, 3]) < 0.01 and abs(np.arctan2(D[1, 0], D[0, 0])) < np.deg2rad(3)

@@ -1,0 +1,67 @@
+"""Where the robot's palm goes relative to the human's: the offset between a human palm and the
+Inspire's for a wrapping hand, and grasp placement — the object's centre where the Inspire holds it
+firmly, wherever the person held it. Hand frames are (fingers, palm normal, lateral), metres."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from okami_expert.hand_retarget import hand_frame, inspire_closures
+from okami_expert.registration import vertical_axis
+
+HUMAN_TO_ROBOT_PALM_M = np.array([-0.019, 0.002, 0.0])
+"""Where the robot's palm centre goes for a closed (wrapping) hand, in the human's hand frame (fingers,
+normal, lateral) from the human's palm centre. The person holds a bottle ≈ 2 cm along the fingers from
+the palm centre and ≈ r + 1.3 cm out of it; the Inspire hand holds it firmly only close to its palm
+(tuned by placing the bottle on a grid around the palm frame, closing the hand and lifting: it holds
+the bottle at ≈ 0.5 cm along the fingers and r + 0.8 cm out, and tips it over from further out). The
+offset scales with the human's finger closure (:func:`robot_palm_offset`): for an open or flat hand
+(a push) the palms themselves coincide."""
+
+
+def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
+    """(3,) the hand-frame offset from the human's palm centre to the robot's, for (21, 3) keypoints of
+    a closed hand, or for the (n, 21, 3) keypoints of a whole step: one offset for the step, from the
+    closest the hand gets to closed at either end (a reach that ends in a grasp approaches already
+    offset, a release leaves so; a push with a flat hand has none), so the palm does not slide along
+    the object while the fingers close."""
+    kp = np.asarray(kp)
+    if kp.ndim == 2:
+        return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side)[:4]))
+    ends = inspire_closures(kp[[0, -1]], side)[:, :4].mean(axis=1)
+    return HUMAN_TO_ROBOT_PALM_M * float(ends.max())
+
+
+INSPIRE_GRASP_ALONG_M: float = 0.012
+"""Where the Inspire hand holds a wrapped object firmly: its centre (a bottle's axis) this far along the
+fingers from the robot's palm centre (m): between where the palm offset ``HUMAN_TO_ROBOT_PALM_M``
+put the bottle for demonstrators 1 and 2, whose grasps both hold; demonstrator 3's big hand put it
+1–2 cm nearer the wrist, where the fingertips met it first and tipped it."""
+
+
+def object_centre_along(cloud_m: np.ndarray, origin_m: np.ndarray, axis: np.ndarray) -> float:
+    """The centre of an object along a direction (m from ``origin_m`` along unit ``axis``), from its
+    partial cloud (N, 3): for a surface of revolution about a vertical axis, that axis (a camera sees
+    one side of a bottle, whose points lie a radius off its centre); else the middle of the cloud's
+    extent along ``axis`` (5th–95th percentile; a convex object's extremes across the view are on
+    its silhouette, which the camera sees)."""
+    axis_xy = vertical_axis(cloud_m)
+    if axis_xy is not None:
+        centre = np.array([axis_xy[0], axis_xy[1], origin_m[2]])  # the axis's point nearest the origin
+        return float(axis @ (centre - origin_m))
+    s = (np.asarray(cloud_m) - origin_m) @ axis
+    lo, hi = np.percentile(s, [5, 95])
+    return float(0.5 * (lo + hi))
+
+
+def grasp_palm_offset(kp: np.ndarray, side: str, object_cloud_m: np.ndarray) -> np.ndarray:
+    """(3,) the hand-frame offset from the human's palm centre to the robot's for a hand that closes on
+    an object: along the fingers, so that the object's centre (from its demo cloud, world frame, m)
+    lands ``INSPIRE_GRASP_ALONG_M`` along the robot's fingers, wherever the person held it (a big hand
+    holds a bottle near its heel, a small one near the finger bases); out of the palm and sideways,
+    ``HUMAN_TO_ROBOT_PALM_M``; all scaled by the hand's closure, as in :func:`robot_palm_offset`.
+    ``kp``: (21, 3) keypoints of the ``side`` hand at the grasp."""
+    R, c = hand_frame(np.asarray(kp, dtype=np.float64), side)
+    off = HUMAN_TO_ROBOT_PALM_M.copy()
+    off[0] = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, R[:, 0]) - INSPIRE_GRASP_ALONG_M
+    return off * float(np.mean(inspire_closures(kp, side)[:4]))

@@ -1,0 +1,36 @@
+"""pink IK on the arm model: palm targets are met, the frozen arm stays put, limb frames are consistent."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from okami_envs import robot as gr1
+from okami_expert.arm_ik import ArmIK, ArmTargets, limb_frames
+from okami_expert.kinematics import ArmKinematics
+
+
+def test_ik_reaches_a_reachable_palm_pose(drawer_env):
+    kin = ArmKinematics.from_mujoco(drawer_env.unwrapped.model)
+    ik = ArmIK(kin)
+    q_ready = np.asarray(gr1.READY_ARM_QPOS_RAD, dtype=np.float64)
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q_goal = q_ready + rng.uniform(-0.3, 0.3, 14)
+        q_goal = np.clip(q_goal, kin.lower, kin.upper)
+        T = kin.fk(q_goal, "right_palm")
+        q = ik.solve(q_ready, ArmTargets({"right": T}, {}, {}), ("right",), iters=40)
+        got = kin.fk(q, "right_palm")
+        assert np.linalg.norm(got[:3, 3] - T[:3, 3]) < 0.005
+        np.testing.assert_array_equal(q[7:], q_ready[7:])  # the left arm was not asked to move
+
+
+def test_limb_frames_are_rotations_with_x_along_the_bone():
+    U, F, n = limb_frames(np.array([0.0, 0, 0]), np.array([0.0, 0, -0.3]), np.array([0.25, 0, -0.35]))
+    for R in (U, F):
+        np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)
+        assert np.linalg.det(R) > 0.999
+    np.testing.assert_allclose(U[:, 0], [0, 0, -1], atol=1e-12)
+    np.testing.assert_allclose(U[:, 2], F[:, 2], atol=1e-12)  # the arm-plane normal is shared
+    # a straight arm keeps the previous normal
+    _, _, n2 = limb_frames(np.zeros(3), np.array([0.0, 0, -0.3]), np.array([0.0, 0, -0.6]), prev_normal=n)
+    np.testing.assert_allclose(n2, n)

@@ -1,0 +1,60 @@
+"""Grasp placement: a grasp puts the object where the Inspire hand holds it, wherever the person held it."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from okami_envs.human import body_model, skeleton
+from okami_envs.human.demo_scene import DemoScene
+from okami_envs.human.demonstrator import REST_HAND, REST_WRIST_M
+from okami_envs.human.okami_release import hand_keypoints_from_joints
+from okami_envs.human.pose import HumanPoser
+from okami_envs.tasks import TASKS
+from okami_expert.grasp import INSPIRE_GRASP_ALONG_M, grasp_palm_offset, object_centre_along
+from okami_expert.hand_retarget import hand_frame, inspire_closures
+
+
+def _power_grasp_keypoints(height_m: float) -> np.ndarray:
+    """(21, 3) right-hand keypoints of a person ``height_m`` tall closing a power grasp, turned as for
+    taking a bottle: fingers forward (+x), palm facing +y, thumb up."""
+    scene = DemoScene(TASKS["salt"], body_model.BodyShape(height_m))
+    scene.reset(0)
+    poser = HumanPoser(scene.human_model, scene.human_data)
+    for side in ("left", "right"):
+        poser.set_arm(side, REST_WRIST_M[side], REST_HAND[side])
+    poser.set_hand_shape("right", "power")
+    kp = hand_keypoints_from_joints(scene.human_joint_poses()[None])[0, skeleton.HANDS.index("right")]
+    scene.close()
+    R, c = hand_frame(kp.astype(np.float64), "right")
+    return (kp - c) @ R + c  # R_world_hand → identity
+
+
+def _cylinder_side(
+    axis_xy: np.ndarray, radius_m: float, z_m: tuple[float, float], towards_xy: np.ndarray
+) -> np.ndarray:
+    """Points on the half of a vertical cylinder's side that faces ``towards_xy`` (a camera's view)."""
+    a0 = np.arctan2(*(towards_xy - axis_xy)[::-1])
+    a, z = np.meshgrid(a0 + np.linspace(-1.3, 1.3, 30), np.linspace(*z_m, 12))
+    return np.stack(
+        [axis_xy[0] + radius_m * np.cos(a.ravel()), axis_xy[1] + radius_m * np.sin(a.ravel()), z.ravel()], axis=1
+    )
+
+
+def test_a_grasp_puts_the_object_where_the_inspire_holds_it():
+    for height_m in (1.58, 1.90):  # a small and a big hand
+        kp = _power_grasp_keypoints(height_m)
+        R, c = hand_frame(kp, "right")
+        closure = float(np.mean(inspire_closures(kp, "right")[:4]))
+        assert closure > 0.9
+        for along_m in (-0.02, 0.0, 0.015):  # the person held the bottle near the heel … near the finger bases
+            axis = c + along_m * R[:, 0] + 0.035 * R[:, 1]
+            cloud = _cylinder_side(axis[:2], 0.022, (axis[2] - 0.05, axis[2] + 0.05), axis[:2] + np.array([0.3, -0.5]))
+            np.testing.assert_allclose(
+                object_centre_along(cloud, c, R[:, 0]), R[:, 0] @ (np.r_[axis[:2], c[2]] - c), atol=0.002
+            )
+            robot_palm = c + R @ grasp_palm_offset(kp, "right", cloud)
+            got = R[:, 0] @ (np.r_[axis[:2], robot_palm[2]] - robot_palm)
+            np.testing.assert_allclose(got, INSPIRE_GRASP_ALONG_M * closure + (1 - closure) * along_m, atol=0.002)
+    # a box has no axis: the middle of its extent along the direction
+    box = np.array([[x, y, 0.0] for x in np.linspace(0.1, 0.16, 7) for y in (0.0, 0.04)])
+    assert abs(object_centre_along(box, np.zeros(3), np.array([1.0, 0.0, 0.0])) - 0.13) < 0.002
