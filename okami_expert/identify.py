@@ -13,8 +13,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Any, Callable, Protocol
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -24,7 +25,8 @@ from okami_expert.relations import Relation
 PROMPT_RELEVANT = (
     "These frames show a person demonstrating a manipulation task at a table, in time order. "
     "The objects segmented in the scene are: {candidates}. Which of them are relevant to the task the person performs "
-    "(objects they manipulate, and objects the manipulated objects are placed on, in, or poured into)? Ignore objects that only stand nearby. "
+    "(objects they manipulate, and objects the manipulated objects are placed on, in, or poured into)? Ignore objects "
+    "that only stand nearby. "
     'Answer with JSON only: {{"task": "<one sentence>", "objects": ["<name>", ...]}} using names from the list.'
 )
 PROMPT_TARGET = (
@@ -33,8 +35,10 @@ PROMPT_TARGET = (
     'Answer with JSON only: {{"target_object": "<name from the list>"}}.'
 )
 PROMPT_REFERENCE = (
-    "These frames, in time order, show one step of a person's demonstration in which the person manipulates the {target}. "
-    "Other objects: {candidates}. Relative to which of them is the {target} moved (placed on, put in, poured into, hung over, pushed into)? "
+    "These frames, in time order, show one step of a person's demonstration in which the person manipulates the "
+    "{target}. "
+    "Other objects: {candidates}. Relative to which of them is the {target} moved (placed on, put in, poured into, "
+    "hung over, pushed into)? "
     'If none, answer null. Answer with JSON only: {{"reference_object": "<name from the list>" or null}}.'
 )
 
@@ -50,7 +54,6 @@ class Evidence:
     candidates: list[str]
     cloud: Callable[[str | None, int], np.ndarray]  # (name, frame) → (N, 3) world cloud
     relation: Callable[[str, str, int], Relation]  # (target, reference, frame) → relation
-    notes: list[str] = field(default_factory=list)
 
 
 class ObjectIdentifier(Protocol):
@@ -87,7 +90,9 @@ class VLMObjectIdentifier:
     """The paper's VLM queries. ``ask`` picks which of 'relevant', 'target', 'reference' go to the model
     (the rest use the offline answer); ``n_frames`` frames are sampled per query."""
 
-    def __init__(self, client: Any = None, ask: tuple[str, ...] = ("relevant", "target", "reference"), n_frames: int = 4) -> None:
+    def __init__(
+        self, client: Any = None, ask: tuple[str, ...] = ("relevant", "target", "reference"), n_frames: int = 4
+    ) -> None:
         if client is None:
             from okami_expert.vlm import VLMClient
 
@@ -116,9 +121,13 @@ class VLMObjectIdentifier:
         offline = self.offline.task_relevant(ev, moved, references)
         if "relevant" not in self.ask:
             return offline
-        ans = self.client.ask_json(PROMPT_RELEVANT.format(candidates=", ".join(ev.candidates)), self._frames(ev, 0, ev.demo.n_frames - 1))
+        ans = self.client.ask_json(
+            PROMPT_RELEVANT.format(candidates=", ".join(ev.candidates)), self._frames(ev, 0, ev.demo.n_frames - 1)
+        )
         objs = ans.get("objects") if isinstance(ans, dict) else ans if isinstance(ans, list) else None
-        names = {n for n in ev.candidates for o in (objs or []) if isinstance(o, str) and o.strip().lower() == n.lower()}
+        names = {
+            n for n in ev.candidates for o in (objs or []) if isinstance(o, str) and o.strip().lower() == n.lower()
+        }
         self.log.append({"query": "relevant", "answer": ans, "used": bool(names)})
         return names or offline
 
@@ -126,7 +135,9 @@ class VLMObjectIdentifier:
         offline = self.offline.target(ev, start, end, movers)
         if "target" not in self.ask:
             return offline
-        ans = self.client.ask_json(PROMPT_TARGET.format(candidates=", ".join(ev.candidates)), self._frames(ev, start, end))
+        ans = self.client.ask_json(
+            PROMPT_TARGET.format(candidates=", ".join(ev.candidates)), self._frames(ev, start, end)
+        )
         name, ok = self._name(ans, "target_object", ev.candidates)
         self.log.append({"query": "target", "frames": [start, end], "answer": ans, "used": ok and name is not None})
         return name if ok and name is not None else offline
@@ -137,7 +148,9 @@ class VLMObjectIdentifier:
         others = [n for n in ev.candidates if n != target]
         if not others:
             return None
-        ans = self.client.ask_json(PROMPT_REFERENCE.format(target=target, candidates=", ".join(others)), self._frames(ev, start, end))
+        ans = self.client.ask_json(
+            PROMPT_REFERENCE.format(target=target, candidates=", ".join(others)), self._frames(ev, start, end)
+        )
         name, ok = self._name(ans, "reference_object", others)
         self.log.append({"query": "reference", "frames": [start, end], "answer": ans, "used": ok})
         return name if ok else geometric

@@ -6,7 +6,8 @@ A plan is a directory::
     arrays.npz    per step i: step{i}_target_cloud_start / _end, step{i}_reference_cloud_start / _end
                   (N, 3) world frame, metres; step{i}_target_static_start / step{i}_reference_static_start,
                   the part of the start cloud that never moves in the demo (an articulated object's
-                  body without its drawer; the whole cloud for an object moved as a whole); step{i}_joints_T_world (n, 52, 4, 4) and
+                  body without its drawer; the whole cloud for an object moved as a whole); step{i}_joints_T_world (n,
+                  52, 4, 4) and
                   step{i}_hand_keypoints (n, 2, 21, 3), the cleaned human motion over the step's
                   frames; plus hand_speed_m_s (T, 2) and object_speed_m_s (T, n_objects)
     speed.png, keyframes.png   figures written by ``okami-plan``
@@ -29,8 +30,16 @@ PLAN_FORMAT: str = "okami-plan"
 PLAN_VERSION: int = 1
 SEGMENT_TYPES: tuple[str, ...] = ("reach", "manipulation", "release")
 ARMS: tuple[str, ...] = ("left", "right", "both")
-STEP_ARRAYS: tuple[str, ...] = ("target_cloud_start", "target_cloud_end", "reference_cloud_start", "reference_cloud_end", "target_static_start",
-                                "reference_static_start", "joints_T_world", "hand_keypoints")
+STEP_ARRAYS: tuple[str, ...] = (
+    "target_cloud_start",
+    "target_cloud_end",
+    "reference_cloud_start",
+    "reference_cloud_end",
+    "target_static_start",
+    "reference_static_start",
+    "joints_T_world",
+    "hand_keypoints",
+)
 
 
 class PlanError(ValueError):
@@ -87,8 +96,13 @@ class Plan:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "format": PLAN_FORMAT, "version": PLAN_VERSION, "demo": self.demo, "objects": self.objects,
-            "keyframes": self.keyframes, "steps": [s.summary() for s in self.steps], "info": self.info,
+            "format": PLAN_FORMAT,
+            "version": PLAN_VERSION,
+            "demo": self.demo,
+            "objects": self.objects,
+            "keyframes": self.keyframes,
+            "steps": [s.summary() for s in self.steps],
+            "info": self.info,
         }
 
 
@@ -100,7 +114,7 @@ def save_plan(plan: Plan, out_dir: str | Path) -> Path:
     for i, s in enumerate(plan.steps):
         arrays.update({f"step{i}_{k}": v for k, v in s.arrays.items()})
     tmp = out / "arrays.partial.npz"
-    np.savez_compressed(tmp, **arrays)
+    np.savez_compressed(tmp, **arrays)  # type: ignore[arg-type]  # numpy 2.2 stubs type **kwds as allow_pickle
     tmp.replace(out / "arrays.npz")
     tmp = out / "plan.json.partial"
     tmp.write_text(json.dumps(plan.to_json(), indent=2))
@@ -118,25 +132,107 @@ def load_plan(plan_dir: str | Path) -> Plan:
         doc = json.loads(pj.read_text())
     except json.JSONDecodeError as e:
         raise PlanError(f"{pj}: not valid JSON ({e})") from e
+    if not isinstance(doc, dict):
+        raise PlanError(
+            f"{pj}: expected a JSON object with format, version, demo, objects, steps; got a {type(doc).__name__}"
+        )
     if doc.get("format") != PLAN_FORMAT:
         raise PlanError(f"{pj}: format {doc.get('format')!r}; expected {PLAN_FORMAT!r}")
     if doc.get("version") != PLAN_VERSION:
-        raise PlanError(f"{pj}: plan version {doc.get('version')!r}; this okami reads version {PLAN_VERSION} (re-run okami-plan)")
+        raise PlanError(
+            f"{pj}: plan version {doc.get('version')!r}; this okami reads version {PLAN_VERSION} (re-run okami-plan)"
+        )
+    demo = _check_demo(doc.get("demo"), pj)
+    objects = doc.get("objects")
+    if not isinstance(objects, dict):
+        raise PlanError(
+            f"{pj}: 'objects' must be an object {{name: {{id, relevant, why}}}}, got {type(objects).__name__}"
+        )
+    raw_steps = doc.get("steps")
+    if not isinstance(raw_steps, list) or not raw_steps:
+        raise PlanError(f"{pj}: 'steps' must be a non-empty list, got {raw_steps!r:.60}")
     npz = d / "arrays.npz"
     if not npz.is_file():
         raise PlanError(f"{d}: no arrays.npz beside plan.json")
-    with np.load(npz) as z:
-        arrays = {k: z[k] for k in z.files}
+    try:
+        with np.load(npz) as z:
+            arrays = {k: z[k] for k in z.files}
+    except (OSError, ValueError) as e:
+        raise PlanError(f"{npz}: not a readable npz archive ({e})") from e
     steps = []
-    for i, s in enumerate(doc.get("steps", [])):
+    for i, s in enumerate(raw_steps):
         try:
-            step = PlanStep(**{k: s[k] for k in ("start_frame", "end_frame", "segment_type", "moving_arm", "target_object")},
-                            reference_object=s.get("reference_object"), relation=s.get("relation"))
-        except (KeyError, TypeError, ValueError) as e:
+            step = PlanStep(
+                **{k: s[k] for k in ("start_frame", "end_frame", "segment_type", "moving_arm", "target_object")},
+                reference_object=s.get("reference_object"),
+                relation=s.get("relation"),
+            )
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
             raise PlanError(f"{pj}: steps[{i}] is malformed: {e!r}") from e
         step.arrays = {k: arrays.pop(f"step{i}_{k}") for k in STEP_ARRAYS if f"step{i}_{k}" in arrays}
+        _check_step_arrays(step, i, npz)
         steps.append(step)
-    return Plan(steps=steps, demo=doc["demo"], objects=doc["objects"], info=doc.get("info", {}), arrays=arrays)
+    return Plan(steps=steps, demo=demo, objects=objects, info=doc.get("info", {}), arrays=arrays)
+
+
+DEMO_FIELDS: dict[str, tuple[int, ...] | None] = {
+    "fps": None,
+    "n_frames": None,
+    "K": (3, 3),
+    "T_world_camera": (4, 4),
+    "image_size_px": (2,),
+}
+"""The fields of a plan's ``demo`` record the expert reads, with their array shapes (None: a positive number)."""
+
+
+def _check_demo(demo: Any, pj: Path) -> dict[str, Any]:
+    if not isinstance(demo, dict):
+        raise PlanError(f"{pj}: 'demo' must be an object with {sorted(DEMO_FIELDS)}, got {type(demo).__name__}")
+    for k, shape in DEMO_FIELDS.items():
+        if k not in demo:
+            raise PlanError(f"{pj}: demo.{k} is missing (re-run okami-plan)")
+        try:
+            v = np.asarray(demo[k], dtype=np.float64)
+        except (TypeError, ValueError) as e:
+            raise PlanError(f"{pj}: demo.{k} is not numeric ({e})") from e
+        if (
+            (shape is None and (v.shape != () or not v > 0))
+            or (shape is not None and v.shape != shape)
+            or not np.all(np.isfinite(v))
+        ):
+            raise PlanError(
+                f"{pj}: demo.{k} = {demo[k]!r:.60}; expected "
+                f"{'a positive number' if shape is None else f'a finite array of shape {shape}'}"
+            )
+    return demo
+
+
+def _check_step_arrays(step: PlanStep, i: int, npz: Path) -> None:
+    """Every array the expert reads: present, finite, of its shape (motion: one entry per frame of the step)."""
+    n = step.n_frames
+    need = {
+        "joints_T_world": (n, 52, 4, 4),
+        "hand_keypoints": (n, 2, 21, 3),
+        "target_cloud_start": (-1, 3),
+        "target_cloud_end": (-1, 3),
+    }
+    if step.reference_object:
+        need["reference_cloud_start"] = (-1, 3)
+    for k in ("target_static_start", "reference_static_start", "reference_cloud_end"):
+        if k in step.arrays:
+            need.setdefault(k, (-1, 3))
+    for k, shape in need.items():
+        if k not in step.arrays:
+            raise PlanError(
+                f"{npz}: step{i}_{k} is missing; expected shape {tuple('N' if x < 0 else x for x in shape)}"
+            )
+        a = step.arrays[k]
+        if a.ndim != len(shape) or any(x >= 0 and x != y for x, y in zip(shape, a.shape, strict=True)):
+            raise PlanError(
+                f"{npz}: step{i}_{k} has shape {a.shape}; expected {tuple('N' if x < 0 else x for x in shape)}"
+            )
+        if not np.issubdtype(a.dtype, np.floating) or not np.all(np.isfinite(a)):
+            raise PlanError(f"{npz}: step{i}_{k} must be finite floats (dtype {a.dtype})")
 
 
 MIRROR = np.diag([1.0, -1.0, 1.0])
@@ -154,7 +250,15 @@ def mirror_plan(plan: Plan) -> Plan:
     arm_swap = {"left": "right", "right": "left", "both": "both"}
     steps = []
     for s in plan.steps:
-        m = PlanStep(s.start_frame, s.end_frame, s.segment_type, arm_swap[s.moving_arm], s.target_object, s.reference_object, s.relation)
+        m = PlanStep(
+            s.start_frame,
+            s.end_frame,
+            s.segment_type,
+            arm_swap[s.moving_arm],
+            s.target_object,
+            s.reference_object,
+            s.relation,
+        )
         for k, v in s.arrays.items():
             v = np.asarray(v, dtype=np.float64)
             if k == "joints_T_world":

@@ -28,7 +28,6 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -36,8 +35,8 @@ from okami_envs.human import skeleton
 from okami_envs.human.demo_file import MASKS, HumanDemo, read_demo
 from okami_expert import human_motion, temporal
 from okami_expert.identify import Evidence, MotionObjectIdentifier, ObjectIdentifier
+from okami_expert.object_clouds import DemoClouds
 from okami_expert.plan import Plan, PlanStep
-from okami_expert.point_clouds import backproject, clean_cloud
 from okami_expert.relations import relation
 from okami_expert.tracking import LucasKanadeTracker, PointTracker, keypoint_speeds_m_s
 
@@ -51,11 +50,14 @@ REST_OVER_NOISE: float = 1.5
 SCENE_LABELS: tuple[str, ...] = ("background", "table", "person", "human", "robot", "floor", "wall")
 """Instance names that are never task objects."""
 PERSON_LABELS: tuple[str, ...] = ("person", "human")
-SIDES: tuple[str, ...] = ("left", "right")
 
 
 class MasksMissing(ValueError):
     """The demo carries no instance masks and no segmenter was given."""
+
+
+class PlanningFailed(ValueError):
+    """The demo shows nothing to imitate (no step, no task-relevant object); the message names the file."""
 
 
 @dataclass
@@ -71,9 +73,13 @@ class PlannerConfig:
     min_moving_part: float = 0.08  # an object whose moved share never reaches this never moved
     moved_of_part: float = 0.35  # a piece moves an object when this share of its moving part moved in it
     min_object_px: int = 20  # smaller instances in frame 0 are ignored
-    hand_contact_m: float = 0.06  # a hand keypoint this close to an object's cloud touches it (keypoints are joint centres)
+    hand_contact_m: float = (
+        0.06  # a hand keypoint this close to an object's cloud touches it (keypoints are joint centres)
+    )
     in_hand_share: float = 0.3  # … in this share of a piece's frames for the hand to be moving it
-    lookback_path_m: float = 0.12  # a manipulation starts with the hand stroke that ends in contact, if shorter than this
+    lookback_path_m: float = (
+        0.12  # a manipulation starts with the hand stroke that ends in contact, if shorter than this
+    )
     voxel_m: float = 0.004
 
 
@@ -89,7 +95,12 @@ class _Piece:
 class Planner:
     """Builds a plan from a demo. ``identifier`` and ``tracker`` default to the offline ones."""
 
-    def __init__(self, config: PlannerConfig | None = None, identifier: ObjectIdentifier | None = None, tracker: PointTracker | None = None) -> None:
+    def __init__(
+        self,
+        config: PlannerConfig | None = None,
+        identifier: ObjectIdentifier | None = None,
+        tracker: PointTracker | None = None,
+    ) -> None:
         self.cfg = config or PlannerConfig()
         self.identifier = identifier or MotionObjectIdentifier()
         self.tracker = tracker or LucasKanadeTracker()
@@ -120,15 +131,21 @@ class Planner:
 
         if demo.instance_ids is None:
             raise MasksMissing(
-                f"{source}: no {MASKS}/instance_ids. The offline planner needs per-frame instance masks: record synthetic demos with "
-                "okami-record-demo (they carry renderer masks), or segment a real video (Grounded-SAM on frame 0, Cutie through the video) "
-                "and store the masks with okami_envs.human.demo_file.write_demo(HumanDemo(instance_ids=…, id_to_name=…))."
+                f"{source}: no {MASKS}/instance_ids. The offline planner needs per-frame instance masks: record "
+                "synthetic demos with "
+                "okami-record-demo (they carry renderer masks), or segment a real video (Grounded-SAM on frame 0, "
+                "Cutie through the video) "
+                "and store the masks with okami_envs.human.demo_file.write_demo(HumanDemo(instance_ids=…, "
+                "id_to_name=…))."
             )
         T, fps = demo.n_frames, demo.fps
         names = demo.id_to_name or {}
         ids0, counts0 = np.unique(demo.instance_ids[0], return_counts=True)
-        candidates = {names.get(int(i), f"object_{int(i)}"): int(i) for i, c in zip(ids0, counts0)
-                      if c >= cfg.min_object_px and names.get(int(i), "") not in SCENE_LABELS}
+        candidates = {
+            names.get(int(i), f"object_{int(i)}"): int(i)
+            for i, c in zip(ids0, counts0, strict=True)
+            if c >= cfg.min_object_px and names.get(int(i), "") not in SCENE_LABELS
+        }
         if not candidates:
             raise ValueError(f"{source}: no object instances in frame 0 besides {SCENE_LABELS} (id_to_name {names})")
         person = tuple(i for i, n in names.items() if n in PERSON_LABELS)
@@ -140,15 +157,21 @@ class Planner:
         jitter_m = float(np.median(np.linalg.norm(demo.hand_keypoints.mean(axis=2) - hand_pos, axis=-1)))
         if jitter_m > JITTER_M:  # a reconstructed (noisy) track: smooth harder before differentiating
             hand_pos = human_motion.smooth_positions(hand_pos, fps, window_s=0.3, order=2)
-        wrist_R = joints[:, [skeleton.SMPLH_JOINTS.index(f"{side}_wrist") for side in SIDES], :3, :3]
-        hand_speed = temporal.smooth_signal(human_motion.speed_m_s(hand_pos, fps) + HAND_LEVER_M * human_motion.angular_speed_rad_s(wrist_R, fps), fps)
+        wrist_R = joints[:, [skeleton.SMPLH_JOINTS.index(f"{side}_wrist") for side in skeleton.HANDS], :3, :3]
+        hand_speed = temporal.smooth_signal(
+            human_motion.speed_m_s(hand_pos, fps) + HAND_LEVER_M * human_motion.angular_speed_rad_s(wrist_R, fps), fps
+        )
         lead = hand_speed.max(axis=1)
-        rest = max(cfg.rest_m_s, REST_OVER_NOISE * float(np.percentile(lead, 10)))  # a noisy track never reads 0 at rest
+        rest = max(
+            cfg.rest_m_s, REST_OVER_NOISE * float(np.percentile(lead, 10))
+        )  # a noisy track never reads 0 at rest
         lap("human_motion")
 
         tracks = self.tracker.track(demo.rgb, demo.instance_ids, candidates, depth_m=demo.depth_m, movers=person)
         obj_names = tracks.names
-        obj_speed = temporal.smooth_signal(keypoint_speeds_m_s(tracks, demo.depth_m, demo.instance_ids, candidates, demo.K, fps), fps)
+        obj_speed = temporal.smooth_signal(
+            keypoint_speeds_m_s(tracks, demo.depth_m, demo.instance_ids, candidates, demo.K, fps), fps
+        )
         lap("tracking")
 
         # PELT → snapped keyframe candidates
@@ -160,14 +183,21 @@ class Planner:
         cuts = [c for c in temporal.snap(cps, onsets, valleys, int(round(cfg.snap_window_s * fps))) if 0 < c < T]
         lap("changepoints")
 
-        clouds = _Clouds(demo, candidates, cfg.voxel_m)
+        clouds = DemoClouds(demo, candidates, cfg.voxel_m, cfg.moved_m)
         pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds, rest, kps)
         steps_raw = self._group(pieces, clouds, list(candidates))
         steps_raw = self._start_with_stroke(steps_raw, hand_speed, hand_pos, valleys, rest)
         lap("labelling")
 
-        evidence = Evidence(demo=demo, object_names=obj_names, object_speed_m_s=obj_speed, hand_speed_m_s=hand_speed,
-                            candidates=list(candidates), cloud=clouds.get, relation=lambda a, b, t: relation(clouds.get(a, t), clouds.get(b, t)))
+        evidence = Evidence(
+            demo=demo,
+            object_names=obj_names,
+            object_speed_m_s=obj_speed,
+            hand_speed_m_s=hand_speed,
+            candidates=list(candidates),
+            cloud=clouds.get,
+            relation=lambda a, b, t: relation(clouds.get(a, t), clouds.get(b, t)),
+        )
         steps: list[PlanStep] = []
         for s in steps_raw:
             arm = _moving_arm(hand_speed[s["start"] : s["end"] + 1], cfg.hand_moving_m_s)
@@ -178,7 +208,11 @@ class Planner:
                 ref = self.identifier.reference(evidence, s["start"], s["end"], target, ref)
             rel = None
             if ref is not None:
-                rel = "contact" if relation(clouds.get(target, s["end"]), clouds.get(ref, s["end"])).contact else "non-contact"
+                rel = (
+                    "contact"
+                    if relation(clouds.get(target, s["end"]), clouds.get(ref, s["end"])).contact
+                    else "non-contact"
+                )
             step = PlanStep(s["start"], s["end"], s["segment"], arm, target, ref, rel)
             step.arrays = {
                 "target_cloud_start": clouds.get(target, s["start"]).astype(np.float32),
@@ -186,7 +220,9 @@ class Planner:
                 "reference_cloud_start": (clouds.get(ref, s["start"]) if ref else np.zeros((0, 3))).astype(np.float32),
                 "reference_cloud_end": (clouds.get(ref, s["end"]) if ref else np.zeros((0, 3))).astype(np.float32),
                 "target_static_start": clouds.static_part(target, s["start"]).astype(np.float32),
-                "reference_static_start": (clouds.static_part(ref, s["start"]) if ref else np.zeros((0, 3))).astype(np.float32),
+                "reference_static_start": (clouds.static_part(ref, s["start"]) if ref else np.zeros((0, 3))).astype(
+                    np.float32
+                ),
                 "joints_T_world": joints[s["start"] : s["end"] + 1].astype(np.float32),
                 "hand_keypoints": kps[s["start"] : s["end"] + 1].astype(np.float32),
             }
@@ -194,21 +230,50 @@ class Planner:
         moved = {n for s in steps_raw for n in s["movers"]}
         refs = {s.reference_object for s in steps if s.reference_object}
         relevant = self.identifier.task_relevant(evidence, sorted(moved), sorted(refs))
+        if not steps or not relevant:
+            raise PlanningFailed(
+                f"{source}: {'no step' if not steps else 'no task-relevant object'} found: no object moved under a "
+                "hand "
+                f"in {T} frames (candidates {sorted(candidates)}); is this a demonstration of a task?"
+            )
         objects = {
-            n: {"id": i, "relevant": n in relevant,
-                "why": "moved" if n in moved else "reference of a moved object" if n in refs else "static, unrelated"}
+            n: {
+                "id": i,
+                "relevant": n in relevant,
+                "why": "moved" if n in moved else "reference of a moved object" if n in refs else "static, unrelated",
+            }
             for n, i in candidates.items()
         }
         lap("steps")
         return Plan(
             steps=steps,
-            demo={"path": source, "fps": fps, "n_frames": T, "task": demo.meta.get("task"), "source": demo.meta.get("source"),
-                  "K": demo.K.tolist(), "T_world_camera": demo.T_world_camera.tolist(), "image_size_px": [int(demo.rgb.shape[2]), int(demo.rgb.shape[1])]},
+            demo={
+                "path": source,
+                "fps": fps,
+                "n_frames": T,
+                "task": demo.meta.get("task"),
+                "source": demo.meta.get("source"),
+                "K": demo.K.tolist(),
+                "T_world_camera": demo.T_world_camera.tolist(),
+                "image_size_px": [int(demo.rgb.shape[2]), int(demo.rgb.shape[1])],
+            },
             objects=objects,
-            info={"config": asdict(cfg), "identifier": type(self.identifier).__name__, "tracker": type(self.tracker).__name__,
-                  "pelt_changepoints": cps, "snapped_cuts": cuts, "rest_m_s": round(rest, 4), "hand_jitter_m": round(jitter_m, 4), "motion_outliers_rejected": n_bad_j + n_bad_k, "timing_s": timing},
-            arrays={"hand_speed_m_s": hand_speed.astype(np.float32), "object_speed_m_s": obj_speed.astype(np.float32),
-                    "object_names": np.array(obj_names)},
+            info={
+                "config": asdict(cfg),
+                "identifier": type(self.identifier).__name__,
+                "tracker": type(self.tracker).__name__,
+                "pelt_changepoints": cps,
+                "snapped_cuts": cuts,
+                "rest_m_s": round(rest, 4),
+                "hand_jitter_m": round(jitter_m, 4),
+                "motion_outliers_rejected": n_bad_j + n_bad_k,
+                "timing_s": timing,
+            },
+            arrays={
+                "hand_speed_m_s": hand_speed.astype(np.float32),
+                "object_speed_m_s": obj_speed.astype(np.float32),
+                "object_names": np.array(obj_names),
+            },
         )
 
     # --- labelling --------------------------------------------------------------------------------
@@ -216,7 +281,7 @@ class Planner:
         cfg = self.cfg
         bounds = [0] + list(cuts) + [T]
         pieces = []
-        for a, b in zip(bounds[:-1], bounds[1:]):
+        for a, b in zip(bounds[:-1], bounds[1:], strict=True):
             e = b - 1
             movers = []
             for k, n in enumerate(obj_names):
@@ -224,12 +289,14 @@ class Planner:
                 if part < cfg.min_moving_part:
                     continue
                 share = clouds.moved_share(n, a, e, cfg.moved_m)
-                moved = share >= cfg.moved_of_part * part or (np.isnan(share) and obj_speed[a:b, k].mean() > cfg.hand_moving_m_s)
+                moved = share >= cfg.moved_of_part * part or (
+                    np.isnan(share) and obj_speed[a:b, k].mean() > cfg.hand_moving_m_s
+                )
                 if moved and self._in_hand(n, a, e, clouds, kps):
                     movers.append(n)
             if movers:
-                k = [obj_names.index(n) for n in movers]
-                target = movers[int(np.argmax(obj_speed[a:b, k].mean(axis=0)))]
+                cols = [obj_names.index(n) for n in movers]
+                target = movers[int(np.argmax(obj_speed[a:b, cols].mean(axis=0)))]
                 pieces.append(_Piece(a, e, "manip", target))
             elif hand_speed[a:b].mean(axis=0).max() > max(cfg.hand_moving_m_s, 2 * rest):
                 pieces.append(_Piece(a, e, "free"))
@@ -262,7 +329,8 @@ class Planner:
         return near >= max(1, int(np.ceil(self.cfg.in_hand_share * len(frames))))
 
     def _end_relation(self, target, start, end, clouds, obj_names) -> str | None:
-        """The object the target is related to (contact or over) at ``end`` and was not at ``start``: the closest such."""
+        """The object the target is related to (contact or over) at ``end`` and was not at ``start``: the
+        closest such."""
         best, best_gap = None, np.inf
         for n in obj_names:
             if n == target:
@@ -280,19 +348,33 @@ class Planner:
         pending: list[_Piece] = []
 
         def flush_manip(ref):
-            steps.append({"start": pending[0].start, "end": pending[-1].end, "segment": "manipulation", "target": pending[0].target,
-                          "reference": ref, "movers": sorted({p.target for p in pending})})
+            steps.append(
+                {
+                    "start": pending[0].start,
+                    "end": pending[-1].end,
+                    "segment": "manipulation",
+                    "target": pending[0].target,
+                    "reference": ref,
+                    "movers": sorted({p.target for p in pending}),
+                }
+            )
             pending.clear()
 
-        for i, p in enumerate(pieces):
+        for p in pieces:
             if p.kind == "manip":
                 if pending and pending[-1].target != p.target:
                     flush_manip(pending[-1].end_relation)
                 pending.append(p)
                 if p.end_relation is not None:
                     last = steps[-1] if steps else None
-                    if last and last["segment"] == "manipulation" and last["target"] == p.target and last["reference"] == p.end_relation \
-                            and last["end"] + 1 == pending[0].start and all(q.end_relation in (None, p.end_relation) for q in pending):
+                    if (
+                        last
+                        and last["segment"] == "manipulation"
+                        and last["target"] == p.target
+                        and last["reference"] == p.end_relation
+                        and last["end"] + 1 == pending[0].start
+                        and all(q.end_relation in (None, p.end_relation) for q in pending)
+                    ):
                         last["end"] = p.end
                         pending.clear()
                     else:
@@ -300,7 +382,9 @@ class Planner:
             else:
                 if pending:
                     flush_manip(None)
-                steps.append({"start": p.start, "end": p.end, "segment": "free", "target": None, "reference": None, "movers": []})
+                steps.append(
+                    {"start": p.start, "end": p.end, "segment": "free", "target": None, "reference": None, "movers": []}
+                )
         if pending:
             flush_manip(None)
         # free pieces: reach towards the next manipulated object, or release of the last one
@@ -329,106 +413,25 @@ class Planner:
         cfg = self.cfg
         vset = set(valleys)
         lead = hand_speed.max(axis=1)
-        for prev, s in zip(steps[:-1], steps[1:]):
+        for prev, s in zip(steps[:-1], steps[1:], strict=True):
             if s["segment"] != "manipulation" or prev["segment"] != "reach":
                 continue
             t = s["start"]  # back through the stroke, and down its smooth start
-            while t - 1 > prev["start"] and (t - 1) not in vset and (lead[t - 1] > rest or 0.1 * rest < lead[t - 1] < lead[t]):
+            while (
+                t - 1 > prev["start"]
+                and (t - 1) not in vset
+                and (lead[t - 1] > rest or 0.1 * rest < lead[t - 1] < lead[t])
+            ):
                 t -= 1
             side = int(np.argmax(hand_speed[t : s["start"] + 1].mean(axis=0))) if t < s["start"] else 0
-            path = np.linalg.norm(np.diff(hand_pos[t : s["start"] + 1, side], axis=0), axis=1).sum() if t < s["start"] else 0.0
+            path = (
+                np.linalg.norm(np.diff(hand_pos[t : s["start"] + 1, side], axis=0), axis=1).sum()
+                if t < s["start"]
+                else 0.0
+            )
             if t < s["start"] and path <= cfg.lookback_path_m:
                 prev["end"], s["start"] = t - 1, t
         return steps
-
-
-HIDDEN_GAP_M: float = 0.005
-"""A point is hidden in a frame when something else is at least this much nearer the camera around its pixel."""
-MOVED_M: float = 0.015
-
-
-class _Clouds:
-    """Per-(object, frame) world point clouds, computed on demand and cached."""
-
-    def __init__(self, demo: HumanDemo, ids: dict[str, int], voxel_m: float) -> None:
-        self.demo, self.ids, self.voxel_m = demo, ids, voxel_m
-        self._cache: dict[tuple[str, int], np.ndarray] = {}
-        self._moving_part: dict[str, float] = {}
-
-    def get(self, name: str | None, t: int, clean: bool = True) -> np.ndarray:
-        """The cloud of ``name`` in frame ``t``: voxel-downsampled, and outlier-filtered when ``clean``
-        (motion tests use unfiltered clouds: the filter drops different points of differently occluded views)."""
-        if name is None or name not in self.ids:
-            return np.zeros((0, 3))
-        key = (name if clean else "raw:" + name, int(t))
-        if key not in self._cache:
-            d = self.demo
-            pts = backproject(d.depth_m[t], d.instance_ids[t] == self.ids[name], d.K, d.T_world_camera)
-            self._cache[key] = clean_cloud(pts, self.voxel_m) if clean else clean_cloud(pts, self.voxel_m, nb_neighbors=0)
-        return self._cache[key]
-
-    def _nearest_other(self, name: str, t: int) -> np.ndarray:
-        """(H, W) depth of the nearest pixel of anything but ``name`` in a 5×5 neighbourhood (inf where none)."""
-        key = ("~" + name, int(t))
-        if key not in self._cache:
-            d = self.demo
-            others = (d.instance_ids[t] != self.ids[name]) & (d.depth_m[t] > 0)
-            self._cache[key] = cv2.erode(np.where(others, d.depth_m[t], np.inf).astype(np.float32), np.ones((5, 5), np.uint8))
-        return self._cache[key]
-
-    def moving_part(self, name: str, step: int = 5) -> float:
-        """The largest share of ``name``'s points ever moved from where they were in frame 0: 1 for an
-        object carried away, the drawer's share of a cabinet, 0 for an object that never moves."""
-        if name not in self._moving_part:
-            T = self.demo.n_frames
-            shares = [self.moved_share(name, 0, t, MOVED_M) for t in range(step, T, step)]
-            self._moving_part[name] = float(np.nanmax(shares)) if np.isfinite(shares).any() else 0.0
-        return self._moving_part[name]
-
-    def static_part(self, name: str | None, t0: int, step: int = 5, min_share: float = 0.5) -> np.ndarray:
-        """The points of ``name``'s frame-``t0`` cloud that never moved in the demo (within ``MOVED_M`` of
-        the object's cloud in every ``step``-th frame where they are not hidden): a cabinet without its
-        drawer. An object that moved as a whole (less than ``min_share`` static) is returned whole."""
-        pts = self.get(name, t0)
-        if len(pts) == 0:
-            return pts
-        moved = np.zeros(len(pts), bool)
-        for t in range(0, self.demo.n_frames, step):
-            other = self.get(name, t, clean=False)
-            if len(other) >= 5:
-                moved |= self._moved_mask(pts, other, t, name, MOVED_M)[0]
-        return pts[~moved] if np.mean(~moved) >= min_share else pts
-
-    def moved_share(self, name: str, a: int, b: int, moved_m: float) -> float:
-        """Share of ``name``'s points that moved between frames ``a`` and ``b`` by more than ``moved_m``.
-
-        Both ways, the larger: points of one frame's cloud are checked against the other frame's cloud,
-        except those that the other frame shows hidden behind something nearer the camera (a hand over
-        the bottle hides its points; they have not moved). NaN when the object is (almost) out of sight."""
-        pa, pb = self.get(name, a, clean=False), self.get(name, b, clean=False)
-        if len(pa) < 5 or len(pb) < 5:
-            return float("nan")
-        return max(self._moved_from(pb, pa, a, name, moved_m), self._moved_from(pa, pb, b, name, moved_m))
-
-    def _moved_from(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float) -> float:
-        moved, seen = self._moved_mask(pts, other, t_other, name, moved_m)
-        return float(np.mean(moved[seen])) if seen.sum() >= 5 else 0.0
-
-    def _moved_mask(self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float) -> tuple[np.ndarray, np.ndarray]:
-        """Per point of ``pts``: moved (farther than ``moved_m`` from ``other``, the cloud of frame ``t_other``,
-        and not hidden there behind something nearer the camera), and seen (not hidden)."""
-        d = self.demo
-        far = cKDTree(other).query(pts, k=1)[0] > moved_m
-        T_cw = np.linalg.inv(d.T_world_camera)
-        pc = pts @ T_cw[:3, :3].T + T_cw[:3, 3]
-        H, W = d.depth_m.shape[1:]
-        u = np.round(pc[:, 0] / pc[:, 2] * d.fx + d.cx).astype(int)
-        v = np.round(pc[:, 1] / pc[:, 2] * d.fy + d.cy).astype(int)
-        inside = (u >= 0) & (u < W) & (v >= 0) & (v < H) & (pc[:, 2] > 0)
-        hidden = np.zeros(len(pts), bool)
-        hidden[inside] = self._nearest_other(name, t_other)[v[inside], u[inside]] < pc[inside, 2] - HIDDEN_GAP_M
-        seen = ~hidden
-        return far & seen, seen
 
 
 def _moving_arm(hand_speed: np.ndarray, moving_m_s: float) -> str:
@@ -436,7 +439,7 @@ def _moving_arm(hand_speed: np.ndarray, moving_m_s: float) -> str:
     m = hand_speed.mean(axis=0)
     if m.min() > moving_m_s and m.min() > 0.5 * m.max():
         return "both"
-    return SIDES[int(np.argmax(m))]
+    return skeleton.HANDS[int(np.argmax(m))]
 
 
 def _sha256(path: str | Path) -> str:
@@ -445,8 +448,3 @@ def _sha256(path: str | Path) -> str:
         for chunk in iter(lambda: f.read(1 << 20), b""):
             h.update(chunk)
     return h.hexdigest()
-
-
-def generate_plan(demo_path: str | Path, **kwargs: Any) -> Plan:
-    """Shorthand: ``Planner(**kwargs).plan_file(demo_path)``."""
-    return Planner(**kwargs).plan_file(demo_path)

@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+import difflib
+import json
+import os
+from pathlib import Path
+
 import h5py
 import numpy as np
 import pytest
 
 from okami_envs.human.demo_file import read_demo, read_ground_truth, write_demo
 from okami_expert.plan import load_plan, save_plan
-from okami_expert.planner import MasksMissing, Planner
+from okami_expert.planner import MasksMissing, Planner, PlanningFailed
 from okami_expert.scoring import score_plan, true_steps
 
 
@@ -49,10 +54,15 @@ def test_drawer_plan_preset_1(record_demo, tmp_path):
 def test_salt_plan_preset_2_has_pour_reference(record_demo):
     plan, _ = _check(record_demo("salt", 2, 1))
     manip = [s for s in plan.steps if s.segment_type == "manipulation"]
-    assert [(s.target_object, s.reference_object, s.relation) for s in manip] == [("bottle", "bowl", "non-contact"), ("bottle", None, None)]
+    assert [(s.target_object, s.reference_object, s.relation) for s in manip] == [
+        ("bottle", "bowl", "non-contact"),
+        ("bottle", None, None),
+    ]
     assert len(plan.steps[1].arrays["reference_cloud_end"]) > 20
     # the bottle moves as a whole (carried and put back): its "static part" is all of it
-    np.testing.assert_array_equal(plan.steps[0].arrays["target_static_start"], plan.steps[0].arrays["target_cloud_start"])
+    np.testing.assert_array_equal(
+        plan.steps[0].arrays["target_static_start"], plan.steps[0].arrays["target_cloud_start"]
+    )
     assert sorted(plan.task_relevant_objects) == ["bottle", "bowl"]
 
 
@@ -83,11 +93,68 @@ def test_the_planner_never_reads_ground_truth(record_demo, tmp_path):
 def test_plans_on_unseen_layouts_demonstrators_clutter_and_noise(record_demo, task, preset, seed, distractors, noise):
     path = record_demo(task, preset, seed, distractors=distractors, noise=noise)
     knocked = read_ground_truth(path).get("disturbed_distractors", [])
-    if knocked:  # the person's hand knocked clutter over (the ground truth's steps do not know): the task's own steps must still be there
+    # the person's hand knocked clutter over (the ground truth's steps do not know): the task's own steps must
+    # still be there
+    if knocked:
         plan = Planner().plan_file(path)
-        mine = [(s.segment_type, s.target_object, s.reference_object) for s in plan.steps if not s.target_object.startswith("distractor")]
-        truth = [(s["segment_type"], s["target_object"], s["reference_object"]) for s in true_steps(read_ground_truth(path))]
-        assert [t for t in truth if t[0] == "manipulation"] == [t for t in mine if t[0] == "manipulation"], (mine, truth)
+        mine = [
+            (s.segment_type, s.target_object, s.reference_object)
+            for s in plan.steps
+            if not s.target_object.startswith("distractor")
+        ]
+        truth = [
+            (s["segment_type"], s["target_object"], s["reference_object"]) for s in true_steps(read_ground_truth(path))
+        ]
+        assert [t for t in truth if t[0] == "manipulation"] == [t for t in mine if t[0] == "manipulation"], (
+            mine,
+            truth,
+        )
         return
     plan, _ = _check(path)
     assert not any(n.startswith("distractor") for n in plan.task_relevant_objects)
+
+
+GOLDEN = Path(__file__).parent / "golden"
+
+
+def _digest(plan) -> dict:
+    """What a plan decides, without timings or arrays: its steps and which objects are task-relevant."""
+    return {"steps": [s.summary() for s in plan.steps], "task_relevant": plan.task_relevant_objects}
+
+
+@pytest.mark.parametrize(("task", "preset", "seed"), [("drawer", 1, 0), ("salt", 1, 0)])
+def test_plans_of_the_bundled_demos_match_their_golden_files(record_demo, task, preset, seed):
+    """A planner change that moves a keyframe or relabels a step shows here as a diff. After a deliberate
+    change, rewrite the files with ``OKAMI_UPDATE_GOLDEN=1 pytest tests/test_expert_planner.py -k golden``."""
+    got = _digest(Planner().plan_file(record_demo(task, preset, seed)))
+    path = GOLDEN / f"plan_{task}_d{preset}_s{seed}.json"
+    if os.environ.get("OKAMI_UPDATE_GOLDEN"):
+        path.write_text(json.dumps(got, indent=2) + "\n")
+    assert path.exists(), f"no golden file {path}: write it with OKAMI_UPDATE_GOLDEN=1"
+    want = json.loads(path.read_text())
+    assert got == want, "".join(
+        difflib.unified_diff(
+            json.dumps(want, indent=2).splitlines(True),
+            json.dumps(got, indent=2).splitlines(True),
+            str(path),
+            "this planner",
+        )
+    )
+
+
+def test_a_demo_in_which_nothing_moves_is_refused(record_demo):
+    """The first frame held for a second: no step, no task-relevant object, an error naming the file."""
+    from dataclasses import replace
+
+    demo = read_demo(record_demo("drawer", 1, 0))
+    hold = lambda a: np.repeat(a[:1], 30, axis=0)  # noqa: E731
+    still = replace(
+        demo,
+        rgb=hold(demo.rgb),
+        depth_m=hold(demo.depth_m),
+        instance_ids=hold(demo.instance_ids),
+        joints_T_world=hold(demo.joints_T_world),
+        hand_keypoints=hold(demo.hand_keypoints),
+    )
+    with pytest.raises(PlanningFailed, match=r"still\.hdf5: no (step|task-relevant object) found"):
+        Planner().plan(still, source="still.hdf5")
