@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import atexit
 import weakref
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import mujoco
@@ -62,18 +63,6 @@ class CameraParams:
         """(3, 3) intrinsic matrix."""
         return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
 
-    def as_dict(self) -> dict:
-        return {
-            "name": self.name,
-            "width": self.width,
-            "height": self.height,
-            "fx": self.fx,
-            "fy": self.fy,
-            "cx": self.cx,
-            "cy": self.cy,
-            "T_world_camera": self.T_world_camera.tolist(),
-        }
-
     def project(self, pos_world_m: np.ndarray) -> np.ndarray:
         """World points (N, 3) → pixel coordinates (N, 2) as (u, v); also returns nothing for depth."""
         pos_world_m = np.atleast_2d(pos_world_m)
@@ -84,11 +73,18 @@ class CameraParams:
         return np.stack([u, v], axis=1)
 
     def backproject(self, depth_m: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
-        """Depth image (H, W) → world points (N, 3) for the pixels in ``mask`` (all valid if None)."""
-        v, u = np.nonzero(np.isfinite(depth_m) & (depth_m > 0) if mask is None else mask)
-        z = depth_m[v, u].astype(np.float64)
-        p_cam = np.stack([(u - self.cx) * z / self.fx, (v - self.cy) * z / self.fy, z], axis=1)
-        return p_cam @ self.T_world_camera[:3, :3].T + self.T_world_camera[:3, 3]
+        """Depth image (H, W) → world points (N, 3) for the pixels in ``mask`` with a depth reading (all if None)."""
+        return backproject(depth_m, mask, self.K, self.T_world_camera)
+
+
+def backproject(depth_m: np.ndarray, mask: np.ndarray | None, K: np.ndarray, T_world_camera: np.ndarray) -> np.ndarray:
+    """(N, 3) world points (m) of the pixels in ``mask`` (H, W) bool (every pixel if None) that have a depth
+    reading (finite, > 0): z-depth along the optical axis, OpenCV camera frame, ``T_world_camera``."""
+    valid = np.isfinite(depth_m) & (depth_m > 0)
+    v, u = np.nonzero(valid if mask is None else valid & mask)
+    z = depth_m[v, u].astype(np.float64)
+    p_camera = np.stack([(u - K[0, 2]) / K[0, 0] * z, (v - K[1, 2]) / K[1, 1] * z, z], axis=1)
+    return p_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
 
 
 def camera_params(model: mujoco.MjModel, data: mujoco.MjData, name: str, width: int, height: int) -> CameraParams:
@@ -103,7 +99,11 @@ def camera_params(model: mujoco.MjModel, data: mujoco.MjData, name: str, width: 
     return CameraParams(name, width, height, fy, fy, (width - 1) / 2.0, (height - 1) / 2.0, T)
 
 
-def look_at_quat(eye_m: np.ndarray, target_m: np.ndarray, up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> np.ndarray:
+UP: np.ndarray = np.array([0.0, 0.0, 1.0])
+"""World up (+z)."""
+
+
+def look_at_quat(eye_m: np.ndarray, target_m: np.ndarray, up: np.ndarray = UP) -> np.ndarray:
     """MuJoCo camera quaternion (w, x, y, z), in the parent frame that ``eye``/``target`` are given in,
     for a camera at ``eye_m`` looking at ``target_m``."""
     z_back = eye_m - target_m
@@ -116,7 +116,7 @@ def look_at_quat(eye_m: np.ndarray, target_m: np.ndarray, up: np.ndarray = np.ar
     return quat
 
 
-_LIVE_RENDERERS: "weakref.WeakSet[MultiRenderer]" = weakref.WeakSet()
+_LIVE_RENDERERS: weakref.WeakSet[MultiRenderer] = weakref.WeakSet()
 _ATEXIT_REGISTERED = False
 
 
@@ -166,7 +166,7 @@ class MultiRenderer:
         depth: bool = False,
         segmentation: bool = False,
         rgb: bool = True,
-        extra: list[tuple[mujoco.MjModel, mujoco.MjData, int]] = (),
+        extra: Sequence[tuple[mujoco.MjModel, mujoco.MjData, int]] = (),
     ) -> dict[str, np.ndarray]:
         """Render one camera. Returns, as asked, ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) float32 metres
         and ``segmentation`` (H, W) int32 instance ids (RGB + depth one pass, segmentation another).

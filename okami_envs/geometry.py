@@ -1,8 +1,14 @@
-"""Small rotation and interpolation helpers shared by the scripted policies and the human demonstrator."""
+"""Rotations, hand frames and interpolation shared by the envs, the human demonstrator and the expert.
+
+Quaternions are MuJoCo's (w, x, y, z); rotation matrices act on column vectors (``R_world_frame``).
+A hand frame's columns are: fingers (wrist → knuckles), palm normal (the side the fingers close
+towards), and fingers × normal."""
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
+import numpy.typing as npt
 
 
 def rotation_about(axis: np.ndarray, angle_rad: float) -> np.ndarray:
@@ -17,3 +23,47 @@ def min_jerk(s: np.ndarray | float) -> np.ndarray | float:
     """Minimum-jerk time scaling of progress s ∈ [0, 1] (clipped)."""
     s = np.clip(s, 0.0, 1.0)
     return 10 * s**3 - 15 * s**4 + 6 * s**5
+
+
+def yaw_matrix(yaw_rad: float) -> np.ndarray:
+    """3×3 rotation about world z by ``yaw_rad``."""
+    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def yaw_quat(yaw_rad: float) -> np.ndarray:
+    """Quaternion (w, x, y, z) of a rotation about world z."""
+    return np.array([np.cos(yaw_rad / 2), 0.0, 0.0, np.sin(yaw_rad / 2)])
+
+
+def quat_to_mat(quat_wxyz: np.ndarray) -> np.ndarray:
+    """3×3 rotation matrix of a unit quaternion (w, x, y, z)."""
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, np.asarray(quat_wxyz, dtype=np.float64))
+    return mat.reshape(3, 3)
+
+
+def mat_to_quat(R: np.ndarray) -> np.ndarray:
+    """Unit quaternion (w, x, y, z) of a 3×3 rotation matrix."""
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(R, dtype=np.float64).ravel())
+    return q
+
+
+def palm_normal(fingers: npt.ArrayLike, across: npt.ArrayLike, side: str) -> np.ndarray:
+    """(…, 3) the palm normal of a ``side`` ('left' or 'right') hand from its fingers direction and the
+    pinky → index direction ``across`` (the index sits on the fingers × normal side of a right hand and
+    the normal × fingers side of a left hand); not normalised."""
+    f, a = np.asarray(fingers, dtype=np.float64), np.asarray(across, dtype=np.float64)
+    return np.cross(a, f) if side == "right" else np.cross(f, a)
+
+
+def hand_frame(fingers: npt.ArrayLike, normal: npt.ArrayLike) -> np.ndarray:
+    """(…, 3, 3) ``R_world_hand`` (columns: fingers, palm normal, fingers × normal) from a fingers direction
+    and a palm normal, both (…, 3): the normal is made orthogonal to the fingers, both normalised."""
+    f = np.asarray(fingers, dtype=np.float64)
+    f = f / np.linalg.norm(f, axis=-1, keepdims=True)
+    n = np.asarray(normal, dtype=np.float64)
+    n = n - f * np.sum(n * f, axis=-1, keepdims=True)
+    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
+    return np.stack([f, n, np.cross(f, n)], axis=-1)

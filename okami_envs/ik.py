@@ -17,10 +17,15 @@ from okami_envs import robot as gr1
 
 WRIST_SITES: dict[str, str] = {"right": "gripper0_right_grip_site", "left": "gripper0_left_grip_site"}
 """The wrist site of each hand (robosuite's grip site, at the hand's mounting flange)."""
-KNUCKLE_SITES: dict[str, str] = {"right": "gripper0_right_site_r_middle_proximal", "left": "gripper0_left_site_l_middle_proximal"}
+KNUCKLE_SITES: dict[str, str] = {
+    "right": "gripper0_right_site_r_middle_proximal",
+    "left": "gripper0_left_site_l_middle_proximal",
+}
 """The middle finger's proximal joint: the front of the palm, ~10.6 cm from the wrist."""
-THUMB_SITES: dict[str, str] = {"right": "gripper0_right_site_r_thumb_proximal_2", "left": "gripper0_left_site_l_thumb_proximal_2"}
-PINKY_SITES: dict[str, str] = {"right": "gripper0_right_site_r_pinky_proximal", "left": "gripper0_left_site_l_pinky_proximal"}
+PINKY_SITES: dict[str, str] = {
+    "right": "gripper0_right_site_r_pinky_proximal",
+    "left": "gripper0_left_site_l_pinky_proximal",
+}
 
 
 @dataclass

@@ -3,19 +3,33 @@ so that a seed means the same layout in both."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import mujoco
 import numpy as np
 
-from okami_envs.tasks.base import Placement, Task, yaw_quat
+from okami_envs.geometry import yaw_quat
+from okami_envs.tasks.base import Placement, Task
 
-DISTRACTOR_REGION = Placement(x_range_m=(-0.36, 0.08), y_range_m=(-0.4, 0.4), yaw_range_rad=(-np.pi, np.pi), radius_m=0.0)
+DISTRACTOR_REGION = Placement(
+    x_range_m=(-0.36, 0.08), y_range_m=(-0.4, 0.4), yaw_range_rad=(-np.pi, np.pi), radius_m=0.0
+)
 CLEARANCE_M: float = 0.01
 MAX_TRIES: int = 500
 
 
-def add_distractors(spec: mujoco.MjSpec, n: int, rng: np.random.Generator) -> list[dict]:
+@dataclass(frozen=True)
+class Distractor:
+    """One clutter object: its body name, shape kind ('box', 'cylinder', 'sphere') and footprint radius (m)."""
+
+    name: str
+    kind: str
+    radius_m: float
+
+
+def add_distractors(spec: mujoco.MjSpec, n: int, rng: np.random.Generator) -> list[Distractor]:
     """Add ``n`` clutter objects (``distractor0`` …) of random kind and size (half extents 1.5–3.5 cm,
-    up to 5 cm tall) to ``spec``; returns their ``{"name", "kind", "radius_m"}`` for :func:`sample_layout`."""
+    up to 5 cm tall) to ``spec``; returns them for :func:`sample_layout`."""
     from okami_envs import objects
 
     out = []
@@ -28,36 +42,43 @@ def add_distractors(spec: mujoco.MjSpec, n: int, rng: np.random.Generator) -> li
             half[:] = half[0]
         name = f"distractor{i}"
         objects.add_distractor(spec, name, kind, half, (0.5, 0.5, 0.5, 1.0))
-        out.append({"name": name, "kind": kind, "radius_m": float(np.hypot(half[0], half[1]) if kind == "box" else half[0])})
+        out.append(Distractor(name, kind, float(np.hypot(half[0], half[1]) if kind == "box" else half[0])))
     return out
 
 
-def recolour_distractors(model: mujoco.MjModel, distractors: list[dict], rng: np.random.Generator) -> None:
+def recolour_distractors(model: mujoco.MjModel, distractors: list[Distractor], rng: np.random.Generator) -> None:
     """Draw a new colour for every distractor (called at each reset)."""
     for d in distractors:
-        model.geom_rgba[model.body(d["name"]).geomadr[0], :3] = rng.uniform(0.1, 0.95, 3)
+        model.geom_rgba[model.body(d.name).geomadr[0], :3] = rng.uniform(0.1, 0.95, 3)
 
 
-def sample_layout(task: Task, distractors: list[dict], rng: np.random.Generator, table_z_m: float) -> list[tuple[str, np.ndarray, float]]:
-    """(name, position of the body frame in the world, yaw) for every task object, then every distractor
-    (``{"name", "radius_m"}``), drawn uniformly from their regions by rejection so that no two
-    footprints overlap (``CLEARANCE_M`` apart)."""
+def sample_layout(
+    task: Task, distractors: list[Distractor], rng: np.random.Generator, table_z_m: float
+) -> list[tuple[str, np.ndarray, float]]:
+    """(name, position of the body frame in the world, yaw) for every task object, then every distractor,
+    drawn uniformly from their regions by rejection so that no two footprints overlap (``CLEARANCE_M`` apart)."""
     placed: list[tuple[np.ndarray, float]] = []
     out = []
-    items = [(n, r, r.radius_m) for n, r in task.placements().items()] + [(d["name"], DISTRACTOR_REGION, d["radius_m"]) for d in distractors]
+    items = [(n, r, r.radius_m) for n, r in task.placements().items()] + [
+        (d.name, DISTRACTOR_REGION, d.radius_m) for d in distractors
+    ]
     for name, region, radius in items:
         for _ in range(MAX_TRIES):
             xy, yaw = region.sample(rng)
             if all(np.linalg.norm(xy - p) > radius + r + CLEARANCE_M for p, r in placed):
                 break
         else:
-            raise RuntimeError(f"could not place {name!r} without overlap after {MAX_TRIES} tries; use fewer distractors")
+            raise RuntimeError(
+                f"could not place {name!r} without overlap after {MAX_TRIES} tries; use fewer distractors"
+            )
         placed.append((xy, radius))
         out.append((name, np.array([xy[0], xy[1], table_z_m]), yaw))
     return out
 
 
-def set_body_pose(model: mujoco.MjModel, data: mujoco.MjData, name: str, pos_world_m: np.ndarray, yaw_rad: float) -> None:
+def set_body_pose(
+    model: mujoco.MjModel, data: mujoco.MjData, name: str, pos_world_m: np.ndarray, yaw_rad: float
+) -> None:
     """Put body ``name`` (a free body, or a fixed body hanging off the world) at ``pos_world_m`` with
     yaw ``yaw_rad``, at rest."""
     body = model.body(name).id

@@ -13,16 +13,14 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from okami_envs.geometry import yaw_quat
+
 BOX = mujoco.mjtGeom.mjGEOM_BOX
 CYL = mujoco.mjtGeom.mjGEOM_CYLINDER
 SPHERE = mujoco.mjtGeom.mjGEOM_SPHERE
 CAPSULE = mujoco.mjtGeom.mjGEOM_CAPSULE
 
 Rgba = tuple[float, float, float, float]
-
-
-def _yaw_quat(yaw_rad: float) -> list[float]:
-    return [float(np.cos(yaw_rad / 2)), 0.0, 0.0, float(np.sin(yaw_rad / 2))]
 
 
 def _ring(
@@ -47,7 +45,7 @@ def _ring(
             type=BOX,
             size=[wall_m / 2, half_chord, (z_hi_m - z_lo_m) / 2],
             pos=[r_mid * np.cos(a), r_mid * np.sin(a), (z_lo_m + z_hi_m) / 2],
-            quat=_yaw_quat(a),
+            quat=yaw_quat(a),
             rgba=list(rgba),
             **geom_kw,
         )
@@ -64,7 +62,13 @@ def add_bowl(spec: mujoco.MjSpec, name: str, size: BowlSize, rgba: Rgba, mass_kg
     """An open cylindrical bowl (flat bottom, thin walls) on a free joint."""
     body = spec.worldbody.add_body(name=name)
     body.add_freejoint(name=f"{name}_joint")
-    body.add_geom(name=f"{name}_bottom", type=CYL, size=[size.radius_m, size.wall_m / 2, 0], pos=[0, 0, size.wall_m / 2], rgba=list(rgba))
+    body.add_geom(
+        name=f"{name}_bottom",
+        type=CYL,
+        size=[size.radius_m, size.wall_m / 2, 0],
+        pos=[0, 0, size.wall_m / 2],
+        rgba=list(rgba),
+    )
     _ring(body, name, size.radius_m, size.wall_m, size.wall_m + 0.001, size.height_m, rgba, n_segments=20)
     _set_mass(body, mass_kg)
     return body
@@ -99,7 +103,9 @@ def catch_grains(model: mujoco.MjModel, robot_body_ids: np.ndarray) -> None:
     model.body_conaffinity[np.unique(model.geom_bodyid[ids])] |= GRAIN_BIT
 
 
-def add_salt_bottle(spec: mujoco.MjSpec, name: str, size: BottleSize, rgba: Rgba, lid_rgba: Rgba, mass_kg: float = 0.12) -> mujoco.MjsBody:
+def add_salt_bottle(
+    spec: mujoco.MjSpec, name: str, size: BottleSize, rgba: Rgba, lid_rgba: Rgba, mass_kg: float = 0.12
+) -> mujoco.MjsBody:
     """A hollow bottle: bottom disc, tube wall, and a lid with a round opening (an annulus of boxes),
     so that loose grains inside pour out when it is tilted. A site ``{name}_lid`` marks the lid centre.
 
@@ -108,11 +114,36 @@ def add_salt_bottle(spec: mujoco.MjSpec, name: str, size: BottleSize, rgba: Rgba
     body = spec.worldbody.add_body(name=name)
     body.add_freejoint(name=f"{name}_joint")
     body.add_geom(
-        name=f"{name}_shell", type=CYL, size=[size.radius_m, size.height_m / 2, 0], pos=[0, 0, size.height_m / 2],
-        friction=[1.5, 0.01, 0.001], condim=4, group=3, rgba=[0, 0, 0, 0], density=0.0, **SOLID_SHELL,
+        name=f"{name}_shell",
+        type=CYL,
+        size=[size.radius_m, size.height_m / 2, 0],
+        pos=[0, 0, size.height_m / 2],
+        friction=[1.5, 0.01, 0.001],
+        condim=4,
+        group=3,
+        rgba=[0, 0, 0, 0],
+        density=0.0,
+        **SOLID_SHELL,
     )
-    body.add_geom(name=f"{name}_bottom", type=CYL, size=[size.radius_m, size.wall_m / 2, 0], pos=[0, 0, size.wall_m / 2], rgba=list(rgba), **GRAIN_ONLY)
-    _ring(body, name, size.radius_m, size.wall_m, size.wall_m + 0.001, size.height_m - size.wall_m, rgba, n_segments=12, **GRAIN_ONLY)
+    body.add_geom(
+        name=f"{name}_bottom",
+        type=CYL,
+        size=[size.radius_m, size.wall_m / 2, 0],
+        pos=[0, 0, size.wall_m / 2],
+        rgba=list(rgba),
+        **GRAIN_ONLY,
+    )
+    _ring(
+        body,
+        name,
+        size.radius_m,
+        size.wall_m,
+        size.wall_m + 0.001,
+        size.height_m - size.wall_m,
+        rgba,
+        n_segments=12,
+        **GRAIN_ONLY,
+    )
     # Lid: an annulus from the opening to the outer radius, approximated by radial boxes.
     n = 10
     lid_w = size.radius_m - size.opening_radius_m
@@ -124,7 +155,7 @@ def add_salt_bottle(spec: mujoco.MjSpec, name: str, size: BottleSize, rgba: Rgba
             type=BOX,
             size=[lid_w / 2, r_mid * np.tan(np.pi / n) + 1e-3, size.wall_m / 2],
             pos=[r_mid * np.cos(a), r_mid * np.sin(a), size.height_m - size.wall_m / 2],
-            quat=_yaw_quat(a),
+            quat=yaw_quat(a),
             rgba=list(lid_rgba),
             **GRAIN_ONLY,
         )
@@ -142,7 +173,15 @@ def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[muj
     for i in range(n):
         b = spec.worldbody.add_body(name=f"{prefix}{i}", pos=[0, 0, -1.0 - 0.02 * i])
         b.add_freejoint(name=f"{prefix}{i}_joint")
-        b.add_geom(name=f"{prefix}{i}_geom", type=SPHERE, size=[GRAIN_RADIUS_M, 0, 0], mass=0.001, rgba=list(rgba), friction=[0.3, 0.005, 0.0001], **GRAIN)
+        b.add_geom(
+            name=f"{prefix}{i}_geom",
+            type=SPHERE,
+            size=[GRAIN_RADIUS_M, 0, 0],
+            mass=0.001,
+            rgba=list(rgba),
+            friction=[0.3, 0.005, 0.0001],
+            **GRAIN,
+        )
         grains.append(b)
     return grains
 
@@ -159,7 +198,9 @@ class CabinetSize:
     wall_m: float = 0.012
 
 
-def add_cabinet(spec: mujoco.MjSpec, name: str, size: CabinetSize, rgba: Rgba, drawer_rgba: Rgba, handle_rgba: Rgba) -> mujoco.MjsBody:
+def add_cabinet(
+    spec: mujoco.MjSpec, name: str, size: CabinetSize, rgba: Rgba, drawer_rgba: Rgba, handle_rgba: Rgba
+) -> mujoco.MjsBody:
     """A fixed cabinet with one drawer on a slide joint ``{name}_drawer_slide`` (metres, 0 = closed,
     positive = open). The cabinet's front faces its local +x; the drawer opens along +x. A site
     ``{name}_drawer_front`` marks the centre of the drawer's front face (the push point)."""
@@ -170,27 +211,53 @@ def add_cabinet(spec: mujoco.MjSpec, name: str, size: CabinetSize, rgba: Rgba, d
     body.add_geom(name=f"{name}_base", type=BOX, size=[d, w, t / 2], pos=[0, 0, t / 2], rgba=rgba_l)
     body.add_geom(name=f"{name}_back", type=BOX, size=[t / 2, w, h / 2], pos=[-d + t / 2, 0, h / 2], rgba=rgba_l)
     for s, side in ((-1, "right"), (1, "left")):
-        body.add_geom(name=f"{name}_{side}", type=BOX, size=[d, t / 2, h / 2], pos=[0, s * (w - t / 2), h / 2], rgba=rgba_l)
+        body.add_geom(
+            name=f"{name}_{side}", type=BOX, size=[d, t / 2, h / 2], pos=[0, s * (w - t / 2), h / 2], rgba=rgba_l
+        )
     # The drawer: a box open at the top, front flush with the cabinet front when closed.
     gap = 0.003
     dw, dd, dh = w - t - gap, d - t / 2 - gap, (h - 2 * t - 2 * gap) / 2
     drawer = body.add_body(name=f"{name}_drawer", pos=[t / 2, 0, t + gap + dh])
     drawer.add_joint(
-        name=f"{name}_drawer_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0], range=[0.0, 0.9 * size.depth_m], damping=25.0, frictionloss=1.0, armature=0.05,
+        name=f"{name}_drawer_slide",
+        type=mujoco.mjtJoint.mjJNT_SLIDE,
+        axis=[1, 0, 0],
+        range=[0.0, 0.9 * size.depth_m],
+        damping=25.0,
+        frictionloss=1.0,
+        armature=0.05,
         solref_limit=[0.005, 1.0],  # a drawer that does not coast on after a push nor bounce off its stop
     )
     dr = list(drawer_rgba)
-    drawer.add_geom(name=f"{name}_drawer_front", type=BOX, size=[t / 2, dw + gap, dh + gap], pos=[dd - t / 2, 0, 0], rgba=dr)
+    drawer.add_geom(
+        name=f"{name}_drawer_front", type=BOX, size=[t / 2, dw + gap, dh + gap], pos=[dd - t / 2, 0, 0], rgba=dr
+    )
     drawer.add_geom(name=f"{name}_drawer_rear", type=BOX, size=[t / 2, dw, dh], pos=[-dd + t / 2, 0, 0], rgba=dr)
     drawer.add_geom(name=f"{name}_drawer_floor", type=BOX, size=[dd, dw, t / 4], pos=[0, 0, -dh + t / 4], rgba=dr)
     for s, side in ((-1, "right"), (1, "left")):
-        drawer.add_geom(name=f"{name}_drawer_{side}", type=BOX, size=[dd, t / 4, dh], pos=[0, s * (dw - t / 4), 0], rgba=dr)
+        drawer.add_geom(
+            name=f"{name}_drawer_{side}", type=BOX, size=[dd, t / 4, dh], pos=[0, s * (dw - t / 4), 0], rgba=dr
+        )
     drawer.add_geom(
-        name=f"{name}_drawer_handle", type=CAPSULE, size=[0.008, 0.05, 0], pos=[dd + HANDLE_PROTRUSION_M - 0.008, 0, 0.0], quat=[0.7071068, 0.7071068, 0, 0], rgba=list(handle_rgba)
+        name=f"{name}_drawer_handle",
+        type=CAPSULE,
+        size=[0.008, 0.05, 0],
+        pos=[dd + HANDLE_PROTRUSION_M - 0.008, 0, 0.0],
+        quat=[0.7071068, 0.7071068, 0, 0],
+        rgba=list(handle_rgba),
     )
     spec.add_exclude(bodyname1=name, bodyname2=f"{name}_drawer")  # the slide joint keeps it in place
     drawer.add_site(name=f"{name}_drawer_front", pos=[dd, 0, 0], size=[0.005, 0, 0], group=3)
-    drawer.add_geom(name=f"{name}_drawer_mass", type=BOX, size=[0.01, 0.01, 0.01], mass=0.5, contype=0, conaffinity=0, group=3, rgba=[0, 0, 0, 0])
+    drawer.add_geom(
+        name=f"{name}_drawer_mass",
+        type=BOX,
+        size=[0.01, 0.01, 0.01],
+        mass=0.5,
+        contype=0,
+        conaffinity=0,
+        group=3,
+        rgba=[0, 0, 0, 0],
+    )
     return body
 
 

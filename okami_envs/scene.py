@@ -1,20 +1,17 @@
 """Scene assembly: robosuite composes the GR1 + Inspire hands + table arena, MuJoCo's ``MjSpec`` takes it
 from there so that tasks can add their objects programmatically before one compile.
 
-Frames: world frame as in :mod:`okami_envs.robot`; the table top centre is ``TABLE_TOP_M``.
+Frames: world frame as in :mod:`okami_envs.robot`; the table top is at height ``TABLE_TOP_Z_M``.
 """
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
 from okami_envs import robot as gr1
-
-os.environ.setdefault("MUJOCO_GL", "egl")
 
 TABLE_FULL_SIZE_M: tuple[float, float, float] = (0.8, 1.2, 0.05)
 TABLE_OFFSET_M: np.ndarray = np.array([0.0, 0.0, 1.0])
@@ -34,7 +31,9 @@ def _quiet_robosuite() -> None:
     import logging
     import warnings
 
-    warnings.filterwarnings("ignore", message=r"invalid escape sequence", category=SyntaxWarning)  # robosuite's ASCII logo
+    warnings.filterwarnings(
+        "ignore", message=r"invalid escape sequence", category=SyntaxWarning
+    )  # robosuite's ASCII logo
     logger = logging.getLogger("robosuite_logs")
     if not any(getattr(f, "_okami", False) for f in logger.filters):
         noise = logging.Filter()
@@ -76,7 +75,9 @@ def scene_xml(table_rgba: tuple[float, float, float, float] | None = None, with_
     return task.get_xml()
 
 
-def table_scene_spec(table_rgba: tuple[float, float, float, float] | None = None, with_robot: bool = False) -> mujoco.MjSpec:
+def table_scene_spec(
+    table_rgba: tuple[float, float, float, float] | None = None, with_robot: bool = False
+) -> mujoco.MjSpec:
     """The table arena (with the robot if asked) as an editable ``MjSpec`` with the suite's physics
     options: 2 ms timestep, Euler integrator, multi-CCD contacts."""
     spec = mujoco.MjSpec.from_string(scene_xml(table_rgba, with_robot=with_robot))
@@ -126,7 +127,7 @@ class RobotIndex:
     robot_body_ids: np.ndarray  # all bodies of the robot and hands
 
     @classmethod
-    def from_model(cls, model: mujoco.MjModel) -> "RobotIndex":
+    def from_model(cls, model: mujoco.MjModel) -> RobotIndex:
         jids = [model.joint(n).id for n in gr1.ARM_JOINTS]
         arm_act = []
         for n in gr1.ARM_JOINTS:
@@ -139,7 +140,9 @@ class RobotIndex:
             if len(acts) != 12:
                 raise RuntimeError(f"expected 12 {side} hand actuators, found {len(acts)}")
             hand_act[k] = acts
-            hand_qpos += [model.jnt_qposadr[j] for j in range(model.njnt) if model.joint(j).name.startswith(f"gripper0_{side}_")]
+            hand_qpos += [
+                model.jnt_qposadr[j] for j in range(model.njnt) if model.joint(j).name.startswith(f"gripper0_{side}_")
+            ]
         robot_bodies = [b for b in range(model.nbody) if model.body(b).name.startswith(("robot0_", "gripper0_"))]
         return cls(
             arm_qpos=np.array([model.jnt_qposadr[j] for j in jids]),

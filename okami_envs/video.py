@@ -1,4 +1,4 @@
-"""Writing videos (H.264 mp4 through PyAV) and contact sheets."""
+"""Writing and reading H.264 mp4 videos (PyAV)."""
 
 from __future__ import annotations
 
@@ -34,4 +34,5 @@ def write_mp4(path: str | Path, frames: list[np.ndarray] | np.ndarray, fps: int 
 def read_mp4(path: str | Path) -> np.ndarray:
     """Decode an mp4 back to (T, H, W, 3) uint8 RGB frames."""
     with av.open(str(path)) as container:
-        return np.stack([f.to_ndarray(format="rgb24") for f in container.decode(video=0)])
+        frames = [f.to_ndarray(format="rgb24") for f in container.decode(video=0)]
+    return np.stack(frames)

@@ -1,4 +1,5 @@
-"""Object point clouds in the world frame from one RGB-D frame and an instance mask.
+"""Object point clouds in the world frame from one RGB-D frame and an instance mask (back-projection is
+:func:`okami_envs.camera.backproject`, re-exported here).
 
 Depth is z-depth in metres along the camera's optical axis (0 = no reading); the camera frame is
 OpenCV's (x right, y down, z forward); ``T_world_camera`` maps camera to world coordinates.
@@ -9,17 +10,14 @@ from __future__ import annotations
 import numpy as np
 import open3d as o3d
 
-
-def backproject(depth_m: np.ndarray, mask: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray) -> np.ndarray:
-    """(N, 3) world points of the pixels in ``mask`` (H, W) bool that have a depth reading."""
-    v, u = np.nonzero(mask & (depth_m > 0))
-    z = depth_m[v, u].astype(np.float64)
-    p_camera = np.stack([(u - K[0, 2]) / K[0, 0] * z, (v - K[1, 2]) / K[1, 1] * z, z], axis=1)
-    return p_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
+from okami_envs.camera import backproject
 
 
-def clean_cloud(points_m: np.ndarray, voxel_m: float = 0.004, nb_neighbors: int = 12, std_ratio: float = 2.0) -> np.ndarray:
-    """Voxel-downsample and drop statistical outliers (open3d; ``nb_neighbors=0`` skips the outlier filter). Returns (M, 3) float64, M ≤ N."""
+def clean_cloud(
+    points_m: np.ndarray, voxel_m: float = 0.004, nb_neighbors: int = 12, std_ratio: float = 2.0
+) -> np.ndarray:
+    """Voxel-downsample and drop statistical outliers (open3d; ``nb_neighbors=0`` skips the outlier filter).
+    Returns (M, 3) float64, M ≤ N."""
     if len(points_m) == 0:
         return np.zeros((0, 3))
     pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(points_m, dtype=np.float64)))
@@ -30,6 +28,11 @@ def clean_cloud(points_m: np.ndarray, voxel_m: float = 0.004, nb_neighbors: int 
     return np.asarray(pcd.points)
 
 
-def object_cloud(depth_m: np.ndarray, mask: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray, voxel_m: float = 0.004) -> np.ndarray:
+def object_cloud(
+    depth_m: np.ndarray, mask: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray, voxel_m: float = 0.004
+) -> np.ndarray:
     """The cleaned world-frame point cloud (N, 3) of one object's mask in one frame."""
     return clean_cloud(backproject(depth_m, mask, K, T_world_camera), voxel_m=voxel_m)
+
+
+__all__ = ["backproject", "clean_cloud", "object_cloud"]

@@ -20,7 +20,11 @@ def test_object_point_projects_onto_its_segment(rgbd_envs, task):
             inst = env.instance_names.index(name)
             # a point on the object's visible top surface: the highest point of its top geoms
             body = env.model.body(name).id
-            geoms = [g for g in range(env.model.ngeom) if env.model.body_rootid[env.model.geom_bodyid[g]] == body and env.model.geom_group[g] < 3]
+            geoms = [
+                g
+                for g in range(env.model.ngeom)
+                if env.model.body_rootid[env.model.geom_bodyid[g]] == body and env.model.geom_group[g] < 3
+            ]
             top = max(geoms, key=lambda g: env.data.geom_xpos[g][2])
             u, v = np.round(cam.project(env.data.geom_xpos[top])[0]).astype(int)
             assert 0 <= u < cam.width and 0 <= v < cam.height
@@ -48,7 +52,7 @@ def test_backprojected_depth_lands_on_the_true_surface(rgbd_envs, task):
     geomid = np.zeros(1, dtype=np.int32)
     origin = cam.T_world_camera[:3, 3]
     errs = []
-    for (p, vi, ui) in zip(pts, vv, uu):
+    for p, vi, ui in zip(pts, vv, uu, strict=True):
         ray_cam = np.array([(ui - cam.cx) / cam.fx, (vi - cam.cy) / cam.fy, 1.0])
         ray = cam.T_world_camera[:3, :3] @ ray_cam
         dist = mujoco.mj_ray(env.model, env.data, origin, ray / np.linalg.norm(ray), groups, 1, -1, geomid)

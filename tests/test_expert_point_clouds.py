@@ -19,7 +19,9 @@ def test_backprojection_of_a_fronto_parallel_plane():
     p = backproject(depth, mask, K, T_world_camera)
     assert p.shape == (4, 3)
     np.testing.assert_allclose(p[:, 2], 1.0)  # 2 m below a camera at z = 3
-    np.testing.assert_allclose(p[:, :2].mean(axis=0), [1.0, 2.0], atol=1e-9)  # the centre pixel's ray is the optical axis
+    np.testing.assert_allclose(
+        p[:, :2].mean(axis=0), [1.0, 2.0], atol=1e-9
+    )  # the centre pixel's ray is the optical axis
 
 
 def test_clean_cloud_drops_outliers_and_downsamples():

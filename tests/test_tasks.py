@@ -13,7 +13,9 @@ from okami_envs.tasks import salt as salt_task
 def test_drawer_success_both_ways(drawer_env):
     env = drawer_env
     _, info = env.reset(seed=0)
-    assert not info["is_success"] and drawer_task.OPEN_RANGE_M[0] <= info["drawer_open_m"] <= drawer_task.OPEN_RANGE_M[1]
+    assert (
+        not info["is_success"] and drawer_task.OPEN_RANGE_M[0] <= info["drawer_open_m"] <= drawer_task.OPEN_RANGE_M[1]
+    )
     for open_m, ok in ((0.005, True), (0.0095, True), (0.02, False), (0.05, False)):
         env.task.set_drawer_open_m(env.data, open_m)
         mujoco.mj_forward(env.model, env.data)
@@ -31,7 +33,9 @@ def test_drawer_interaction_points_follow_the_drawer(drawer_env):
     env.reset(seed=4)
     pts = env.task.interaction_points(env.model, env.data)
     travel = np.linalg.norm(pts["cabinet/push_start"] - pts["cabinet/push_end"])
-    assert travel == np.float64(env.task.drawer_open_m(env.data)) or abs(travel - env.task.drawer_open_m(env.data)) < 1e-9
+    assert (
+        travel == np.float64(env.task.drawer_open_m(env.data)) or abs(travel - env.task.drawer_open_m(env.data)) < 1e-9
+    )
 
 
 def _put_grains(env, n_in_bowl: int, where: str = "bowl"):
@@ -39,7 +43,11 @@ def _put_grains(env, n_in_bowl: int, where: str = "bowl"):
     bowl = d.xpos[m.body("bowl").id]
     for i, qa in enumerate(env.task._grain_qpos[:n_in_bowl]):
         a = 2 * np.pi * i / max(n_in_bowl, 1)
-        offset = [0.03 * np.cos(a), 0.03 * np.sin(a), 0.012] if where == "bowl" else [0.03 * np.cos(a), 0.03 * np.sin(a), 0.2]
+        offset = (
+            [0.03 * np.cos(a), 0.03 * np.sin(a), 0.012]
+            if where == "bowl"
+            else [0.03 * np.cos(a), 0.03 * np.sin(a), 0.2]
+        )
         d.qpos[qa : qa + 3] = bowl + offset
     mujoco.mj_forward(m, d)
 
@@ -47,7 +55,11 @@ def _put_grains(env, n_in_bowl: int, where: str = "bowl"):
 def test_salt_success_both_ways(salt_env):
     env = salt_env
     _, info = env.reset(seed=0)
-    assert not info["is_success"] and info["grains_in_bowl"] == 0 and env.task.grains_in_bottle(env.data) == salt_task.N_GRAINS
+    assert (
+        not info["is_success"]
+        and info["grains_in_bowl"] == 0
+        and env.task.grains_in_bottle(env.data) == salt_task.N_GRAINS
+    )
     env.reset(seed=0)
     _put_grains(env, 2)
     info = env._info()
@@ -77,7 +89,7 @@ def test_okami_pour_criterion(salt_env):
     assert not env._info()["okami_pour_criterion"]
     adr = m.jnt_qposadr[m.body_jntadr[m.body("bottle").id]]
     bowl = d.xpos[m.body("bowl").id].copy()
-    h = env.task.params["bottle"].height_m
+    h = env.task.params.bottle.height_m
     # bottle upside down with its lid 3 cm from the bowl centre in xy
     d.qpos[adr : adr + 3] = bowl + np.array([0.03, 0.0, 0.1 + h])
     d.qpos[adr + 3 : adr + 7] = [0.0, 1.0, 0.0, 0.0]

@@ -123,7 +123,9 @@ def pelvis_height_m(shape: BodyShape) -> float:
     return (_HIP_DROP_M + _LEG_CHAIN_M * shape.leg_scale + _SOLE_M) * shape.height_m / REFERENCE_HEIGHT_M
 
 
-def add_human(spec: mujoco.MjSpec, shape: BodyShape, prefix: str = "human_", pos_m=(0.0, 0.0, 0.0), yaw_rad: float = 0.0) -> mujoco.MjsBody:
+def add_human(
+    spec: mujoco.MjSpec, shape: BodyShape, prefix: str = "human_", pos_m=(0.0, 0.0, 0.0), yaw_rad: float = 0.0
+) -> mujoco.MjsBody:
     """Add the person to ``spec`` standing with their feet at ``pos_m`` (world), facing ``yaw_rad``.
 
     The flesh is visual only (``contype = conaffinity = 0``): the demonstrator drives the person
@@ -136,7 +138,9 @@ def add_human(spec: mujoco.MjSpec, shape: BodyShape, prefix: str = "human_", pos
     for name in skeleton.SMPLH_JOINTS:
         parent, off = offsets[name]
         if parent is None:
-            b = spec.worldbody.add_body(name=prefix + name, pos=root_pos, quat=[np.cos(yaw_rad / 2), 0, 0, np.sin(yaw_rad / 2)])
+            b = spec.worldbody.add_body(
+                name=prefix + name, pos=root_pos, quat=[np.cos(yaw_rad / 2), 0, 0, np.sin(yaw_rad / 2)]
+            )
             b.add_freejoint(name=prefix + name + "_free")
         else:
             b = bodies[parent].add_body(name=prefix + name, pos=off)
@@ -150,8 +154,14 @@ def add_human(spec: mujoco.MjSpec, shape: BodyShape, prefix: str = "human_", pos
 
 def _capsule(body: mujoco.MjsBody, name: str, a: np.ndarray, b: np.ndarray, radius: float, rgba) -> None:
     body.add_geom(
-        name=name, type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([a, b]), size=[radius, 0, 0],
-        rgba=list(rgba), contype=0, conaffinity=0, group=1,
+        name=name,
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        fromto=np.concatenate([a, b]),
+        size=[radius, 0, 0],
+        rgba=list(rgba),
+        contype=0,
+        conaffinity=0,
+        group=1,
     )
 
 
@@ -169,7 +179,13 @@ def _flesh(bodies, offsets, s_hand: float, s: float, prefix: str) -> None:
                 continue
             is_finger = any(f in name for f in ("index", "middle", "ring", "pinky", "thumb"))
             r = 0.0085 * s_hand if is_finger else radius.get(name.split("_")[-1], 0.04) * s
-            rgba = SKIN_RGBA if is_finger or name.endswith(("elbow",)) else TROUSERS_RGBA if name.endswith(("hip", "knee", "ankle")) else SHIRT_RGBA
+            rgba = (
+                SKIN_RGBA
+                if is_finger or name.endswith(("elbow",))
+                else TROUSERS_RGBA
+                if name.endswith(("hip", "knee", "ankle"))
+                else SHIRT_RGBA
+            )
             _capsule(bodies[name], f"{prefix}{name}_to_{kid}", np.zeros(3), off, r, rgba)
         if any(f in name for f in ("index3", "middle3", "ring3", "pinky3", "thumb3")):
             tip = offsets[name][1] * 0.8
@@ -183,9 +199,24 @@ def _flesh(bodies, offsets, s_hand: float, s: float, prefix: str) -> None:
         ("neck", (0.05, 0.05, 0.06), (0.0, 0.0, 0.03), SKIN_RGBA),
         ("head", (0.095, 0.08, 0.115), (0.0, 0.0, 0.065), SKIN_RGBA),
     ):
-        bodies[name].add_geom(name=f"{prefix}{name}_flesh", type=E, size=np.array(size) * s, pos=np.array(pos) * s, rgba=list(rgba), contype=0, conaffinity=0, group=1)
+        bodies[name].add_geom(
+            name=f"{prefix}{name}_flesh",
+            type=E,
+            size=np.array(size) * s,
+            pos=np.array(pos) * s,
+            rgba=list(rgba),
+            contype=0,
+            conaffinity=0,
+            group=1,
+        )
     for side, sign in (("left", 1.0), ("right", -1.0)):
         bodies[f"{side}_wrist"].add_geom(
-            name=f"{prefix}{side}_palm", type=mujoco.mjtGeom.mjGEOM_BOX, size=np.array([0.042, 0.045, 0.013]) * s_hand,
-            pos=np.array([0.0, sign * 0.045, 0.0]) * s_hand, rgba=list(SKIN_RGBA), contype=0, conaffinity=0, group=1,
+            name=f"{prefix}{side}_palm",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=np.array([0.042, 0.045, 0.013]) * s_hand,
+            pos=np.array([0.0, sign * 0.045, 0.0]) * s_hand,
+            rgba=list(SKIN_RGBA),
+            contype=0,
+            conaffinity=0,
+            group=1,
         )

@@ -38,6 +38,8 @@ OBS = "data/human_demo/obs"
 MOTION = "data/human_demo/human_motion"
 MASKS = "data/human_demo/masks"
 GROUND_TRUTH = "ground_truth"
+MIN_FRAMES: int = 2
+"""Fewest video frames a demo may have (one frame shows no motion)."""
 
 
 class DemoFileError(ValueError):
@@ -104,7 +106,12 @@ def write_demo(
         data.attrs["data_config"] = json.dumps(
             {
                 "intrinsics": {"front_camera": {"fx": demo.fx, "fy": demo.fy, "cx": demo.cx, "cy": demo.cy}},
-                "extrinsics": {"front_camera": {"translation": demo.T_world_camera[:3, 3].tolist(), "rotation": demo.T_world_camera[:3, :3].tolist()}},
+                "extrinsics": {
+                    "front_camera": {
+                        "translation": demo.T_world_camera[:3, 3].tolist(),
+                        "rotation": demo.T_world_camera[:3, :3].tolist(),
+                    }
+                },
             }
         )
         data.attrs["format_version"] = FORMAT_VERSION
@@ -156,23 +163,54 @@ def read_demo(path: str | Path) -> HumanDemo:
     except OSError as e:
         raise DemoFileError(f"{where}: not an hdf5 file ({e})") from e
     with f:
-        rgb = _dataset(f, OBS + "/agentview_rgb", where, ndim=4, dtype=np.uint8, last=3, what="(T, H, W, 3) uint8")
+        rgb = read_dataset(f, OBS + "/agentview_rgb", where, ndim=4, dtype=np.uint8, last=3, what="(T, H, W, 3) uint8")
         T, H, W = rgb.shape[:3]
+        if T < MIN_FRAMES:
+            raise DemoFileError(
+                f"{where}: {OBS}/agentview_rgb has {T} frame(s); a demonstration needs at least {MIN_FRAMES}"
+            )
         depth_ds = _get(f, OBS + "/agentview_depth", where)
         if "units" not in depth_ds.attrs:
-            raise DemoFileError(f"{where}: {OBS}/agentview_depth has no 'units' attribute; expected 'm' (float32 metres) or 'mm' (uint16 millimetres)")
-        units = _str(depth_ds.attrs["units"])
+            raise DemoFileError(
+                f"{where}: {OBS}/agentview_depth has no 'units' attribute; expected 'm' (float32 metres) or 'mm' "
+                "(uint16 millimetres)"
+            )
+        units = attr_str(depth_ds.attrs["units"])
         expected = {"m": np.float32, "mm": np.uint16}
         if units not in expected:
             raise DemoFileError(f"{where}: {OBS}/agentview_depth units {units!r}; expected 'm' or 'mm'")
-        depth = _dataset(f, OBS + "/agentview_depth", where, ndim=3, dtype=expected[units], shape=(T, H, W), what=f"(T, H, W) = {(T, H, W)} {np.dtype(expected[units]).name}")
+        depth = read_dataset(
+            f,
+            OBS + "/agentview_depth",
+            where,
+            ndim=3,
+            dtype=expected[units],
+            shape=(T, H, W),
+            what=f"(T, H, W) = {(T, H, W)} {np.dtype(expected[units]).name}",
+        )
         depth_m = depth.astype(np.float32) * (1e-3 if units == "mm" else 1.0)
-        cfg = _data_config(f, where)
+        if not np.any(depth_m > 0):
+            raise DemoFileError(f"{where}: {OBS}/agentview_depth is zero everywhere (no depth reading in any frame)")
+        cfg = read_data_config(f, where)
         fps = float(f["data"].attrs.get("fps", f[MOTION].attrs.get("fps", 0.0) if MOTION in f else 0.0))
         if not fps > 0:
             raise DemoFileError(f"{where}: data attrs 'fps' missing or not positive")
-        joints = _dataset(f, MOTION + "/joints_T_world", where, ndim=4, shape=(T, skeleton.N_SMPLH_JOINTS, 4, 4), what=f"(T, 52, 4, 4) = {(T, 52, 4, 4)} float")
-        kps = _dataset(f, MOTION + "/hand_keypoints", where, ndim=4, shape=(T, 2, skeleton.N_HAND_KEYPOINTS, 3), what=f"(T, 2, 21, 3) = {(T, 2, 21, 3)} float")
+        joints = read_dataset(
+            f,
+            MOTION + "/joints_T_world",
+            where,
+            ndim=4,
+            shape=(T, skeleton.N_SMPLH_JOINTS, 4, 4),
+            what=f"(T, 52, 4, 4) = {(T, 52, 4, 4)} float",
+        )
+        kps = read_dataset(
+            f,
+            MOTION + "/hand_keypoints",
+            where,
+            ndim=4,
+            shape=(T, 2, skeleton.N_HAND_KEYPOINTS, 3),
+            what=f"(T, 2, 21, 3) = {(T, 2, 21, 3)} float",
+        )
         for name, arr in (("joints_T_world", joints), ("hand_keypoints", kps)):
             if not np.issubdtype(arr.dtype, np.floating):
                 raise DemoFileError(f"{where}: {MOTION}/{name} has dtype {arr.dtype}; expected float32 or float64")
@@ -180,17 +218,26 @@ def read_demo(path: str | Path) -> HumanDemo:
                 raise DemoFileError(f"{where}: {MOTION}/{name} contains NaN or inf")
         ids = names = None
         if MASKS in f:
-            ids = _dataset(f, MASKS + "/instance_ids", where, ndim=3, shape=(T, H, W), what=f"(T, H, W) = {(T, H, W)} integer")
+            ids = read_dataset(
+                f, MASKS + "/instance_ids", where, ndim=3, shape=(T, H, W), what=f"(T, H, W) = {(T, H, W)} integer"
+            )
             if not np.issubdtype(ids.dtype, np.integer):
                 raise DemoFileError(f"{where}: {MASKS}/instance_ids has dtype {ids.dtype}; expected an integer type")
             if "id_to_name" not in f[MASKS].attrs:
                 raise DemoFileError(f"{where}: {MASKS} has no 'id_to_name' attribute (JSON {{id: name}})")
-            names = {int(k): v for k, v in json.loads(_str(f[MASKS].attrs["id_to_name"])).items()}
+            names = {int(k): v for k, v in json.loads(attr_str(f[MASKS].attrs["id_to_name"])).items()}
             ids = ids.astype(np.int32)
-        meta = json.loads(_str(f["data"].attrs["meta"])) if "meta" in f["data"].attrs else {}
+        meta = json.loads(attr_str(f["data"].attrs["meta"])) if "meta" in f["data"].attrs else {}
     return HumanDemo(
-        rgb=rgb, depth_m=depth_m, fps=fps, joints_T_world=joints.astype(np.float64), hand_keypoints=kps.astype(np.float64),
-        instance_ids=ids, id_to_name=names, meta=meta, **cfg,
+        rgb=rgb,
+        depth_m=depth_m,
+        fps=fps,
+        joints_T_world=joints.astype(np.float64),
+        hand_keypoints=kps.astype(np.float64),
+        instance_ids=ids,
+        id_to_name=names,
+        meta=meta,
+        **cfg,
     )
 
 
@@ -201,7 +248,7 @@ def read_ground_truth(path: str | Path) -> dict[str, Any]:
         if GROUND_TRUTH not in f:
             raise DemoFileError(f"{where}: no /{GROUND_TRUTH} group (real recordings have none)")
         g = f[GROUND_TRUTH]
-        out: dict[str, Any] = {k: json.loads(_str(v)) for k, v in g.attrs.items() if k != "warning"}
+        out: dict[str, Any] = {k: json.loads(attr_str(v)) for k, v in g.attrs.items() if k != "warning"}
         out.update({k: g[k][()] for k in g.keys()})
     return out
 
@@ -234,31 +281,69 @@ def _get(f: h5py.File, key: str, where: str) -> h5py.Dataset:
     return f[key]
 
 
-def _dataset(f, key, where, ndim, what, dtype=None, last=None, shape=None) -> np.ndarray:
+def read_dataset(
+    f: h5py.File,
+    key: str,
+    where: str,
+    ndim: int,
+    what: str,
+    dtype: Any = None,
+    last: int | None = None,
+    shape: tuple[int, ...] | None = None,
+) -> np.ndarray:
+    """Dataset ``key`` of an open demo file, checked for rank, shape and dtype; ``where`` (the file) and
+    ``what`` (the expected shape and dtype, in words) go into the :class:`DemoFileError` on a mismatch
+    or an unreadable (corrupted) chunk."""
     ds = _get(f, key, where)
-    if ds.ndim != ndim or (last is not None and ds.shape[-1] != last) or (shape is not None and tuple(ds.shape) != tuple(shape)):
+    if (
+        ds.ndim != ndim
+        or (last is not None and ds.shape[-1] != last)
+        or (shape is not None and tuple(ds.shape) != tuple(shape))
+    ):
         raise DemoFileError(f"{where}: {key} has shape {ds.shape}; expected {what}")
     if dtype is not None and ds.dtype != dtype:
         raise DemoFileError(f"{where}: {key} has dtype {ds.dtype}; expected {what}")
-    return ds[()]
+    try:
+        return ds[()]
+    except OSError as e:
+        raise DemoFileError(f"{where}: {key} cannot be read, the file is damaged ({e})") from e
 
 
-def _data_config(f: h5py.File, where: str) -> dict[str, Any]:
+def read_data_config(f: h5py.File, where: str) -> dict[str, Any]:
+    """The camera of an open demo file from ``data.attrs["data_config"]``: fx, fy, cx, cy (pixels, fx and
+    fy positive) and ``T_world_camera`` (4, 4)."""
     if "data" not in f or "data_config" not in f["data"].attrs:
         raise DemoFileError(f"{where}: data attrs has no 'data_config' (camera intrinsics and extrinsics)")
     try:
-        cfg = json.loads(_str(f["data"].attrs["data_config"]))
+        cfg = json.loads(attr_str(f["data"].attrs["data_config"]))
         intr = cfg["intrinsics"]["front_camera"]
         extr = cfg["extrinsics"]["front_camera"]
         T = np.eye(4)
         T[:3, :3] = np.asarray(extr["rotation"], dtype=np.float64).reshape(3, 3)
         T[:3, 3] = np.asarray(extr["translation"], dtype=np.float64).reshape(3)
-        return {"fx": float(intr["fx"]), "fy": float(intr["fy"]), "cx": float(intr["cx"]), "cy": float(intr["cy"]), "T_world_camera": T}
+        out: dict[str, Any] = {
+            "fx": float(intr["fx"]),
+            "fy": float(intr["fy"]),
+            "cx": float(intr["cx"]),
+            "cy": float(intr["cy"]),
+            "T_world_camera": T,
+        }
     except (KeyError, TypeError, ValueError, json.JSONDecodeError) as e:
         raise DemoFileError(
-            f"{where}: data_config must hold intrinsics.front_camera.{{fx,fy,cx,cy}} and extrinsics.front_camera.{{translation[3], rotation[3x3]}}: {e!r}"
+            f"{where}: data_config must hold intrinsics.front_camera.{{fx,fy,cx,cy}} and "
+            f"extrinsics.front_camera.{{translation[3], rotation[3x3]}}: {e!r}"
         ) from e
+    for k in ("fx", "fy"):
+        if not (np.isfinite(out[k]) and out[k] > 0):
+            raise DemoFileError(
+                f"{where}: data_config intrinsics.front_camera.{k} = {out[k]}; expected a positive focal length in "
+                "pixels"
+            )
+    if not np.all(np.isfinite(T)):
+        raise DemoFileError(f"{where}: data_config extrinsics.front_camera contains NaN or inf")
+    return out
 
 
-def _str(v: Any) -> str:
+def attr_str(v: Any) -> str:
+    """An hdf5 string attribute as ``str`` (h5py gives ``bytes`` for some writers)."""
     return v.decode() if isinstance(v, bytes) else str(v)

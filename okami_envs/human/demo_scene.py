@@ -39,40 +39,73 @@ class DemoScene:
         shape: the person's body size.
     """
 
-    def __init__(self, task: type[Task], shape: body_model.BodyShape, instance: str = "default", width: int = DEMO_WIDTH, height: int = DEMO_HEIGHT,
-                 distractors: int = 0, distractor_seed: int = 0) -> None:
+    def __init__(
+        self,
+        task: type[Task],
+        shape: body_model.BodyShape,
+        instance: str = "default",
+        width: int = DEMO_WIDTH,
+        height: int = DEMO_HEIGHT,
+        distractors: int = 0,
+        distractor_seed: int = 0,
+    ) -> None:
         self.task = task(instance=instance)
         self.width, self.height = width, height
         spec = scene.table_scene_spec()
-        spec.worldbody.add_camera(name=DEMO_CAMERA, pos=CAMERA_EYE_M, quat=look_at_quat(CAMERA_EYE_M, CAMERA_TARGET_M), fovy=CAMERA_FOVY_DEG)
+        spec.worldbody.add_camera(
+            name=DEMO_CAMERA, pos=CAMERA_EYE_M, quat=look_at_quat(CAMERA_EYE_M, CAMERA_TARGET_M), fovy=CAMERA_FOVY_DEG
+        )
         self.task.build(spec)
         self.distractors = layout.add_distractors(spec, distractors, np.random.default_rng(distractor_seed))
         self.fps = DEMO_FPS
         hand_scale = shape.height_m / body_model.REFERENCE_HEIGHT_M * shape.arm_scale
         for side in ("left", "right"):
-            # the hand's contact proxy: a mocap box over palm and proximal fingers, in the hand frame (x fingers, y palm normal, z lateral)
+            # the hand's contact proxy: a mocap box over palm and proximal fingers, in the hand frame (x fingers, y
+            # palm normal, z lateral)
             c = spec.worldbody.add_body(name=f"hand_collider_{side}", mocap=True, pos=[0, 0, -1])
             # Thicker than a palm (its front face is the palm surface, the rest extends behind the hand) and,
-            # with priority so its stiff solref is not averaged with the other geom's, a fast push cannot sink through a thin drawer front.
-            c.add_geom(name=f"hand_collider_{side}_palm", type=mujoco.mjtGeom.mjGEOM_BOX, size=np.array([0.06, 0.03, 0.042]) * hand_scale,
-                       pos=np.array([0.06, -0.017, 0.0]) * hand_scale, group=3, rgba=[0, 0, 0, 0], friction=[1.5, 0.01, 0.001], solref=[0.004, 1.0], priority=1)
+            # with priority so its stiff solref is not averaged with the other geom's, a fast push cannot sink through
+            # a thin drawer front.
+            c.add_geom(
+                name=f"hand_collider_{side}_palm",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=np.array([0.06, 0.03, 0.042]) * hand_scale,
+                pos=np.array([0.06, -0.017, 0.0]) * hand_scale,
+                group=3,
+                rgba=[0, 0, 0, 0],
+                friction=[1.5, 0.01, 0.001],
+                solref=[0.004, 1.0],
+                priority=1,
+            )
             for obj in self.task.graspable_objects:
-                spec.add_equality(type=mujoco.mjtEq.mjEQ_WELD, name1=f"hand_collider_{side}", name2=obj, objtype=mujoco.mjtObj.mjOBJ_BODY, active=False,
-                                  name=f"grasp_{side}_{obj}")
+                spec.add_equality(
+                    type=mujoco.mjtEq.mjEQ_WELD,
+                    name1=f"hand_collider_{side}",
+                    name2=obj,
+                    objtype=mujoco.mjtObj.mjOBJ_BODY,
+                    active=False,
+                    name=f"grasp_{side}_{obj}",
+                )
         spec.visual.quality.offsamples = 0
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         objects.catch_grains(self.model, np.zeros(0, dtype=int))
         self.task.bind(self.model)
         self.collider_body = {s: self.model.body(f"hand_collider_{s}").id for s in ("left", "right")}
-        self.weld_id = {(s, o): self.model.equality(f"grasp_{s}_{o}").id for s in ("left", "right") for o in self.task.graspable_objects}
+        self.weld_id = {
+            (s, o): self.model.equality(f"grasp_{s}_{o}").id
+            for s in ("left", "right")
+            for o in self.task.graspable_objects
+        }
         self.shape = shape
         hspec = mujoco.MjSpec()
         body_model.add_human(hspec, shape, pos_m=STAND_POS_M)
         self.human_model = hspec.compile()
         self.human_data = mujoco.MjData(self.human_model)
         mujoco.mj_kinematics(self.human_model, self.human_data)
-        self.instance_names: tuple[str, ...] = ("background", "table", "person") + self.task.object_names + tuple(d["name"] for d in self.distractors)
+        self.instance_names: tuple[str, ...] = (
+            ("background", "table", "person") + self.task.object_names + tuple(d.name for d in self.distractors)
+        )
         body_to_inst = np.zeros(self.model.nbody, dtype=np.int32)
         body_to_inst[self.model.body("table").id] = TABLE_ID
         for inst, name in enumerate(self.instance_names[3:], start=3):
@@ -95,7 +128,13 @@ class DemoScene:
     def render(self, depth: bool = True, segmentation: bool = True) -> dict[str, np.ndarray]:
         """RGB (and depth in metres, instance ids) of the tripod camera, the person included."""
         return self._renderer.render(
-            self.data, DEMO_CAMERA, self.width, self.height, depth=depth, segmentation=segmentation, extra=[(self.human_model, self.human_data, PERSON_ID)]
+            self.data,
+            DEMO_CAMERA,
+            self.width,
+            self.height,
+            depth=depth,
+            segmentation=segmentation,
+            extra=[(self.human_model, self.human_data, PERSON_ID)],
         )
 
     def human_joint_poses(self) -> np.ndarray:

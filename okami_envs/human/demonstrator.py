@@ -16,12 +16,12 @@ import numpy as np
 from tqdm import tqdm
 
 from okami_envs import scene as okami_scene
-from okami_envs.geometry import min_jerk
+from okami_envs.geometry import hand_frame, min_jerk
 from okami_envs.human import body_model, skeleton
 from okami_envs.human.demo_file import HumanDemo
 from okami_envs.human.okami_release import hand_keypoints_from_joints
 from okami_envs.human.pose import HumanPoser
-from okami_envs.human.subgoals import Subgoal, hand_frame
+from okami_envs.tasks.subgoals import Subgoal
 
 REST_WRIST_M = {"left": np.array([-0.44, 0.26, 1.22]), "right": np.array([-0.44, -0.26, 1.22])}
 """Where the idle hands rest: in front of the body, just above the table's front edge."""
@@ -41,7 +41,9 @@ class Demonstrator:
 PRESETS: dict[int, Demonstrator] = {
     1: Demonstrator("1: 1.72 m, normal speed", body_model.BodyShape(1.72), 1.0),
     2: Demonstrator("2: 1.58 m, 40% faster", body_model.BodyShape(1.58, arm_scale=0.97), 1.4),
-    3: Demonstrator("3: 1.90 m, long arms, deliberate", body_model.BodyShape(1.90, arm_scale=1.05, leg_scale=1.03), 0.85),
+    3: Demonstrator(
+        "3: 1.90 m, long arms, deliberate", body_model.BodyShape(1.90, arm_scale=1.05, leg_scale=1.03), 0.85
+    ),
 }
 
 
@@ -72,7 +74,7 @@ class Recorder:
         self.lean = 0.0
         self.frames: list[dict[str, np.ndarray]] = []
         self.joints: list[np.ndarray] = []
-        tracked_names = list(scene.task.object_names) + [d["name"] for d in scene.distractors]
+        tracked_names = list(scene.task.object_names) + [d.name for d in scene.distractors]
         self._tracked = np.concatenate([okami_scene.bodies_of(scene.model, n) for n in tracked_names])
         self.object_pos: list[np.ndarray] = []
         self.welds: dict[tuple[str, str], int] = {}
@@ -96,7 +98,10 @@ class Recorder:
             self.poser.set_lean(lean)
             if self.poser.set_arm(side, wrist, R) < 1e-4:
                 return float(lean)
-        raise RuntimeError(f"{self.dem.name}: {side} wrist target {np.round(wrist, 3)} out of reach even leaning {np.rad2deg(MAX_LEAN_RAD):.0f}°")
+        raise RuntimeError(
+            f"{self.dem.name}: {side} wrist target {np.round(wrist, 3)} out of reach even leaning "
+            f"{np.rad2deg(MAX_LEAN_RAD):.0f}°"
+        )
 
     # --- physics ----------------------------------------------------------------------------------
     def _collider_pose(self, side: str) -> tuple[np.ndarray, np.ndarray]:
@@ -162,7 +167,13 @@ class Recorder:
             self.scene.data.mocap_pos[mid], self.scene.data.mocap_quat[mid] = self._collider_pose(s)
         steps: list[dict] = []
         total = int(sum((g.duration_s / self.dem.speed + g.pause_s) * fps for g in script) + 2 * settle_s * fps)
-        bar = tqdm(total=total, desc=f"demonstrator {self.dem.name}", unit="frame", disable=not self.show_progress or None, leave=False)
+        bar = tqdm(
+            total=total,
+            desc=f"demonstrator {self.dem.name}",
+            unit="frame",
+            disable=not self.show_progress or None,
+            leave=False,
+        )
         for _ in range(int(settle_s * fps)):
             start = {s: self._collider_pose(s) for s in ("left", "right")}
             self._advance(dt, start)
@@ -176,15 +187,19 @@ class Recorder:
             shape0 = self.shape[g.side]
             n = max(1, int(round(g.duration_s / self.dem.speed * fps)))
             for k in range(1, n + 1):
-                s = float(min_jerk(k / n))
+                prog = float(min_jerk(k / n))
                 start = {sd: self._collider_pose(sd) for sd in ("left", "right")}
-                self.wrist[g.side] = (1 - s) * w0 + s * g.wrist_pos_m
-                self.R[g.side] = _slerp_R(R0, g.R_world_hand, s)
-                self.lean = (1 - s) * lean0 + s * lean1
+                self.wrist[g.side] = (1 - prog) * w0 + prog * g.wrist_pos_m
+                self.R[g.side] = _slerp_R(R0, g.R_world_hand, prog)
+                self.lean = (1 - prog) * lean0 + prog * lean1
                 if g.hand_shape == shape0[0]:
-                    self.shape[g.side] = (g.hand_shape, shape0[1] + s * (1.0 - shape0[1]))
+                    self.shape[g.side] = (g.hand_shape, shape0[1] + prog * (1.0 - shape0[1]))
                 else:  # open the old shape, then close into the new one
-                    self.shape[g.side] = (shape0[0], shape0[1] * (1 - min(1.0, 2 * s))) if s < 0.5 else (g.hand_shape, 2 * s - 1)
+                    self.shape[g.side] = (
+                        (shape0[0], shape0[1] * (1 - min(1.0, 2 * prog)))
+                        if prog < 0.5
+                        else (g.hand_shape, 2 * prog - 1)
+                    )
                 self._pose()
                 self._advance(dt, start)
                 self._record_frame()
@@ -198,8 +213,17 @@ class Recorder:
                 self._advance(dt, start)
                 self._record_frame()
                 bar.update()
-            steps.append({"kind": g.kind, "segment": g.segment, "side": g.side, "target": g.target, "reference": g.reference,
-                          "start_frame": first, "end_frame": len(self.frames) - 1})
+            steps.append(
+                {
+                    "kind": g.kind,
+                    "segment": g.segment,
+                    "side": g.side,
+                    "target": g.target,
+                    "reference": g.reference,
+                    "start_frame": first,
+                    "end_frame": len(self.frames) - 1,
+                }
+            )
         for _ in range(int(settle_s * fps)):
             start = {s: self._collider_pose(s) for s in ("left", "right")}
             self._advance(dt, start)
@@ -208,7 +232,12 @@ class Recorder:
         bar.close()
         traj = np.stack(self.object_pos)  # (T, n_bodies, 3)
         gt: dict = {"steps": steps}
-        gt.update({f"traj_{self.scene.model.body(b).name}": traj[:, k].astype(np.float32) for k, b in enumerate(self._tracked)})
+        gt.update(
+            {
+                f"traj_{self.scene.model.body(b).name}": traj[:, k].astype(np.float32)
+                for k, b in enumerate(self._tracked)
+            }
+        )
         return self._demo(), gt
 
     def _demo(self) -> HumanDemo:
@@ -217,8 +246,14 @@ class Recorder:
         return HumanDemo(
             rgb=np.stack([f["rgb"] for f in self.frames]),
             depth_m=np.stack([f["depth"] for f in self.frames]),
-            fx=cam.fx, fy=cam.fy, cx=cam.cx, cy=cam.cy, T_world_camera=cam.T_world_camera, fps=float(self.scene.fps),
-            joints_T_world=joints, hand_keypoints=hand_keypoints_from_joints(joints),
+            fx=cam.fx,
+            fy=cam.fy,
+            cx=cam.cx,
+            cy=cam.cy,
+            T_world_camera=cam.T_world_camera,
+            fps=float(self.scene.fps),
+            joints_T_world=joints,
+            hand_keypoints=hand_keypoints_from_joints(joints),
             instance_ids=np.stack([f["segmentation"] for f in self.frames]),
             id_to_name=dict(enumerate(self.scene.instance_names)),
             meta={"source": "synthetic", "task": self.scene.task.name, "demonstrator": self.dem.name},

@@ -20,7 +20,9 @@ FINGER_M: float = 0.005  # extra per-frame jitter of finger joints (σ, metres)
 LAG_ALPHA: float = 0.5  # exponential smoothing weight of the new frame (1 = no lag) at level 1
 
 
-def apply_reconstruction_noise(joints_T_world: np.ndarray, level: float, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def apply_reconstruction_noise(
+    joints_T_world: np.ndarray, level: float, seed: int = 0
+) -> tuple[np.ndarray, np.ndarray]:
     """Noisy copy of a (T, 52, 4, 4) joint track and its (T, 2, 21, 3) MANO keypoints."""
     if level < 0:
         raise ValueError(f"noise level must be ≥ 0, got {level}")

@@ -19,7 +19,7 @@ import h5py
 import numpy as np
 
 from okami_envs.human import skeleton
-from okami_envs.human.demo_file import OBS, DemoFileError, HumanDemo, _data_config, _dataset, _str
+from okami_envs.human.demo_file import OBS, DemoFileError, HumanDemo, attr_str, read_data_config, read_dataset
 
 TIP_RATIO: float = 0.8
 """Distal-phalanx-to-fingertip length as a fraction of the middle-to-distal joint distance."""
@@ -51,10 +51,16 @@ def joints_from_smplh_traj(frames: list[dict[str, Any]], where: str = "smplh_tra
         except (KeyError, TypeError) as e:
             raise DemoFileError(f"{where}: frame {t} lacks body/left_fingers/right_fingers ({e!r})") from e
         if body.shape[-2:] != (4, 4) or body.shape[0] < 22 or lf.shape != (15, 4, 4) or rf.shape != (15, 4, 4):
-            raise DemoFileError(f"{where}: frame {t}: expected body (≥22, 4, 4), fingers (15, 4, 4); got {body.shape}, {lf.shape}, {rf.shape}")
+            raise DemoFileError(
+                f"{where}: frame {t}: expected body (≥22, 4, 4), fingers (15, 4, 4); got {body.shape}, {lf.shape}, "
+                f"{rf.shape}"
+            )
         joints = np.tile(np.eye(4), (skeleton.N_SMPLH_JOINTS, 1, 1))
         joints[:22] = body[:22]
-        for fingers, side, offset in ((lf, "left", skeleton.LEFT_HAND_OFFSET), (rf, "right", skeleton.RIGHT_HAND_OFFSET)):
+        for fingers, side, offset in (
+            (lf, "left", skeleton.LEFT_HAND_OFFSET),
+            (rf, "right", skeleton.RIGHT_HAND_OFFSET),
+        ):
             joints[offset : offset + 15] = body[skeleton.SMPLH_JOINTS.index(f"{side}_wrist")] @ fingers
         out.append(joints)
     return np.stack(out)
@@ -67,14 +73,22 @@ def load_smplh_traj(path: str | Path) -> list[dict[str, Any]]:
     path = Path(path)
     if path.suffix == ".npz":
         z = np.load(path)
-        return [{"body": z["body"][t], "left_fingers": z["left_fingers"][t], "right_fingers": z["right_fingers"][t]} for t in range(len(z["body"]))]
+        return [
+            {"body": z["body"][t], "left_fingers": z["left_fingers"][t], "right_fingers": z["right_fingers"][t]}
+            for t in range(len(z["body"]))
+        ]
     if path.suffix == ".npy":
         return list(np.load(path, allow_pickle=True))
     with open(path, "rb") as f:
         return list(pickle.load(f))
 
 
-def load_okami_release(rgbd_path: str | Path, smplh_traj: str | Path | list[dict[str, Any]], fps: float = 30.0, depth_units: str | None = None) -> HumanDemo:
+def load_okami_release(
+    rgbd_path: str | Path,
+    smplh_traj: str | Path | list[dict[str, Any]],
+    fps: float = 30.0,
+    depth_units: str | None = None,
+) -> HumanDemo:
     """Build a :class:`HumanDemo` from the release's RGB-D hdf5 and its smplh_traj.
 
     Args:
@@ -84,14 +98,25 @@ def load_okami_release(rgbd_path: str | Path, smplh_traj: str | Path | list[dict
     where = str(rgbd_path)
     frames = smplh_traj if isinstance(smplh_traj, list) else load_smplh_traj(smplh_traj)
     with h5py.File(rgbd_path, "r") as f:
-        rgb = _dataset(f, OBS + "/agentview_rgb", where, ndim=4, dtype=np.uint8, last=3, what="(T, H, W, 3) uint8")
-        depth = _dataset(f, OBS + "/agentview_depth", where, ndim=3, shape=rgb.shape[:3], what=f"(T, H, W) = {rgb.shape[:3]}")
-        units = depth_units or (_str(f[OBS + "/agentview_depth"].attrs["units"]) if "units" in f[OBS + "/agentview_depth"].attrs else ("mm" if np.issubdtype(depth.dtype, np.integer) else "m"))
-        cfg = _data_config(f, where)
+        rgb = read_dataset(f, OBS + "/agentview_rgb", where, ndim=4, dtype=np.uint8, last=3, what="(T, H, W, 3) uint8")
+        depth = read_dataset(
+            f, OBS + "/agentview_depth", where, ndim=3, shape=rgb.shape[:3], what=f"(T, H, W) = {rgb.shape[:3]}"
+        )
+        units = depth_units or (
+            attr_str(f[OBS + "/agentview_depth"].attrs["units"])
+            if "units" in f[OBS + "/agentview_depth"].attrs
+            else ("mm" if np.issubdtype(depth.dtype, np.integer) else "m")
+        )
+        cfg = read_data_config(f, where)
     if len(frames) != rgb.shape[0]:
         raise DemoFileError(f"{where}: the video has {rgb.shape[0]} frames but the smplh_traj has {len(frames)}")
     joints = joints_from_smplh_traj(frames)
     return HumanDemo(
-        rgb=rgb, depth_m=depth.astype(np.float32) * (1e-3 if units == "mm" else 1.0), fps=fps, joints_T_world=joints,
-        hand_keypoints=hand_keypoints_from_joints(joints), meta={"source": "okami_release"}, **cfg,
+        rgb=rgb,
+        depth_m=depth.astype(np.float32) * (1e-3 if units == "mm" else 1.0),
+        fps=fps,
+        joints_T_world=joints,
+        hand_keypoints=hand_keypoints_from_joints(joints),
+        meta={"source": "okami_release"},
+        **cfg,
     )

@@ -12,7 +12,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from okami_envs.geometry import rotation_about
+from okami_envs.geometry import hand_frame, mat_to_quat, rotation_about
 from okami_envs.human import skeleton
 
 FINGERS = ("index", "middle", "ring", "pinky")
@@ -21,16 +21,16 @@ HAND_SHAPES: dict[str, dict[str, tuple[float, float, float]]] = {
     "open": {f: (0.0, 0.0, 0.0) for f in FINGERS} | {"thumb": (0.0, 0.0, 0.0)},
     "flat": {f: (0.05, 0.05, 0.05) for f in FINGERS} | {"thumb": (0.3, 0.1, 0.1)},
     "power": {f: (1.2, 1.3, 0.9) for f in FINGERS} | {"thumb": (1.0, 0.6, 0.6)},
-    "pinch": {"index": (0.8, 0.7, 0.5), "middle": (0.5, 0.4, 0.3), "ring": (0.4, 0.3, 0.2), "pinky": (0.4, 0.3, 0.2), "thumb": (1.0, 0.5, 0.4)},
+    "pinch": {
+        "index": (0.8, 0.7, 0.5),
+        "middle": (0.5, 0.4, 0.3),
+        "ring": (0.4, 0.3, 0.2),
+        "pinky": (0.4, 0.3, 0.2),
+        "thumb": (1.0, 0.5, 0.4),
+    },
     "fist": {f: (1.5, 1.6, 1.2) for f in FINGERS} | {"thumb": (1.2, 0.9, 0.8)},
 }
 """Named hand shapes: open (pre-grasp), flat (pushing), power (wrap a bottle), pinch, fist."""
-
-
-def _quat(R: np.ndarray) -> np.ndarray:
-    q = np.zeros(4)
-    mujoco.mju_mat2Quat(q, np.ascontiguousarray(R).ravel())
-    return q
 
 
 class HumanPoser:
@@ -39,7 +39,9 @@ class HumanPoser:
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, prefix: str = "human_") -> None:
         self.model, self.data, self.prefix = model, data, prefix
         self._bid = {j: model.body(prefix + j).id for j in skeleton.SMPLH_JOINTS}
-        self._qadr = {j: int(model.jnt_qposadr[model.body_jntadr[self._bid[j]]]) for j in skeleton.SMPLH_JOINTS if j != "pelvis"}
+        self._qadr = {
+            j: int(model.jnt_qposadr[model.body_jntadr[self._bid[j]]]) for j in skeleton.SMPLH_JOINTS if j != "pelvis"
+        }
         off = lambda j: model.body_pos[self._bid[j]].copy()  # noqa: E731
         self.upper_arm_m = {s: float(np.linalg.norm(off(f"{s}_elbow"))) for s in ("left", "right")}
         self.forearm_m = {s: float(np.linalg.norm(off(f"{s}_wrist"))) for s in ("left", "right")}
@@ -56,7 +58,7 @@ class HumanPoser:
         mujoco.mju_quat2Mat(R_rest, self.model.body_quat[self._bid[joint]])
         R_parent = self.data.xmat[parent].reshape(3, 3) @ R_rest.reshape(3, 3)
         a = self._qadr[joint]
-        self.data.qpos[a : a + 4] = _quat(R_parent.T @ R_world)
+        self.data.qpos[a : a + 4] = mat_to_quat(R_parent.T @ R_world)
         mujoco.mj_kinematics(self.model, self.data)
 
     def set_lean(self, pitch_rad: float) -> None:
@@ -64,7 +66,7 @@ class HumanPoser:
         forward; arms must be set again afterwards."""
         sign = 1.0  # +pitch bends towards the person's +x (forward)
         a = self._qadr["spine1"]
-        self.data.qpos[a : a + 4] = _quat(rotation_about(np.array([0.0, 1.0, 0.0]), sign * pitch_rad))
+        self.data.qpos[a : a + 4] = mat_to_quat(rotation_about(np.array([0.0, 1.0, 0.0]), sign * pitch_rad))
         mujoco.mj_kinematics(self.model, self.data)
 
     def joint_pos(self, joint: str) -> np.ndarray:
@@ -113,8 +115,7 @@ class HumanPoser:
     @staticmethod
     def _rest_hand_frame(side: str) -> np.ndarray:
         """The hand frame in the wrist body's own axes: T-pose fingers ±y, normal -z, lateral = fingers × normal."""
-        f0, n0 = np.array([0.0, 1.0 if side == "left" else -1.0, 0.0]), np.array([0.0, 0.0, -1.0])
-        return np.stack([f0, n0, np.cross(f0, n0)], axis=1)
+        return hand_frame(np.array([0.0, 1.0 if side == "left" else -1.0, 0.0]), np.array([0.0, 0.0, -1.0]))
 
     def _hand_body_R(self, side: str, R_world_hand: np.ndarray) -> np.ndarray:
         """World rotation of the wrist body for a hand frame."""
@@ -124,7 +125,9 @@ class HumanPoser:
         """Current ``R_world_hand`` (columns fingers, normal, lateral)."""
         return self._world_R(f"{side}_wrist") @ self._rest_hand_frame(side)
 
-    def set_hand_shape(self, side: str, shape: str | dict[str, tuple[float, float, float]], amount: float = 1.0) -> None:
+    def set_hand_shape(
+        self, side: str, shape: str | dict[str, tuple[float, float, float]], amount: float = 1.0
+    ) -> None:
         """Curl the fingers of ``side`` into a named shape (see ``HAND_SHAPES``), ``amount`` ∈ [0, 1] of the way."""
         if isinstance(shape, str):
             if shape not in HAND_SHAPES:
@@ -136,8 +139,15 @@ class HumanPoser:
                 a = self._qadr[f"{side}_{finger}{k}"]
                 th = amount * ang
                 if finger == "thumb" and k == 1:  # opposition: swing the thumb under the palm towards the fingers
-                    q = _quat(rotation_about(np.array([0.0, 0.0, -sign]), 0.6 * th) @ rotation_about(np.array([sign, 0.0, 0.0]), -0.6 * th))
+                    q = mat_to_quat(
+                        rotation_about(np.array([0.0, 0.0, -sign]), 0.6 * th)
+                        @ rotation_about(np.array([sign, 0.0, 0.0]), -0.6 * th)
+                    )
                 else:  # flexion towards the palm (-z in the hand's rest frame)
-                    q = _quat(rotation_about(np.array([sign, 0.0, 0.0]), -th * sign * sign) if finger != "thumb" else rotation_about(np.array([0.0, 0.0, -sign]), th))
+                    q = mat_to_quat(
+                        rotation_about(np.array([sign, 0.0, 0.0]), -th * sign * sign)
+                        if finger != "thumb"
+                        else rotation_about(np.array([0.0, 0.0, -sign]), th)
+                    )
                 self.data.qpos[a : a + 4] = q
         mujoco.mj_kinematics(self.model, self.data)

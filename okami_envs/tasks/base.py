@@ -1,20 +1,22 @@
 """What every task provides to :class:`okami_envs.env.OkamiEnv`.
 
 A task file owns its scene (objects added to the ``MjSpec``), its placement ranges, its success check
-and metrics, and its interaction points (where a hand must go: grasp or push points). Later it also
-owns the human demonstration script for the task.
+and metrics, its interaction points (where a hand must go: grasp or push points) and the human
+demonstration script for the task (:mod:`okami_envs.tasks.subgoals`). ``okami_envs.human`` builds on
+the tasks, never the other way round.
 """
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Protocol
 
 import mujoco
 import numpy as np
 
 from okami_envs.robot import side_of
+from okami_envs.tasks.subgoals import Subgoal
 
 
 @dataclass(frozen=True)
@@ -35,15 +37,16 @@ class Placement:
         return xy, float(rng.uniform(*self.yaw_range_rad))
 
 
-def yaw_quat(yaw_rad: float) -> np.ndarray:
-    """Quaternion (w, x, y, z) of a rotation about world z."""
-    return np.array([np.cos(yaw_rad / 2), 0.0, 0.0, np.sin(yaw_rad / 2)])
+class DemoSceneView(Protocol):
+    """What a task's demonstration script reads of a laid-out human-demo scene
+    (:class:`okami_envs.human.demo_scene.DemoScene`): its MuJoCo model and state, and the person's pose."""
 
+    model: mujoco.MjModel
+    data: mujoco.MjData
 
-def quat_to_mat(quat_wxyz: np.ndarray) -> np.ndarray:
-    mat = np.zeros(9)
-    mujoco.mju_quat2Mat(mat, np.asarray(quat_wxyz, dtype=np.float64))
-    return mat.reshape(3, 3)
+    def human_joint_poses(self) -> np.ndarray:
+        """(52, 4, 4) the person's SMPL-H joint poses in the world frame."""
+        ...
 
 
 class Task(ABC):
@@ -52,8 +55,9 @@ class Task(ABC):
     name: ClassVar[str]
     env_id: ClassVar[str]
     max_episode_steps: ClassVar[int]
-    instances: ClassVar[dict[str, dict[str, Any]]]
-    """Object variations selectable with ``instance=``: name → parameters. Must contain 'default'."""
+    instances: ClassVar[dict[str, Any]]
+    """Object variations selectable with ``instance=``: name → the task's frozen instance dataclass. Must
+    contain 'default'."""
     graspable_objects: ClassVar[tuple[str, ...]] = ()
     """Free objects a human demonstrator may pick up (they follow the hand through a weld)."""
 
@@ -61,7 +65,7 @@ class Task(ABC):
         if instance not in self.instances:
             raise ValueError(f"unknown instance {instance!r} for {self.env_id}; valid: {sorted(self.instances)}")
         self.instance = instance
-        self.params: dict[str, Any] = self.instances[instance]
+        self.params: Any = self.instances[instance]
 
     # --- scene -----------------------------------------------------------------------------------
     @property
@@ -81,7 +85,7 @@ class Task(ABC):
         """Look up ids in the compiled model. Called once after compile."""
         self.model = model
 
-    def reset(self, model: mujoco.MjModel, data: mujoco.MjData, rng: np.random.Generator) -> None:
+    def reset(self, model: mujoco.MjModel, data: mujoco.MjData, rng: np.random.Generator) -> None:  # noqa: B027 (a hook; no-op default)
         """Task-specific state after objects are placed (e.g. the drawer's opening, grains in the bottle)."""
 
     # --- scoring ---------------------------------------------------------------------------------
@@ -102,9 +106,9 @@ class Task(ABC):
         one on the point's side of the robot (world y < 0 is the robot's right)."""
         return {name: side_of(p) for name, p in points.items()}
 
-    def human_demo_script(self, scene) -> list:
-        """The person's demonstration as a list of :class:`okami_envs.human.subgoals.Subgoal`, relative to
-        the objects of the laid-out ``scene`` (a :class:`okami_envs.human.demo_scene.DemoScene`)."""
+    def human_demo_script(self, scene: DemoSceneView) -> list[Subgoal]:
+        """The person's demonstration as a list of :class:`~okami_envs.tasks.subgoals.Subgoal`, relative to
+        the objects of the laid-out ``scene``."""
         raise NotImplementedError(f"{self.env_id} has no human demonstration script yet")
 
     def extra_state(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:

@@ -8,41 +8,63 @@ check: within 6 cm of closed).
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from dataclasses import dataclass
+from typing import ClassVar
 
 import mujoco
 import numpy as np
 
 from okami_envs import objects
+from okami_envs.geometry import hand_frame
 from okami_envs.robot import side_of
-from okami_envs.tasks.base import Placement, Task
+from okami_envs.tasks.base import DemoSceneView, Placement, Task
+from okami_envs.tasks.subgoals import Subgoal
 
 CLOSED_TOL_M: float = 0.01
 OKAMI_CLOSED_TOL_M: float = 0.06
 OPEN_RANGE_M: tuple[float, float] = (0.10, 0.16)
 
 
+@dataclass(frozen=True)
+class DrawerInstance:
+    """One object variation of the task: the cabinet's size and its body's and drawer's colours (RGBA)."""
+
+    size: objects.CabinetSize
+    body_rgba: objects.Rgba
+    drawer_rgba: objects.Rgba
+
+
 class DrawerTask(Task):
     name = "drawer"
     env_id = "OkamiDrawer-v0"
     max_episode_steps = 200  # 10 s at 20 Hz
-    instances: ClassVar[dict[str, dict[str, Any]]] = {
-        "default": {"size": objects.CabinetSize(0.30, 0.22, 0.18), "body": (0.82, 0.78, 0.7, 1), "drawer": (0.55, 0.38, 0.22, 1)},
-        "small_white": {"size": objects.CabinetSize(0.26, 0.20, 0.16), "body": (0.95, 0.95, 0.95, 1), "drawer": (0.3, 0.5, 0.75, 1)},
-        "wide_dark": {"size": objects.CabinetSize(0.38, 0.24, 0.20), "body": (0.25, 0.22, 0.2, 1), "drawer": (0.7, 0.25, 0.2, 1)},
-        "tall_green": {"size": objects.CabinetSize(0.30, 0.22, 0.22), "body": (0.35, 0.55, 0.35, 1), "drawer": (0.9, 0.85, 0.5, 1)},
+    instances: ClassVar[dict[str, DrawerInstance]] = {
+        "default": DrawerInstance(objects.CabinetSize(0.30, 0.22, 0.18), (0.82, 0.78, 0.7, 1), (0.55, 0.38, 0.22, 1)),
+        "small_white": DrawerInstance(
+            objects.CabinetSize(0.26, 0.20, 0.16), (0.95, 0.95, 0.95, 1), (0.3, 0.5, 0.75, 1)
+        ),
+        "wide_dark": DrawerInstance(objects.CabinetSize(0.38, 0.24, 0.20), (0.25, 0.22, 0.2, 1), (0.7, 0.25, 0.2, 1)),
+        "tall_green": DrawerInstance(objects.CabinetSize(0.30, 0.22, 0.22), (0.35, 0.55, 0.35, 1), (0.9, 0.85, 0.5, 1)),
     }
+    params: DrawerInstance
     object_names = ("cabinet",)
 
     def build(self, spec: mujoco.MjSpec) -> None:
         p = self.params
-        objects.add_cabinet(spec, "cabinet", p["size"], p["body"], p["drawer"], (0.15, 0.15, 0.15, 1))
+        objects.add_cabinet(spec, "cabinet", p.size, p.body_rgba, p.drawer_rgba, (0.15, 0.15, 0.15, 1))
 
     def placements(self) -> dict[str, Placement]:
         """The cabinet's front faces the robot (yaw π ± 15°); the closed drawer front lies 22–32 cm
         ahead of the table's front edge (x ∈ [-0.18, -0.08] m), the cabinet centre ±15 cm sideways."""
-        d = self.params["size"].depth_m
-        return {"cabinet": Placement(x_range_m=(-0.18 + d / 2, -0.08 + d / 2), y_range_m=(-0.15, 0.15), yaw_range_rad=(np.pi - 0.26, np.pi + 0.26), radius_m=0.5 * np.hypot(self.params["size"].width_m, d) + 0.08)}
+        d = self.params.size.depth_m
+        return {
+            "cabinet": Placement(
+                x_range_m=(-0.18 + d / 2, -0.08 + d / 2),
+                y_range_m=(-0.15, 0.15),
+                yaw_range_rad=(np.pi - 0.26, np.pi + 0.26),
+                radius_m=0.5 * np.hypot(self.params.size.width_m, d) + 0.08,
+            )
+        }
 
     def bind(self, model: mujoco.MjModel) -> None:
         super().bind(model)
@@ -75,10 +97,9 @@ class DrawerTask(Task):
         axis = data.xmat[self._cabinet_body].reshape(3, 3)[:, 0]
         return {"cabinet/push_start": front, "cabinet/push_end": front - axis * self.drawer_open_m(data)}
 
-    def human_demo_script(self, scene) -> list:
+    def human_demo_script(self, scene: DemoSceneView) -> list[Subgoal]:
         """Reach in front of the open drawer with a flat hand (fingers up, palm to the drawer), push it
         shut, take the hand back. The hand on the cabinet's side does it."""
-        from okami_envs.human.subgoals import Subgoal, hand_frame
 
         pts = self.interaction_points(scene.model, scene.data)
         start, end = pts["cabinet/push_start"], pts["cabinet/push_end"]
@@ -100,4 +121,4 @@ class DrawerTask(Task):
         ]
 
     def extra_state(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
-        return np.array([data.qpos[self._slide_qpos]]) if hasattr(self, "_slide_qpos") else np.zeros(1)
+        return np.array([data.qpos[self._slide_qpos]])

@@ -1,7 +1,8 @@
 """What a task's human demonstration script is made of: subgoals for one hand, relative to objects.
 
 A task file's ``human_demo_script(scene)`` reads the object poses of a laid-out
-:class:`~okami_envs.human.demo_scene.DemoScene` and returns a list of :class:`Subgoal`; the
+:class:`~okami_envs.human.demo_scene.DemoScene` (seen through :class:`~okami_envs.tasks.base.DemoSceneView`) and
+returns a list of :class:`Subgoal`; the
 demonstrator executes them with human-like timing. Kinds: reach, grasp, transport, tilt, push,
 release, hold. Each subgoal also says which OKAMI plan segment it belongs to (reach / manipulation /
 release) and its target and reference objects — the ground truth that plan generation is scored on.
@@ -46,13 +47,3 @@ class Subgoal:
             raise ValueError(f"unknown segment {self.segment!r}; valid: {SEGMENTS}")
         if self.side not in ("left", "right"):
             raise ValueError(f"side must be 'left' or 'right', got {self.side!r}")
-
-
-def hand_frame(fingers: np.ndarray, normal: np.ndarray) -> np.ndarray:
-    """``R_world_hand`` from a fingers direction and a palm normal (made orthogonal to the fingers)."""
-    f = np.asarray(fingers, dtype=np.float64)
-    f = f / np.linalg.norm(f)
-    n = np.asarray(normal, dtype=np.float64)
-    n = n - f * (n @ f)
-    n = n / np.linalg.norm(n)
-    return np.stack([f, n, np.cross(f, n)], axis=1)
