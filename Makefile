@@ -5,7 +5,7 @@ export UV_PYTHON_DOWNLOADS := never
 export MUJOCO_GL := egl
 UV := $(PY) -m uv
 
-.PHONY: setup demo test test-all bench clean
+.PHONY: setup demo test test-all lint bench clean
 
 setup:  ## create .venv from uv.lock (bootstraps uv with pip if missing)
 	@$(UV) --version >/dev/null 2>&1 || $(PY) -m pip install --quiet uv
@@ -14,10 +14,15 @@ setup:  ## create .venv from uv.lock (bootstraps uv with pip if missing)
 demo: setup  ## the main job on the bundled default: imitate the bundled drawer demo on 50 layouts
 	.venv/bin/okami-imitate --task drawer --video out/demo/drawer.mp4 --json out/demo/drawer.json
 
-test: setup  ## fast tier plus small end-to-end cases (what CI runs)
+test: setup lint  ## lint, types, then the fast tier plus small end-to-end cases (what CI runs)
 	.venv/bin/python -m pytest -m "not slow" -q
 
-test-all: setup  ## every test, slow end-to-end ones included
+lint: setup  ## ruff (lint + format check) and mypy on the packages
+	.venv/bin/ruff check .
+	.venv/bin/ruff format --check .
+	.venv/bin/mypy
+
+test-all: setup lint  ## every test, slow end-to-end ones included
 	.venv/bin/python -m pytest -q
 
 bench: setup
@@ -25,6 +30,7 @@ bench: setup
 	.venv/bin/python benchmarks/plan_accuracy.py
 	.venv/bin/python benchmarks/expert_ik_speed.py
 	.venv/bin/python benchmarks/localization_accuracy.py
+	.venv/bin/python benchmarks/trivial_policies.py
 
 clean:
 	rm -rf out .pytest_cache

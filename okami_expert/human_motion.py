@@ -81,7 +81,8 @@ def speed_m_s(pos_m: np.ndarray, fps: float) -> np.ndarray:
 
 
 def angular_speed_rad_s(R: np.ndarray, fps: float) -> np.ndarray:
-    """(T, ...) angular speed of a (T, ..., 3, 3) rotation track, rad/s (central: mean of the two neighbouring steps)."""
+    """(T, ...) angular speed of a (T, ..., 3, 3) rotation track, rad/s (central: the mean of the two
+    neighbouring steps)."""
     if R.shape[0] < 2:
         return np.zeros(R.shape[:-2])
     rel = np.swapaxes(R[:-1], -1, -2) @ R[1:]

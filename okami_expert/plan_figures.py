@@ -28,9 +28,19 @@ def speed_plot(plan: Plan, path: str | Path) -> Path:
     t = np.arange(hs.shape[0]) / fps
     fig, ax = plt.subplots(figsize=(10, 3.6), dpi=110)
     for s in plan.steps:
-        ax.axvspan(s.start_frame / fps, (s.end_frame + 1) / fps, color=SEGMENT_COLOURS[s.segment_type], alpha=0.12, lw=0)
+        ax.axvspan(
+            s.start_frame / fps, (s.end_frame + 1) / fps, color=SEGMENT_COLOURS[s.segment_type], alpha=0.12, lw=0
+        )
         label = f"{s.segment_type}\n{s.target_object}" + (f"→{s.reference_object}" if s.reference_object else "")
-        ax.text((s.start_frame + s.end_frame) / 2 / fps, 1.0, label, transform=ax.get_xaxis_transform(), ha="center", va="top", fontsize=7)
+        ax.text(
+            (s.start_frame + s.end_frame) / 2 / fps,
+            1.0,
+            label,
+            transform=ax.get_xaxis_transform(),
+            ha="center",
+            va="top",
+            fontsize=7,
+        )
     for k in plan.keyframes[1:]:
         ax.axvline(k / fps, color="k", lw=1, ls="--")
     ax.plot(t, hs[:, 0], lw=1.2, label="left hand")
@@ -73,7 +83,13 @@ def contact_sheet(plan: Plan, demo: HumanDemo, path: str | Path, scale: int = 2)
                     _overlay(img, demo.instance_ids[f] == ids[s.reference_object], REFERENCE_RGB)
             img = cv2.resize(img, None, fx=scale, fy=scale, interpolation=cv2.INTER_NEAREST)
             ref = f" -> {s.reference_object} ({s.relation})" if s.reference_object else ""
-            for k, line in enumerate((f"step {i} {when}: frame {f}", f"{s.segment_type}, {s.moving_arm} arm", f"target {s.target_object}{ref}")):
+            for k, line in enumerate(
+                (
+                    f"step {i} {when}: frame {f}",
+                    f"{s.segment_type}, {s.moving_arm} arm",
+                    f"target {s.target_object}{ref}",
+                )
+            ):
                 cv2.putText(img, line, (6, 18 + 18 * k), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 3, cv2.LINE_AA)
                 cv2.putText(img, line, (6, 18 + 18 * k), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1, cv2.LINE_AA)
             tiles.append(img)

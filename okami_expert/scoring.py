@@ -24,8 +24,16 @@ def true_steps(gt: dict[str, Any]) -> list[dict[str, Any]]:
         if out and (out[-1]["segment_type"], out[-1]["target_object"], out[-1]["reference_object"]) == key:
             out[-1]["end_frame"] = s["end_frame"]
         else:
-            out.append({"segment_type": key[0], "target_object": key[1], "reference_object": key[2],
-                        "start_frame": s["start_frame"], "end_frame": s["end_frame"], "moving_arm": s["side"]})
+            out.append(
+                {
+                    "segment_type": key[0],
+                    "target_object": key[1],
+                    "reference_object": key[2],
+                    "start_frame": s["start_frame"],
+                    "end_frame": s["end_frame"],
+                    "moving_arm": s["side"],
+                }
+            )
     return out
 
 
@@ -57,11 +65,13 @@ def score_plan(plan: Plan, gt: dict[str, Any], tolerance: int = 5) -> PlanScore:
             offsets.append(pk[j] - tb[i])
     errors = []
     if len(plan.steps) != len(truth):
-        errors.append(f"{len(plan.steps)} steps, expected {len(truth)}: "
-                      f"{[(s.segment_type, s.target_object, s.reference_object) for s in plan.steps]} vs "
-                      f"{[(s['segment_type'], s['target_object'], s['reference_object']) for s in truth]}")
+        errors.append(
+            f"{len(plan.steps)} steps, expected {len(truth)}: "
+            f"{[(s.segment_type, s.target_object, s.reference_object) for s in plan.steps]} vs "
+            f"{[(s['segment_type'], s['target_object'], s['reference_object']) for s in truth]}"
+        )
     else:
-        for k, (p, t) in enumerate(zip(plan.steps, truth)):
+        for k, (p, t) in enumerate(zip(plan.steps, truth, strict=False)):
             for f in ("segment_type", "target_object", "reference_object", "moving_arm"):
                 if getattr(p, f) != t[f]:
                     errors.append(f"step {k} {f}: {getattr(p, f)!r}, expected {t[f]!r}")

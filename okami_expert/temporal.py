@@ -41,7 +41,8 @@ def pelt_changepoints(signal: np.ndarray, min_size: int, penalty: float) -> list
 
 
 def normalise(signals: np.ndarray, floor: float) -> np.ndarray:
-    """Scale each column of a (T, D) signal by its 98th percentile (at least ``floor``), so PELT weighs hands and objects alike."""
+    """Scale each column of a (T, D) signal by its 98th percentile (at least ``floor``), so PELT weighs hands
+    and objects alike."""
     scale = np.maximum(np.percentile(signals, 98, axis=0), floor)
     return signals / scale
 
@@ -67,7 +68,8 @@ def movement_onsets(speed: np.ndarray, rest_m_s: float = REST_M_S, min_rest: int
 
 
 def speed_valleys(speed: np.ndarray, rest_m_s: float = REST_M_S, prominence_m_s: float = 0.05) -> list[int]:
-    """Local minima of ``speed`` inside movements (above ``rest_m_s``: a dip to rest is an onset): one stroke ends, the next begins."""
+    """Local minima of ``speed`` inside movements (above ``rest_m_s``: a dip to rest is an onset): one stroke
+    ends, the next begins."""
     idx, _ = find_peaks(-speed, prominence=prominence_m_s)
     return [int(t) for t in idx if rest_m_s <= speed[t] < 0.5 * speed[max(0, t - 15) : t + 16].max()]
 

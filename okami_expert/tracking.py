@@ -38,8 +38,14 @@ class Tracks:
 
 
 class PointTracker(Protocol):
-    def track(self, rgb: np.ndarray, instance_ids: np.ndarray, objects: dict[str, int], depth_m: np.ndarray | None = None,
-              movers: tuple[int, ...] = ()) -> Tracks:
+    def track(
+        self,
+        rgb: np.ndarray,
+        instance_ids: np.ndarray,
+        objects: dict[str, int],
+        depth_m: np.ndarray | None = None,
+        movers: tuple[int, ...] = (),
+    ) -> Tracks:
         """Track points on each object of ``objects`` ({name: instance id}) through ``rgb``
         (T, H, W, 3) uint8, given per-frame ``instance_ids`` (T, H, W), optionally depth (T, H, W)
         in metres and the instance ids of ``movers`` (the person) whose boundaries are unreliable."""
@@ -59,10 +65,24 @@ class LucasKanadeTracker:
             ``occluder_gap_m`` nearer the camera is dropped (it sits on an occluding edge).
     """
 
-    def __init__(self, points_per_object: int = 48, win_px: int = 7, levels: int = 3, fb_max_px: float = 1.0,
-                 mask_tolerance_px: int = 1, reseed_below: float = 0.5, occluder_px: int = 1, occluder_gap_m: float = 0.02, seed: int = 0) -> None:
+    def __init__(
+        self,
+        points_per_object: int = 48,
+        win_px: int = 7,
+        levels: int = 3,
+        fb_max_px: float = 1.0,
+        mask_tolerance_px: int = 1,
+        reseed_below: float = 0.5,
+        occluder_px: int = 1,
+        occluder_gap_m: float = 0.02,
+        seed: int = 0,
+    ) -> None:
         self.n = points_per_object
-        self.lk = dict(winSize=(win_px, win_px), maxLevel=levels, criteria=(cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 30, 0.01))
+        self.lk = dict(
+            winSize=(win_px, win_px),
+            maxLevel=levels,
+            criteria=(cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 30, 0.01),
+        )
         self.fb_max_px = fb_max_px
         self.tol = mask_tolerance_px
         self.reseed_below = reseed_below
@@ -84,8 +104,14 @@ class LucasKanadeTracker:
                 pts = np.concatenate([pts, np.stack([us[k], vs[k]], axis=1).astype(np.float32)])
         return pts.astype(np.float32)
 
-    def track(self, rgb: np.ndarray, instance_ids: np.ndarray, objects: dict[str, int], depth_m: np.ndarray | None = None,
-              movers: tuple[int, ...] = ()) -> Tracks:
+    def track(
+        self,
+        rgb: np.ndarray,
+        instance_ids: np.ndarray,
+        objects: dict[str, int],
+        depth_m: np.ndarray | None = None,
+        movers: tuple[int, ...] = (),
+    ) -> Tracks:
         """Also drops points within ``occluder_px`` of a pixel of the instances ``movers`` (the person),
         in front or behind: their motion drags an LK window that straddles the boundary."""
         T = rgb.shape[0]
@@ -105,8 +131,9 @@ class LucasKanadeTracker:
             alive = np.isfinite(uv[t - 1, :, 0])
             if alive.any():
                 p0 = uv[t - 1, alive].reshape(-1, 1, 2)
-                p1, st1, _ = cv2.calcOpticalFlowPyrLK(gray[t - 1], gray[t], p0, None, **self.lk)
-                pb, st2, _ = cv2.calcOpticalFlowPyrLK(gray[t], gray[t - 1], p1, None, **self.lk)
+                # (OpenCV's stubs reject None for nextPts, which the function accepts: no initial guess)
+                p1, st1, _ = cv2.calcOpticalFlowPyrLK(gray[t - 1], gray[t], p0, None, **self.lk)  # type: ignore[call-overload]
+                pb, st2, _ = cv2.calcOpticalFlowPyrLK(gray[t], gray[t - 1], p1, None, **self.lk)  # type: ignore[call-overload]
                 fb = np.linalg.norm((pb - p0).reshape(-1, 2), axis=1)
                 ok = (st1.ravel() == 1) & (st2.ravel() == 1) & (fb < self.fb_max_px)
                 p1 = p1.reshape(-1, 2)
@@ -114,14 +141,24 @@ class LucasKanadeTracker:
                 ok &= (u >= 0) & (u < W) & (v >= 0) & (v < H)
                 idx = np.flatnonzero(alive)
                 if movers:
-                    near_mover = cv2.dilate(np.isin(instance_ids[t], movers).astype(np.uint8), np.ones((2 * self.occluder_px + 1,) * 2, np.uint8)) > 0
+                    near_mover = (
+                        cv2.dilate(
+                            np.isin(instance_ids[t], movers).astype(np.uint8),
+                            np.ones((2 * self.occluder_px + 1,) * 2, np.uint8),
+                        )
+                        > 0
+                    )
                 for k, name in enumerate(names):
                     sel = ok & (obj[idx] == k)
                     if sel.any():
                         mine = instance_ids[t] == objects[name]
                         on = cv2.dilate(mine.astype(np.uint8), kernel)[v[sel], u[sel]] > 0
-                        if depth_m is not None:  # beside an occluding edge (a hand in front) a point slides with the occluder
-                            on &= ~occluded_edge(depth_m[t], ~mine, self.occluder_gap_m, self.occluder_px)[v[sel], u[sel]]
+                        if (
+                            depth_m is not None
+                        ):  # beside an occluding edge (a hand in front) a point slides with the occluder
+                            on &= ~occluded_edge(depth_m[t], ~mine, self.occluder_gap_m, self.occluder_px)[
+                                v[sel], u[sel]
+                            ]
                         if movers:
                             on &= ~near_mover[v[sel], u[sel]]
                         sel[np.flatnonzero(sel)[~on]] = False
@@ -141,14 +178,23 @@ class LucasKanadeTracker:
 
 
 def occluded_edge(depth_m: np.ndarray, others: np.ndarray, gap_m: float, radius_px: int) -> np.ndarray:
-    """(H, W) bool: pixels within ``radius_px`` of a pixel of ``others`` (H, W) bool at least ``gap_m`` nearer the camera."""
+    """(H, W) bool: pixels within ``radius_px`` of a pixel of ``others`` (H, W) bool at least ``gap_m`` nearer
+    the camera."""
     d = np.where(others & (depth_m > 0), depth_m, np.inf).astype(np.float32)
     nearest = cv2.erode(d, np.ones((2 * radius_px + 1, 2 * radius_px + 1), np.uint8))
     return nearest < depth_m - gap_m
 
 
-def keypoint_speeds_m_s(tracks: Tracks, depth_m: np.ndarray, instance_ids: np.ndarray, objects: dict[str, int], K: np.ndarray, fps: float,
-                        max_speed_m_s: float = 3.0, top_fraction: float = 0.25) -> np.ndarray:
+def keypoint_speeds_m_s(
+    tracks: Tracks,
+    depth_m: np.ndarray,
+    instance_ids: np.ndarray,
+    objects: dict[str, int],
+    K: np.ndarray,
+    fps: float,
+    max_speed_m_s: float = 3.0,
+    top_fraction: float = 0.25,
+) -> np.ndarray:
     """(T, n_objects) image-plane speed of each object's keypoints in m/s, frame t-1 to t (row 0 is 0):
     the mean over the fastest ``top_fraction`` of its points of ``|Δuv| · z / f``, with ``z`` the
     median depth of the object's mask in that frame.
@@ -165,8 +211,14 @@ def keypoint_speeds_m_s(tracks: Tracks, depth_m: np.ndarray, instance_ids: np.nd
         disp_px[tracks.born[1:]] = np.nan  # a re-seeded slot holds a new point, not the old one moved
     out = np.zeros((T, len(tracks.names)))
     for k, name in enumerate(tracks.names):
-        z = np.array([np.median(depth_m[t][(instance_ids[t] == objects[name]) & (depth_m[t] > 0)]) if np.any(instance_ids[t] == objects[name]) else np.nan
-                      for t in range(1, T)])
+        z = np.array(
+            [
+                np.median(depth_m[t][(instance_ids[t] == objects[name]) & (depth_m[t] > 0)])
+                if np.any(instance_ids[t] == objects[name])
+                else np.nan
+                for t in range(1, T)
+            ]
+        )
         z = np.nan_to_num(z, nan=float(np.nanmedian(z)) if np.isfinite(z).any() else 1.0)
         sp = np.minimum(disp_px[:, tracks.obj == k] * (z[:, None] / f) * fps, max_speed_m_s)
         s = np.sort(np.where(np.isfinite(sp), sp, -1.0), axis=1)[:, ::-1]

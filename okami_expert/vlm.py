@@ -16,10 +16,10 @@ import base64
 import json
 import os
 import re
-import socket
 import time
 import urllib.error
 import urllib.request
+from collections.abc import Sequence
 from typing import Any
 
 import cv2
@@ -89,25 +89,39 @@ class VLMClient:
     """Chat completions with images; retries on timeouts, connection errors, HTTP 429/5xx and
     unparseable answers, with exponential backoff."""
 
-    def __init__(self, base_url: str | None = None, model: str | None = None, api_key: str | None = None,
-                 timeout_s: float = 60.0, retries: int = 3, backoff_s: float = 1.0, temperature: float = 0.0) -> None:
+    def __init__(
+        self,
+        base_url: str | None = None,
+        model: str | None = None,
+        api_key: str | None = None,
+        timeout_s: float = 60.0,
+        retries: int = 3,
+        backoff_s: float = 1.0,
+        temperature: float = 0.0,
+    ) -> None:
         self.base_url = (base_url or os.environ.get(ENV_BASE_URL) or "").rstrip("/")
         self.model = model or os.environ.get(ENV_MODEL) or ""
-        self.api_key = api_key if api_key is not None else os.environ.get(ENV_API_KEY) or os.environ.get("OPENAI_API_KEY")
+        self.api_key = (
+            api_key if api_key is not None else os.environ.get(ENV_API_KEY) or os.environ.get("OPENAI_API_KEY")
+        )
         if not self.base_url or not self.model:
             missing = [n for n, v in ((ENV_BASE_URL, self.base_url), (ENV_MODEL, self.model)) if not v]
             raise VLMNotConfigured(
-                f"no VLM endpoint configured: set {' and '.join(missing)} (and {ENV_API_KEY} if the server needs a key), "
-                "e.g. OKAMI_VLM_BASE_URL=https://api.openai.com/v1 OKAMI_VLM_MODEL=gpt-4o — or plan offline (the default identifier)"
+                f"no VLM endpoint configured: set {' and '.join(missing)} (and {ENV_API_KEY} if the server needs a "
+                "key), "
+                "e.g. OKAMI_VLM_BASE_URL=https://api.openai.com/v1 OKAMI_VLM_MODEL=gpt-4o — or plan offline (the "
+                "default identifier)"
             )
         self.timeout_s, self.retries, self.backoff_s, self.temperature = timeout_s, retries, backoff_s, temperature
         self.n_requests = 0
 
-    def chat(self, prompt: str, images: list[np.ndarray] = ()) -> str:
+    def chat(self, prompt: str, images: Sequence[np.ndarray] = ()) -> str:
         """One completion's text for ``prompt`` with ``images`` (RGB uint8 frames) attached."""
         content: list[dict[str, Any]] = [{"type": "text", "text": prompt}]
         content += [{"type": "image_url", "image_url": {"url": encode_image(im)}} for im in images]
-        body = json.dumps({"model": self.model, "messages": [{"role": "user", "content": content}], "temperature": self.temperature}).encode()
+        body = json.dumps(
+            {"model": self.model, "messages": [{"role": "user", "content": content}], "temperature": self.temperature}
+        ).encode()
         headers = {"Content-Type": "application/json"}
         if self.api_key:
             headers["Authorization"] = f"Bearer {self.api_key}"
@@ -127,13 +141,13 @@ class VLMClient:
                 if e.code != 429 and e.code < 500:
                     detail = e.read().decode(errors="replace")[:300]
                     raise VLMError(f"{url}: HTTP {e.code} {e.reason}: {detail}") from e
-            except (urllib.error.URLError, socket.timeout, TimeoutError, ConnectionError) as e:
+            except (urllib.error.URLError, TimeoutError, ConnectionError) as e:
                 last = e
             except (KeyError, IndexError, json.JSONDecodeError) as e:
                 raise VLMError(f"{url}: not a chat-completions response ({e!r})") from e
         raise VLMError(f"{url}: no answer after {self.retries + 1} attempts (timeout {self.timeout_s} s): {last!r}")
 
-    def ask_json(self, prompt: str, images: list[np.ndarray] = ()) -> Any:
+    def ask_json(self, prompt: str, images: Sequence[np.ndarray] = ()) -> Any:
         """``chat`` and parse the JSON in the answer, asking again (up to ``retries`` times) when there is none."""
         last = ""
         for _ in range(self.retries + 1):

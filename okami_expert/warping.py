@@ -44,8 +44,13 @@ def warp_weights(n: int, profile: str = "min_jerk", settle_fraction: float = 0.0
     raise ValueError(f"unknown profile {profile!r}; valid: 'linear', 'min_jerk'")
 
 
-def warp_trajectory(X: np.ndarray, T_world_start: np.ndarray, T_delta: np.ndarray, alpha: np.ndarray | None = None,
-                    T_world_end: np.ndarray | None = None) -> np.ndarray:
+def warp_trajectory(
+    X: np.ndarray,
+    T_world_start: np.ndarray,
+    T_delta: np.ndarray,
+    alpha: np.ndarray | None = None,
+    T_world_end: np.ndarray | None = None,
+) -> np.ndarray:
     """Warp a (N, 4, 4) trajectory so it starts at ``T_world_start`` and ends at ``T_delta @ X[-1]``, or
     at ``T_world_end`` when given (OKAMI warps the *retargeted* path, scaled to the robot's arms, onto
     the end pose the *human's* hand had relative to the object: ``T_delta @ H[-1]``).

@@ -28,7 +28,9 @@ def test_smoothing_keeps_a_quadratic_and_damps_jitter():
 
 def test_smoothed_rotations_are_rotations_near_the_originals():
     rng = np.random.default_rng(1)
-    R = np.stack([rotation_about([0, 0, 1], a) @ rotation_about(rng.normal(size=3), 0.05) for a in np.linspace(0, 1, 40)])
+    R = np.stack(
+        [rotation_about([0, 0, 1], a) @ rotation_about(rng.normal(size=3), 0.05) for a in np.linspace(0, 1, 40)]
+    )
     S = human_motion.smooth_rotations(R, fps=30.0)
     np.testing.assert_allclose(S @ np.swapaxes(S, -1, -2), np.broadcast_to(np.eye(3), S.shape), atol=1e-9)
     np.testing.assert_allclose(np.linalg.det(S), 1.0, atol=1e-9)

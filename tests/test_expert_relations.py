@@ -19,7 +19,9 @@ def _ring(center, radius, height, n=400):
 
 
 def test_stacked_boxes_are_in_contact():
-    r = relation(_box([0, 0, 0.135], [0.03, 0.03, 0.03], n=3000), _box([0, 0, 0.05], [0.05, 0.05, 0.055], n=3000, seed=1))  # touching at z = 0.105
+    r = relation(
+        _box([0, 0, 0.135], [0.03, 0.03, 0.03], n=3000), _box([0, 0, 0.05], [0.05, 0.05, 0.055], n=3000, seed=1)
+    )  # touching at z = 0.105
     assert r.contact and r.kind == "contact"
 
 

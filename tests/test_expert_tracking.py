@@ -65,6 +65,12 @@ def test_points_beside_a_moving_person_are_dropped_and_reseeding_is_not_motion()
     # without the person margin LK drags points along with the bar
     u, v = tr.uv[..., 0], tr.uv[..., 1]
     ok = np.isfinite(u)
-    on_bar = ok & (ids[np.arange(T)[:, None], np.clip(np.nan_to_num(v).round().astype(int), 0, H - 1),
-                       np.clip(np.nan_to_num(u).round().astype(int), 0, W - 1)] == 9)
+    on_bar = ok & (
+        ids[
+            np.arange(T)[:, None],
+            np.clip(np.nan_to_num(v).round().astype(int), 0, H - 1),
+            np.clip(np.nan_to_num(u).round().astype(int), 0, W - 1),
+        ]
+        == 9
+    )
     assert not on_bar.any()

@@ -17,7 +17,15 @@ def _T(R, p):
 
 def _demo(n=40):
     t = np.linspace(0, 1, n)
-    return np.stack([_T(rotation_about([0, 0, 1], 0.5 * s) @ rotation_about([1, 0, 0], 0.2), [0.1 + 0.2 * s, -0.2 + 0.1 * np.sin(3 * s), 1.1 + 0.05 * s]) for s in t])
+    return np.stack(
+        [
+            _T(
+                rotation_about([0, 0, 1], 0.5 * s) @ rotation_about([1, 0, 0], 0.2),
+                [0.1 + 0.2 * s, -0.2 + 0.1 * np.sin(3 * s), 1.1 + 0.05 * s],
+            )
+            for s in t
+        ]
+    )
 
 
 def test_start_and_end_land_on_the_transformed_points():

@@ -13,9 +13,9 @@ def test_action_layout_names_and_slices():
 
 
 def test_ready_posture_is_mirror_symmetric_and_open_handed():
-    r, l = gr1.READY_ARM_QPOS_RAD[:7], gr1.READY_ARM_QPOS_RAD[7:]
+    r, left = gr1.READY_ARM_QPOS_RAD[:7], gr1.READY_ARM_QPOS_RAD[7:]
     mirror = np.array([1, -1, -1, 1, -1, -1, 1])  # roll/yaw joints flip sign between the arms
-    np.testing.assert_allclose(l, r * mirror)
+    np.testing.assert_allclose(left, r * mirror)
     assert np.all(gr1.READY_ACTION[14:] == 0.0)
 
 
