@@ -37,15 +37,14 @@ def main(argv: list[str] | None = None) -> int:
     import gymnasium as gym
 
     import okami_envs
-    from okami_envs.cli import OutputError, check_writable, write_json
+    from okami_envs.cli import OutputError, check_writable, usage_error, write_json
     from okami_envs.rollout import rollout
     from okami_envs.video import write_mp4
 
     try:
         check_writable(args.out, "--out", is_dir=True)
     except OutputError as e:
-        print(f"okami-demo: {e}", file=sys.stderr)
-        return 2
+        return usage_error(p.prog, e)
     env_id = okami_envs.TASKS[args.task].env_id
     t0 = time.perf_counter()
     env = gym.make(env_id, obs_type="state", render_mode="rgb_array")

@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from okami_envs.cli import EXIT_USAGE, ArgumentParser, OutputError, check_writable, non_negative_int
+from okami_envs.cli import ArgumentParser, OutputError, check_writable, non_negative_int, usage_error
 from okami_envs.human.bundled import default_demo_path
 from okami_envs.human.record import record
 
@@ -45,9 +45,8 @@ def main(argv: list[str] | None = None) -> int:
     from okami_envs.human.demonstrator import PRESETS
     from okami_envs.tasks import TASKS
 
-    def fail(msg: str) -> int:
-        print(f"okami-record-demo: {msg}", file=sys.stderr)
-        return EXIT_USAGE
+    def fail(msg: object) -> int:
+        return usage_error(p.prog, msg)
 
     if args.task not in TASKS:
         return fail(f"unknown task {args.task!r}; valid: {sorted(TASKS)}")

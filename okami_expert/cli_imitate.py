@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from okami_envs.cli import EXIT_INTERRUPTED, EXIT_USAGE, ArgumentParser, non_negative_int, positive_int
+from okami_envs.cli import EXIT_INTERRUPTED, ArgumentParser, non_negative_int, positive_int, usage_error
 from okami_expert.methods import METHODS
 
 
@@ -171,8 +171,7 @@ def main(argv: list[str] | None = None) -> int:
     from okami_expert.planner import MasksMissing
 
     def fail(msg: object) -> int:
-        print(f"okami-imitate: {msg}", file=sys.stderr)
-        return EXIT_USAGE
+        return usage_error(p.prog, msg)
 
     if args.task not in TASKS:
         return fail(f"unknown task {args.task!r}; valid: {sorted(TASKS)}")

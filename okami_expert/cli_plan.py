@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--no-figures", action="store_true", help="skip speed.png and keyframes.png")
     args = p.parse_args(argv)
 
-    from okami_envs.cli import OutputError, check_writable
+    from okami_envs.cli import OutputError, check_writable, usage_error
     from okami_envs.human.demo_file import DemoFileError, read_demo
     from okami_expert.plan import save_plan
     from okami_expert.planner import MasksMissing, Planner
@@ -63,8 +63,7 @@ def main(argv: list[str] | None = None) -> int:
             speed_plot(plan, args.out / "speed.png")
             contact_sheet(plan, demo, args.out / "keyframes.png")
     except (OutputError, DemoFileError, MasksMissing, VLMNotConfigured, VLMError, ValueError) as e:
-        print(f"okami-plan: {e}", file=sys.stderr)
-        return 2
+        return usage_error(p.prog, e)
     print(
         f"{demo_path}: {plan.demo['n_frames']} frames at {plan.demo['fps']:g} fps, planned in {dt:.2f} s "
         f"(task-relevant: {', '.join(plan.task_relevant_objects) or 'none'})"

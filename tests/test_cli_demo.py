@@ -9,3 +9,10 @@ def test_demo_closes_the_drawer_and_writes_results(tmp_path, capsys):
     assert "drawer closed: yes" in out
     res = json.loads((tmp_path / "results.json").read_text())
     assert res["success_rate"] == 1.0 and res["episodes"][0]["seed"] == 3
+
+
+def test_an_out_that_is_a_file_exits_2(tmp_path, capsys):
+    blocker = tmp_path / "f"
+    blocker.write_text("")
+    assert demo.main(["--out", str(blocker)]) == 2
+    assert "exists and is a file" in capsys.readouterr().err

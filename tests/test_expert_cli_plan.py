@@ -26,3 +26,10 @@ def test_cli_writes_plan_and_figures(record_demo, tmp_path, capsys):
 def test_cli_bad_demo_exits_2(tmp_path, capsys):
     assert main(["--demo", str(tmp_path / "missing.hdf5"), "--out", str(tmp_path / "p")]) == 2
     assert "missing.hdf5: no such file" in capsys.readouterr().err
+
+
+def test_an_out_that_is_a_file_exits_2_before_planning(record_demo, tmp_path, capsys):
+    blocker = tmp_path / "plan_here"
+    blocker.write_text("")
+    assert main(["--demo", str(record_demo("drawer", 1, 0)), "--out", str(blocker)]) == 2
+    assert f"--out {blocker}: exists and is a file" in capsys.readouterr().err
