@@ -42,6 +42,12 @@ def reason_kind(reason: str) -> str:
     return re.sub(r"-?\d+(\.\d+)?", "#", reason)
 
 
+def localisation_name(vision: bool) -> str:
+    """What the expert's localisation reads, for reports: the head camera's depth segmented by the
+    renderer (an oracle for the masks) with ``vision``, else the simulator's ground truth."""
+    return "head camera + oracle masks" if vision else "ground truth"
+
+
 def run_episodes(
     task: str,
     plan,
@@ -70,7 +76,7 @@ def run_episodes(
     t0 = time.perf_counter()
     bar = tqdm(
         range(episodes),
-        desc=f"{method}{'' if vision else ' (no vision)'} {task}",
+        desc=f"{method} ({localisation_name(vision)}) {task}",
         unit="episode",
         disable=not show_progress or None,
     )
@@ -108,6 +114,7 @@ def run_episodes(
         "task": task,
         "method": method,
         "vision": vision,
+        "localisation": localisation_name(vision),
         "success_rate": k / len(rows) if rows else 0.0,
         "ci95": list(wilson_ci95(k, len(rows))),
         "episodes": rows,
@@ -158,7 +165,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--episodes", type=positive_int, default=50)
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed; episode i uses seed + i")
-    p.add_argument("--no-vision", action="store_true", help="ground-truth object poses instead of the head camera")
+    p.add_argument(
+        "--no-vision",
+        action="store_true",
+        help="localise objects from ground truth (the true object rendered from the demo's viewpoint) instead of the "
+        "head camera's depth with the renderer's segmentation (oracle masks)",
+    )
     p.add_argument("--method", choices=sorted(METHODS), default="okami")
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
@@ -191,7 +203,7 @@ def main(argv: list[str] | None = None) -> int:
     k = sum(r["success"] for r in res["episodes"])
     lo, hi = res["ci95"]
     print(
-        f"{args.method} {'with' if not args.no_vision else 'without'} vision, {args.task}: {k}/{n} = "
+        f"{args.method} ({localisation_name(not args.no_vision)}), {args.task}: {k}/{n} = "
         f"{100 * res['success_rate']:.0f}% "
         f"(95% CI {100 * lo:.0f}–{100 * hi:.0f}%), {res['wall_s']} s, IK {res['ik_ms_per_step']} ms per control step"
     )

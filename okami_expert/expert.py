@@ -450,16 +450,7 @@ class OkamiExpert:
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)
                 q_ret[k] = q
         self.kin.forward(q_now)
-        # the human's timing, slowed where the retargeted arm would outrun the robot's joint speed limits
-        at = control_samples(
-            n,
-            self.plan.demo["fps"],
-            self.control_hz,
-            q_ret if self.strategy.retargets_body else None,
-            self.max_step_rad * self.control_hz,
-            self.speed,
-        )
-        warped = {}
+        warped = {}  # side → (n, 4, 4) warped palm path at the demo's frames
         for s in sides:
             S = self.kin.pose(f"{s}_palm")
             if carried:
@@ -477,11 +468,23 @@ class OkamiExpert:
             else:  # the demo's end pose, moved with the anchor object
                 end = T_delta @ palm[s][-1]
             alpha = warp_weights(len(palm[s]), settle_fraction=SETTLE_FRACTION)
-            warped[s] = _resample_poses(warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end), at)
+            warped[s] = warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end)
         # reachability of the step's end, from the retargeted posture and from where the arm is
         miss = self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now))
         if miss > UNREACHABLE_M:
             raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {miss:.3f} m")
+        # the human's timing, slowed where the arm following the warped path would outrun its joint speed
+        # limits (the warp can ask more of the arm than the human's own motion did)
+        q_path = np.empty((n, len(q_now)))
+        q = q_now
+        for k in range(n):
+            targets_k = ArmTargets({s: warped[s][k] for s in sides}, {}, {})
+            q = self.ik.solve(q, targets_k, sides, q_posture=q_ret[k], hand_costs=self.strategy.palm_costs, iters=2)
+            q_path[k] = q
+        at = control_samples(
+            n, self.plan.demo["fps"], self.control_hz, q_path, self.max_step_rad * self.control_hz, self.speed
+        )
+        warped = {s: _resample_poses(warped[s], at) for s in sides}
         if letting_go:
             self.grasp_G.clear()
         closures = np.concatenate(

@@ -26,7 +26,6 @@ import hashlib
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -92,6 +91,33 @@ class _Piece:
     end_relation: str | None = None  # the object the target relates to at the piece's end
 
 
+@dataclass
+class _RawStep:
+    """A step as labelling finds it, before the identifier names its objects: frames ``start``…``end``
+    (inclusive), segment (reach / manipulation / release; 'free' while grouping), target, reference and
+    the objects that moved in it."""
+
+    start: int
+    end: int
+    segment: str
+    target: str | None
+    reference: str | None
+    movers: list[str]
+
+
+@dataclass
+class _Motion:
+    """The demo's cleaned motion track and what the planner derives from it (SI units)."""
+
+    joints: np.ndarray  # (T, 52, 4, 4) SMPL-H joints, world frame
+    keypoints: np.ndarray  # (T, 2, 21, 3) MANO keypoints [left, right]
+    hand_pos: np.ndarray  # (T, 2, 3) keypoint centroids, m
+    hand_speed: np.ndarray  # (T, 2) m/s, wrist turning included
+    rest_m_s: float  # a hand slower than this is at rest
+    jitter_m: float  # median frame-to-frame jitter of the hand track
+    n_outliers: int  # motion samples rejected as outliers
+
+
 class Planner:
     """Builds a plan from a demo. ``identifier`` and ``tracker`` default to the offline ones."""
 
@@ -139,32 +165,8 @@ class Planner:
                 "id_to_name=…))."
             )
         T, fps = demo.n_frames, demo.fps
-        names = demo.id_to_name or {}
-        ids0, counts0 = np.unique(demo.instance_ids[0], return_counts=True)
-        candidates = {
-            names.get(int(i), f"object_{int(i)}"): int(i)
-            for i, c in zip(ids0, counts0, strict=True)
-            if c >= cfg.min_object_px and names.get(int(i), "") not in SCENE_LABELS
-        }
-        if not candidates:
-            raise ValueError(f"{source}: no object instances in frame 0 besides {SCENE_LABELS} (id_to_name {names})")
-        person = tuple(i for i, n in names.items() if n in PERSON_LABELS)
-
-        # human motion: cleaned track, hand centroid speeds
-        joints, n_bad_j = human_motion.clean_joints(demo.joints_T_world, fps)
-        kps, n_bad_k = human_motion.clean_keypoints(demo.hand_keypoints, fps)
-        hand_pos = kps.mean(axis=2)  # (T, 2, 3) centroid of the 21 keypoints [left, right]
-        jitter_m = float(np.median(np.linalg.norm(demo.hand_keypoints.mean(axis=2) - hand_pos, axis=-1)))
-        if jitter_m > JITTER_M:  # a reconstructed (noisy) track: smooth harder before differentiating
-            hand_pos = human_motion.smooth_positions(hand_pos, fps, window_s=0.3, order=2)
-        wrist_R = joints[:, [skeleton.SMPLH_JOINTS.index(f"{side}_wrist") for side in skeleton.HANDS], :3, :3]
-        hand_speed = temporal.smooth_signal(
-            human_motion.speed_m_s(hand_pos, fps) + HAND_LEVER_M * human_motion.angular_speed_rad_s(wrist_R, fps), fps
-        )
-        lead = hand_speed.max(axis=1)
-        rest = max(
-            cfg.rest_m_s, REST_OVER_NOISE * float(np.percentile(lead, 10))
-        )  # a noisy track never reads 0 at rest
+        candidates, person = self._candidates(demo, source)
+        motion = self._human_motion(demo)
         lap("human_motion")
 
         tracks = self.tracker.track(demo.rgb, demo.instance_ids, candidates, depth_m=demo.depth_m, movers=person)
@@ -174,60 +176,28 @@ class Planner:
         )
         lap("tracking")
 
-        # PELT → snapped keyframe candidates
-        min_size = max(2, int(round(cfg.min_segment_s * fps)))
-        signal = temporal.normalise(np.concatenate([hand_speed, 0.5 * obj_speed], axis=1), floor=0.1)
-        cps = temporal.pelt_changepoints(signal, min_size=min_size, penalty=cfg.pelt_penalty)
-        onsets = temporal.movement_onsets(lead, rest)
-        valleys = temporal.speed_valleys(lead, rest)
-        cuts = [c for c in temporal.snap(cps, onsets, valleys, int(round(cfg.snap_window_s * fps))) if 0 < c < T]
+        cps, cuts, valleys = self._keyframes(motion, obj_speed, fps, T)
         lap("changepoints")
 
         clouds = DemoClouds(demo, candidates, cfg.voxel_m, cfg.moved_m)
-        pieces = self._label(cuts, T, hand_speed, obj_speed, obj_names, clouds, rest, kps)
+        pieces = self._label(
+            cuts, T, motion.hand_speed, obj_speed, obj_names, clouds, motion.rest_m_s, motion.keypoints
+        )
         steps_raw = self._group(pieces, clouds, list(candidates))
-        steps_raw = self._start_with_stroke(steps_raw, hand_speed, hand_pos, valleys, rest)
+        steps_raw = self._start_with_stroke(steps_raw, motion.hand_speed, motion.hand_pos, valleys, motion.rest_m_s)
         lap("labelling")
 
         evidence = Evidence(
             demo=demo,
             object_names=obj_names,
             object_speed_m_s=obj_speed,
-            hand_speed_m_s=hand_speed,
+            hand_speed_m_s=motion.hand_speed,
             candidates=list(candidates),
             cloud=clouds.get,
             relation=lambda a, b, t: relation(clouds.get(a, t), clouds.get(b, t)),
         )
-        steps: list[PlanStep] = []
-        for s in steps_raw:
-            arm = _moving_arm(hand_speed[s["start"] : s["end"] + 1], cfg.hand_moving_m_s)
-            target = s["target"]
-            ref = s["reference"]
-            if s["segment"] == "manipulation":
-                target = self.identifier.target(evidence, s["start"], s["end"], s["movers"]) or target
-                ref = self.identifier.reference(evidence, s["start"], s["end"], target, ref)
-            rel = None
-            if ref is not None:
-                rel = (
-                    "contact"
-                    if relation(clouds.get(target, s["end"]), clouds.get(ref, s["end"])).contact
-                    else "non-contact"
-                )
-            step = PlanStep(s["start"], s["end"], s["segment"], arm, target, ref, rel)
-            step.arrays = {
-                "target_cloud_start": clouds.get(target, s["start"]).astype(np.float32),
-                "target_cloud_end": clouds.get(target, s["end"]).astype(np.float32),
-                "reference_cloud_start": (clouds.get(ref, s["start"]) if ref else np.zeros((0, 3))).astype(np.float32),
-                "reference_cloud_end": (clouds.get(ref, s["end"]) if ref else np.zeros((0, 3))).astype(np.float32),
-                "target_static_start": clouds.static_part(target, s["start"]).astype(np.float32),
-                "reference_static_start": (clouds.static_part(ref, s["start"]) if ref else np.zeros((0, 3))).astype(
-                    np.float32
-                ),
-                "joints_T_world": joints[s["start"] : s["end"] + 1].astype(np.float32),
-                "hand_keypoints": kps[s["start"] : s["end"] + 1].astype(np.float32),
-            }
-            steps.append(step)
-        moved = {n for s in steps_raw for n in s["movers"]}
+        steps = [self._plan_step(s, evidence, clouds, motion) for s in steps_raw]
+        moved = {n for s in steps_raw for n in s.movers}
         refs = {s.reference_object for s in steps if s.reference_object}
         relevant = self.identifier.task_relevant(evidence, sorted(moved), sorted(refs))
         if not steps or not relevant:
@@ -264,17 +234,92 @@ class Planner:
                 "tracker": type(self.tracker).__name__,
                 "pelt_changepoints": cps,
                 "snapped_cuts": cuts,
-                "rest_m_s": round(rest, 4),
-                "hand_jitter_m": round(jitter_m, 4),
-                "motion_outliers_rejected": n_bad_j + n_bad_k,
+                "rest_m_s": round(motion.rest_m_s, 4),
+                "hand_jitter_m": round(motion.jitter_m, 4),
+                "motion_outliers_rejected": motion.n_outliers,
                 "timing_s": timing,
             },
             arrays={
-                "hand_speed_m_s": hand_speed.astype(np.float32),
+                "hand_speed_m_s": motion.hand_speed.astype(np.float32),
                 "object_speed_m_s": obj_speed.astype(np.float32),
                 "object_names": np.array(obj_names),
             },
         )
+
+    # --- stages ---------------------------------------------------------------------------------------
+    def _candidates(self, demo: HumanDemo, source: str) -> tuple[dict[str, int], tuple[int, ...]]:
+        """The candidate objects ({name: instance id}: the segmented instances of frame 0 big enough, less
+        scene labels) and the person's instance ids."""
+        assert demo.instance_ids is not None
+        names = demo.id_to_name or {}
+        ids0, counts0 = np.unique(demo.instance_ids[0], return_counts=True)
+        candidates = {
+            names.get(int(i), f"object_{int(i)}"): int(i)
+            for i, c in zip(ids0, counts0, strict=True)
+            if c >= self.cfg.min_object_px and names.get(int(i), "") not in SCENE_LABELS
+        }
+        if not candidates:
+            raise ValueError(f"{source}: no object instances in frame 0 besides {SCENE_LABELS} (id_to_name {names})")
+        return candidates, tuple(i for i, n in names.items() if n in PERSON_LABELS)
+
+    def _human_motion(self, demo: HumanDemo) -> _Motion:
+        """The cleaned motion track and the hands' speeds (keypoint centroid + lever × wrist turning)."""
+        fps = demo.fps
+        joints, n_bad_j = human_motion.clean_joints(demo.joints_T_world, fps)
+        kps, n_bad_k = human_motion.clean_keypoints(demo.hand_keypoints, fps)
+        hand_pos = kps.mean(axis=2)  # (T, 2, 3) centroid of the 21 keypoints [left, right]
+        jitter_m = float(np.median(np.linalg.norm(demo.hand_keypoints.mean(axis=2) - hand_pos, axis=-1)))
+        if jitter_m > JITTER_M:  # a reconstructed (noisy) track: smooth harder before differentiating
+            hand_pos = human_motion.smooth_positions(hand_pos, fps, window_s=0.3, order=2)
+        wrist_R = joints[:, [skeleton.SMPLH_JOINTS.index(f"{side}_wrist") for side in skeleton.HANDS], :3, :3]
+        hand_speed = temporal.smooth_signal(
+            human_motion.speed_m_s(hand_pos, fps) + HAND_LEVER_M * human_motion.angular_speed_rad_s(wrist_R, fps), fps
+        )
+        # a noisy track never reads 0 at rest
+        rest = max(self.cfg.rest_m_s, REST_OVER_NOISE * float(np.percentile(hand_speed.max(axis=1), 10)))
+        return _Motion(joints, kps, hand_pos, hand_speed, rest, jitter_m, n_bad_j + n_bad_k)
+
+    def _keyframes(
+        self, motion: _Motion, obj_speed: np.ndarray, fps: float, T: int
+    ) -> tuple[list[int], list[int], list[int]]:
+        """PELT changepoints on the hand and object speeds, the cuts they snap to (movement onsets and
+        speed valleys of the leading hand), and the valleys."""
+        cfg = self.cfg
+        lead = motion.hand_speed.max(axis=1)
+        min_size = max(2, int(round(cfg.min_segment_s * fps)))
+        signal = temporal.normalise(np.concatenate([motion.hand_speed, 0.5 * obj_speed], axis=1), floor=0.1)
+        cps = temporal.pelt_changepoints(signal, min_size=min_size, penalty=cfg.pelt_penalty)
+        onsets = temporal.movement_onsets(lead, motion.rest_m_s)
+        valleys = temporal.speed_valleys(lead, motion.rest_m_s)
+        cuts = [c for c in temporal.snap(cps, onsets, valleys, int(round(cfg.snap_window_s * fps))) if 0 < c < T]
+        return cps, cuts, valleys
+
+    def _plan_step(self, s: _RawStep, evidence: Evidence, clouds: DemoClouds, motion: _Motion) -> PlanStep:
+        """A labelled piece of the demo as a plan step: its arm, target and reference (the identifier's
+        say for manipulations), relation, clouds and the human motion over it."""
+        arm = _moving_arm(motion.hand_speed[s.start : s.end + 1], self.cfg.hand_moving_m_s)
+        target, ref = s.target, s.reference
+        assert target is not None, "grouping gives every step a target"
+        if s.segment == "manipulation":
+            target = self.identifier.target(evidence, s.start, s.end, s.movers) or target
+            ref = self.identifier.reference(evidence, s.start, s.end, target, ref)
+        rel = None
+        if ref is not None:
+            contact = relation(clouds.get(target, s.end), clouds.get(ref, s.end)).contact
+            rel = "contact" if contact else "non-contact"
+        none = np.zeros((0, 3))
+        step = PlanStep(s.start, s.end, s.segment, arm, target, ref, rel)
+        step.arrays = {
+            "target_cloud_start": clouds.get(target, s.start).astype(np.float32),
+            "target_cloud_end": clouds.get(target, s.end).astype(np.float32),
+            "reference_cloud_start": (clouds.get(ref, s.start) if ref else none).astype(np.float32),
+            "reference_cloud_end": (clouds.get(ref, s.end) if ref else none).astype(np.float32),
+            "target_static_start": clouds.static_part(target, s.start).astype(np.float32),
+            "reference_static_start": (clouds.static_part(ref, s.start) if ref else none).astype(np.float32),
+            "joints_T_world": motion.joints[s.start : s.end + 1].astype(np.float32),
+            "hand_keypoints": motion.keypoints[s.start : s.end + 1].astype(np.float32),
+        }
+        return step
 
     # --- labelling --------------------------------------------------------------------------------
     def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds, rest, kps) -> list[_Piece]:
@@ -342,21 +387,21 @@ class Planner:
                     best, best_gap = n, r_end.gap_m
         return best
 
-    def _group(self, pieces: list[_Piece], clouds, candidates) -> list[dict[str, Any]]:
+    def _group(self, pieces: list[_Piece], clouds, candidates) -> list[_RawStep]:
         """Pieces → steps: manipulation pieces grouped by target and end relation; free pieces as reach/release."""
-        steps: list[dict[str, Any]] = []
+        steps: list[_RawStep] = []
         pending: list[_Piece] = []
 
         def flush_manip(ref):
             steps.append(
-                {
-                    "start": pending[0].start,
-                    "end": pending[-1].end,
-                    "segment": "manipulation",
-                    "target": pending[0].target,
-                    "reference": ref,
-                    "movers": sorted({p.target for p in pending}),
-                }
+                _RawStep(
+                    pending[0].start,
+                    pending[-1].end,
+                    "manipulation",
+                    pending[0].target,
+                    ref,
+                    sorted({p.target for p in pending if p.target is not None}),
+                )
             )
             pending.clear()
 
@@ -369,68 +414,64 @@ class Planner:
                     last = steps[-1] if steps else None
                     if (
                         last
-                        and last["segment"] == "manipulation"
-                        and last["target"] == p.target
-                        and last["reference"] == p.end_relation
-                        and last["end"] + 1 == pending[0].start
+                        and last.segment == "manipulation"
+                        and last.target == p.target
+                        and last.reference == p.end_relation
+                        and last.end + 1 == pending[0].start
                         and all(q.end_relation in (None, p.end_relation) for q in pending)
                     ):
-                        last["end"] = p.end
+                        last.end = p.end
                         pending.clear()
                     else:
                         flush_manip(p.end_relation)
             else:
                 if pending:
                     flush_manip(None)
-                steps.append(
-                    {"start": p.start, "end": p.end, "segment": "free", "target": None, "reference": None, "movers": []}
-                )
+                steps.append(_RawStep(p.start, p.end, "free", None, None, []))
         if pending:
             flush_manip(None)
         # free pieces: reach towards the next manipulated object, or release of the last one
-        out: list[dict[str, Any]] = []
+        out: list[_RawStep] = []
         for i, s in enumerate(steps):
-            if s["segment"] != "free":
+            if s.segment != "free":
                 out.append(s)
                 continue
-            nxt = next((t for t in steps[i + 1 :] if t["segment"] == "manipulation"), None)
-            prev = next((t for t in reversed(steps[:i]) if t["segment"] == "manipulation"), None)
+            nxt = next((t for t in steps[i + 1 :] if t.segment == "manipulation"), None)
+            prev = next((t for t in reversed(steps[:i]) if t.segment == "manipulation"), None)
             if prev is not None and (nxt is None or (out and out[-1] is prev)):
-                s.update(segment="release", target=prev["target"])
+                s.segment, s.target = "release", prev.target
             elif nxt is not None:
-                s.update(segment="reach", target=nxt["target"])
+                s.segment, s.target = "reach", nxt.target
             else:  # a demo in which nothing moved: one reach towards the closest candidate is all we can say
-                s.update(segment="reach", target=candidates[0])
-            if out and out[-1]["segment"] == s["segment"] and out[-1]["target"] == s["target"]:
-                out[-1]["end"] = s["end"]
+                s.segment, s.target = "reach", candidates[0]
+            if out and out[-1].segment == s.segment and out[-1].target == s.target:
+                out[-1].end = s.end
             else:
                 out.append(s)
         return out
 
-    def _start_with_stroke(self, steps, hand_speed, hand_pos, valleys, rest) -> list[dict[str, Any]]:
+    def _start_with_stroke(self, steps, hand_speed, hand_pos, valleys, rest) -> list[_RawStep]:
         """A manipulation after a reach starts with the hand stroke that makes contact (a push begins
         before the drawer moves): move its start back to that stroke's onset, if the stroke is short."""
         cfg = self.cfg
         vset = set(valleys)
         lead = hand_speed.max(axis=1)
         for prev, s in zip(steps[:-1], steps[1:], strict=True):
-            if s["segment"] != "manipulation" or prev["segment"] != "reach":
+            if s.segment != "manipulation" or prev.segment != "reach":
                 continue
-            t = s["start"]  # back through the stroke, and down its smooth start
+            t = s.start  # back through the stroke, and down its smooth start
             while (
-                t - 1 > prev["start"]
+                t - 1 > prev.start
                 and (t - 1) not in vset
                 and (lead[t - 1] > rest or 0.1 * rest < lead[t - 1] < lead[t])
             ):
                 t -= 1
-            side = int(np.argmax(hand_speed[t : s["start"] + 1].mean(axis=0))) if t < s["start"] else 0
+            side = int(np.argmax(hand_speed[t : s.start + 1].mean(axis=0))) if t < s.start else 0
             path = (
-                np.linalg.norm(np.diff(hand_pos[t : s["start"] + 1, side], axis=0), axis=1).sum()
-                if t < s["start"]
-                else 0.0
+                np.linalg.norm(np.diff(hand_pos[t : s.start + 1, side], axis=0), axis=1).sum() if t < s.start else 0.0
             )
-            if t < s["start"] and path <= cfg.lookback_path_m:
-                prev["end"], s["start"] = t - 1, t
+            if t < s.start and path <= cfg.lookback_path_m:
+                prev.end, s.start = t - 1, t
         return steps
 
 

@@ -43,7 +43,7 @@ def test_one_episode_writes_the_json(record_demo, tmp_path, capsys):
         and isinstance(doc["episodes"][0]["success"], bool)
         and doc["episodes"][0]["reason"]
     )
-    assert "okami without vision, drawer" in capsys.readouterr().out
+    assert "okami (ground truth), drawer" in capsys.readouterr().out
 
 
 def test_bad_input_exits_2(tmp_path, capsys):
