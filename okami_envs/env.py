@@ -135,6 +135,7 @@ class OkamiEnv(gym.Env):
         spec.visual.global_.offwidth = max(640, self.width, self.render_width)
         spec.visual.global_.offheight = max(480, self.height, self.render_height)
         self.model: mujoco.MjModel = spec.compile()
+        self._spec = spec
         self.data = mujoco.MjData(self.model)
         self.index = scene.RobotIndex.from_model(self.model)
         scene.scale_hand_gains(self.model, self.index)
@@ -167,6 +168,10 @@ class OkamiEnv(gym.Env):
         self._arm_cmd_rad = gr1.READY_ARM_QPOS_RAD.copy()
         self._hand_cmd = np.zeros(12)
         self._needs_reset = True
+        self._state_version = 0
+        self._head_frame: tuple[int, dict[str, np.ndarray]] | None = None
+        self.render_passes = 0
+        """Head-camera render calls that reached the renderer (the rest were served from the frame cache)."""
 
     # ------------------------------------------------------------------------------------------------
     # construction helpers
@@ -249,6 +254,7 @@ class OkamiEnv(gym.Env):
             self._physics_step()
         self._clip_count = 0
         self._rate_limited_count = 0
+        self._state_version += 1
         if self._physics_fault():
             raise RuntimeError(f"{self.task.env_id}: the physics went unstable while the layout of seed {seed} settled")
         self._needs_reset = False
@@ -322,6 +328,7 @@ class OkamiEnv(gym.Env):
     def _physics_step(self) -> None:
         scene.set_arm_servo_gains(self.model, self.data, self.index)
         mujoco.mj_step(self.model, self.data, nstep=self._substeps)
+        self._state_version += 1
 
     def _physics_fault(self) -> bool:
         """Whether MuJoCo flagged the state as NaN/Inf/huge since the last ``mj_resetData``."""
@@ -337,6 +344,45 @@ class OkamiEnv(gym.Env):
     def set_object_pose(self, name: str, pos_world_m: np.ndarray, yaw_rad: float) -> None:
         """Put object ``name``'s body frame at ``pos_world_m`` with yaw ``yaw_rad`` (free or fixed body)."""
         layout.set_body_pose(self.model, self.data, name, pos_world_m, yaw_rad)
+        self._state_version += 1
+
+    # ------------------------------------------------------------------------------------------------
+    # simulator state (robomimic-style ``states``)
+    def model_xml(self) -> str:
+        """The MJCF of the compiled scene (robot, table, task objects, distractors) before the env's
+        load-time edits (gains, camera aim), as robomimic stores ``model_file``."""
+        return self._spec.to_xml()
+
+    def get_state(self) -> np.ndarray:
+        """The flattened MuJoCo state (``mjSTATE_INTEGRATION``: time, qpos, qvel, act, warm start, ctrl, …)
+        from which :meth:`set_state` restores this exact moment of the episode."""
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        out = np.empty(mujoco.mj_stateSize(self.model, spec))
+        mujoco.mj_getState(self.model, self.data, out, spec)
+        return out
+
+    def set_state(self, state: np.ndarray) -> None:
+        """Restore a state from :meth:`get_state` (same task, distractors and instance), including the
+        env's own command state (the speed limits move on from the commands in ``ctrl``), so that
+        stepping on from it continues the recorded episode."""
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        state = np.asarray(state, dtype=np.float64)
+        n = mujoco.mj_stateSize(self.model, spec)
+        if state.shape != (n,):
+            raise ValueError(f"state must have shape ({n},) for {self.task.env_id} with this model; got {state.shape}")
+        mujoco.mj_setState(self.model, self.data, state, spec)
+        mujoco.mj_forward(self.model, self.data)
+        self._arm_cmd_rad = self.data.ctrl[self.index.arm_actuators].copy()
+        hand_cmd = np.zeros(12)
+        for k in range(2):
+            lo, hi = self.index.hand_ctrl_lo[k], self.index.hand_ctrl_hi[k]
+            frac = (self.data.ctrl[self.index.hand_actuators[k]] - lo) / (hi - lo)
+            hand_cmd[6 * k : 6 * k + 6] = np.bincount(self._hand_dof_idx, weights=frac) / np.bincount(
+                self._hand_dof_idx
+            )
+        self._hand_cmd = hand_cmd
+        self._needs_reset = False
+        self._state_version += 1
 
     # ------------------------------------------------------------------------------------------------
     # ground truth, observation, info
@@ -367,10 +413,25 @@ class OkamiEnv(gym.Env):
         segmentation: bool = False,
         rgb: bool = True,
     ) -> dict[str, np.ndarray]:
-        """Render any camera of the scene; see :meth:`okami_envs.camera.MultiRenderer.render`."""
-        return self._renderer.render(
-            self.data, camera, width or self.width, height or self.height, depth, segmentation, rgb
-        )
+        """Render any camera of the scene; see :meth:`okami_envs.camera.MultiRenderer.render`.
+
+        The head camera at observation size is rendered at most once per modality per simulator state:
+        what was already rendered since the last physics step (the observation's RGB, the expert's depth
+        and segmentation) is served again, and only the missing passes run."""
+        width, height = width or self.width, height or self.height
+        if camera != HEAD_CAMERA or (width, height) != (self.width, self.height):
+            return self._renderer.render(self.data, camera, width, height, depth, segmentation, rgb)
+        want = {k for k, on in (("rgb", rgb), ("depth", depth), ("segmentation", segmentation)) if on}
+        cached = self._head_frame[1] if self._head_frame and self._head_frame[0] == self._state_version else {}
+        missing = want - cached.keys()
+        if missing:
+            self.render_passes += 1
+            new = self._renderer.render(
+                self.data, camera, width, height, "depth" in missing, "segmentation" in missing, "rgb" in missing
+            )
+            cached = {**cached, **new}
+            self._head_frame = (self._state_version, cached)
+        return {k: cached[k].copy() for k in want}  # copies: a caller's edits never reach the cache
 
     def agent_pos(self) -> np.ndarray:
         """(26,) measured robot state in action layout: arm joint angles [rad], hand closures [0, 1]."""

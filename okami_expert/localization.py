@@ -108,7 +108,7 @@ class VisionLocaliser:
 
     def observed_cloud(self, name: str) -> np.ndarray:
         e = self.env
-        out = e.render_camera(depth=True, segmentation=True)
+        out = e.render_camera(depth=True, segmentation=True, rgb=False)
         cam = e.camera_params()
         inst = e.instance_names.index(name)
         pts = backproject(out["depth"], out["segmentation"] == inst, cam.K, cam.T_world_camera)

@@ -280,3 +280,31 @@ def mirror_plan(plan: Plan) -> Plan:
         demo["T_world_camera"] = Tm.tolist()
     info = dict(plan.info, mirrored=not plan.info.get("mirrored", False))
     return Plan(steps=steps, demo=demo, objects=plan.objects, info=info, arrays=plan.arrays)
+
+
+def plan_hash(plan: Plan) -> str:
+    """SHA-256 of what a plan tells the expert (its steps, objects, demo fields and arrays), not of where
+    the demo lay or how long planning took: equal for the same plan saved, loaded or made again."""
+    import hashlib
+
+    h = hashlib.sha256()
+    doc = plan.to_json()
+    doc["demo"] = {k: v for k, v in doc["demo"].items() if k != "path"}
+    doc.pop("info", None)
+    h.update(json.dumps(doc, sort_keys=True, default=_json_default).encode())
+    arrays = dict(plan.arrays)
+    for i, s in enumerate(plan.steps):
+        arrays.update({f"step{i}_{k}": v for k, v in s.arrays.items()})
+    for k in sorted(arrays):
+        a = np.ascontiguousarray(arrays[k])
+        h.update(f"{k}:{a.dtype.str}:{a.shape}".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def _json_default(x: Any) -> Any:
+    if isinstance(x, np.generic):
+        return x.item()
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    return str(x)

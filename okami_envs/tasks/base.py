@@ -54,6 +54,8 @@ class Task(ABC):
 
     name: ClassVar[str]
     env_id: ClassVar[str]
+    instruction: ClassVar[str]
+    """The task in words (LeRobot's per-frame ``task`` string, a language-conditioned policy's prompt)."""
     max_episode_steps: ClassVar[int]
     instances: ClassVar[dict[str, Any]]
     """Object variations selectable with ``instance=``: name → the task's frozen instance dataclass. Must

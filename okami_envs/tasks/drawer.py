@@ -37,6 +37,7 @@ class DrawerInstance:
 class DrawerTask(Task):
     name = "drawer"
     env_id = "OkamiDrawer-v0"
+    instruction = "close the drawer"
     max_episode_steps = 200  # 10 s at 20 Hz
     instances: ClassVar[dict[str, DrawerInstance]] = {
         "default": DrawerInstance(objects.CabinetSize(0.30, 0.22, 0.18), (0.82, 0.78, 0.7, 1), (0.55, 0.38, 0.22, 1)),

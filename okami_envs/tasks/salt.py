@@ -41,6 +41,7 @@ class SaltInstance:
 class SaltTask(Task):
     name = "salt"
     env_id = "OkamiSalt-v0"
+    instruction = "pick up the salt bottle and sprinkle salt into the bowl"
     max_episode_steps = 300  # 15 s at 20 Hz
     instances: ClassVar[dict[str, SaltInstance]] = {
         "default": SaltInstance(

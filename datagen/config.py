@@ -1,0 +1,82 @@
+"""The settings of one generation run, and which of them a resumed run must share."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+FORMATS: tuple[str, ...] = ("lerobot", "hdf5")
+KEEP: tuple[str, ...] = ("successes", "all")
+BACKENDS: tuple[str, ...] = ("local", "ray")
+EXPERT_CAMERA_PX: int = 224
+"""The head-camera resolution the expert localises with (the env's observation size): fixed, so that the
+dataset's ``--image-size`` never changes what the expert does."""
+
+
+@dataclass(frozen=True)
+class GenerateConfig:
+    """One ``okami-generate`` run. Episode ``i`` (0 ≤ i < ``episodes``) is layout seed ``seed + i``."""
+
+    task: str
+    out: Path
+    episodes: int = 20
+    seed: int = 0
+    workers: int = 1
+    formats: tuple[str, ...] = ("lerobot",)
+    image_size: int = 224
+    """Side of the square head-camera RGB (and depth) images stored, pixels."""
+    depth: bool = False
+    keep: str = "successes"
+    method: str = "okami"
+    vision: bool = True
+    """Localise objects from the head camera (depth + the renderer's segmentation: oracle masks), else
+    from the simulator's ground truth."""
+    backend: str = "local"
+    video_episodes: int = 3
+    """Kept episodes shown in ``okami/preview.mp4`` (their head-camera frames, nothing rendered again)."""
+    distractors: int = 0
+    extra: dict[str, Any] = field(default_factory=dict)
+    """Provenance (the demo or plan it came from); recorded, not compared on resume."""
+
+    def __post_init__(self) -> None:
+        bad = [f for f in self.formats if f not in FORMATS]
+        if bad or not self.formats:
+            raise ValueError(f"--format must be a comma-separated subset of {list(FORMATS)}; got {list(self.formats)}")
+        if self.keep not in KEEP:
+            raise ValueError(f"--keep must be one of {list(KEEP)}; got {self.keep!r}")
+        if self.backend not in BACKENDS:
+            raise ValueError(f"--backend must be one of {list(BACKENDS)}; got {self.backend!r}")
+        for name in ("episodes", "workers", "image_size"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or v < 1:
+                raise ValueError(f"--{name.replace('_', '-')} must be a positive integer; got {v!r}")
+        if self.image_size > 1024:
+            raise ValueError(f"--image-size must be at most 1024 pixels; got {self.image_size}")
+        if self.seed < 0:
+            raise ValueError(f"--seed must be >= 0; got {self.seed}")
+
+    @property
+    def seeds(self) -> list[int]:
+        return list(range(self.seed, self.seed + self.episodes))
+
+    def data_settings(self) -> dict[str, Any]:
+        """What decides the data of one seed (and the layout of the files): a resumed run must match."""
+        return {
+            "task": self.task,
+            "seed": self.seed,
+            "formats": sorted(self.formats),
+            "image_size": self.image_size,
+            "depth": self.depth,
+            "keep": self.keep,
+            "method": self.method,
+            "vision": self.vision,
+            "distractors": self.distractors,
+        }
+
+    def to_json(self) -> dict[str, Any]:
+        d = dataclasses.asdict(self)
+        d["out"] = str(self.out)
+        d["formats"] = list(self.formats)
+        return d
