@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import shutil
 from pathlib import Path
 from typing import Any
@@ -72,6 +73,7 @@ class LeRobotWriter:
         from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
         logging.getLogger("lerobot").setLevel(logging.WARNING)
+        os.environ.setdefault("SVT_LOG", "1")  # SVT-AV1: errors only, not its per-video configuration banner
         self.out, self.instruction, self.depth = Path(out), instruction, depth
         remove(self.out)
         self.ds = LeRobotDataset.create(
@@ -96,7 +98,10 @@ class LeRobotWriter:
             if self.depth and data.depth is not None:
                 frame[DEPTH_KEY] = data.depth[t][..., None]
             self.ds.add_frame(frame)
+        import av
+
         self.ds.save_episode()
+        av.logging.set_level(av.logging.ERROR)  # lerobot's encoder turns libav's logging up
         self.rows.append({"episode_index": len(self.rows), "length": len(data), **data.meta})
 
     def close(self) -> Path:

@@ -173,7 +173,7 @@ def run_ray(
     if not ray.is_initialized():
         ray.init(num_cpus=None if os.environ.get("RAY_ADDRESS") else workers, log_to_driver=False)
 
-    @ray.remote(num_cpus=1, max_restarts=-1, max_task_retries=0)
+    @ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)
     class Actor:
         def __init__(self, make_job: MakeJob, arg: Any) -> None:
             for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
@@ -203,9 +203,10 @@ def run_ray(
                 try:
                     out = ray.get(ref)
                 except ray.exceptions.RayActorError as e:
-                    deaths[seed] += 1
-                    if isinstance(getattr(e, "cause", None), BaseException) and "__init__" in str(e):
+                    if "creation task" in str(e):  # its __init__ raised: every restart would fail the same way
                         raise WorkerInitError(f"a Ray worker failed to start: {e}") from e
+                    actors[actors.index(a)] = Actor.remote(make_job, arg)  # type: ignore[attr-defined]
+                    deaths[seed] += 1
                     if deaths[seed] < MAX_ATTEMPTS:
                         on_event(f"Ray worker died on seed {seed}: restarting it, retrying the seed")
                         pending.appendleft(seed)

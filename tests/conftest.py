@@ -86,3 +86,36 @@ def record_demo(tmp_path_factory, performed):
         return done[key]
 
     return get
+
+
+@pytest.fixture(scope="session")
+def drawer_plan_dir(tmp_path_factory, record_demo):
+    """A plan directory (okami-plan's layout) of the drawer demo of demonstrator 1, seed 0."""
+    from okami_expert.plan import save_plan
+    from okami_expert.planner import Planner
+
+    return save_plan(Planner().plan_file(record_demo("drawer", 1, 0)), tmp_path_factory.mktemp("plans") / "drawer")
+
+
+GENERATED_SEEDS = (1, 2)
+
+
+@pytest.fixture(scope="session")
+def generated_drawer(tmp_path_factory, drawer_plan_dir):
+    """An okami-generate run (drawer, seeds 1–2, every episode kept, one worker, LeRobot + HDF5) and its
+    summary: the reference the other datagen tests compare with."""
+    from datagen import GenerateConfig, generate
+    from okami_expert.plan import load_plan
+
+    out = tmp_path_factory.mktemp("generated") / "drawer"
+    cfg = GenerateConfig(
+        task="drawer",
+        out=out,
+        episodes=len(GENERATED_SEEDS),
+        seed=GENERATED_SEEDS[0],
+        workers=1,
+        formats=("lerobot", "hdf5"),
+        keep="all",
+    )
+    summary = generate(cfg, plan=load_plan(drawer_plan_dir), show_progress=False)
+    return out, summary
