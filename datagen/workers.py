@@ -144,13 +144,15 @@ def run_local(
                     pool[i] = start()
     finally:
         for w in pool:
-            try:
-                if w.proc.is_alive() and w.ready and w.seed is None:
-                    w.conn.send(None)
-            except (OSError, BrokenPipeError):
-                pass
+            if w.proc.is_alive() and w.ready and w.seed is None:
+                try:
+                    w.conn.send(None)  # done: let it close its env
+                except (OSError, BrokenPipeError):
+                    w.proc.kill()
+            elif w.proc.is_alive():
+                w.proc.kill()  # still starting (no work left for it), or interrupted mid-episode
         for w in pool:
-            w.proc.join(timeout=10)
+            w.proc.join(timeout=30)
             if w.proc.is_alive():
                 w.proc.kill()
                 w.proc.join()

@@ -145,6 +145,7 @@ class OkamiEnv(gym.Env):
         self._substeps = int(round(1.0 / (self.control_freq_hz * self.model.opt.timestep)))
         self._aim_head_camera()
         self._hand_dof_idx = gr1.HAND_ACTUATOR_DOF
+        self._arm_madr = self.model.dof_Madr[self.index.arm_dof]
         self._hand_joint_qpos = self.model.jnt_qposadr[
             self.model.actuator_trnid[self.index.hand_actuators, 0]
         ]  # (2, 12)
@@ -354,24 +355,31 @@ class OkamiEnv(gym.Env):
         return self._spec.to_xml()
 
     def get_state(self) -> np.ndarray:
-        """The flattened MuJoCo state (``mjSTATE_INTEGRATION``: time, qpos, qvel, act, warm start, ctrl, …)
-        from which :meth:`set_state` restores this exact moment of the episode."""
+        """The flattened simulator state from which :meth:`set_state` restores this exact moment of the
+        episode: MuJoCo's ``mjSTATE_INTEGRATION`` (time, qpos, qvel, act, warm start, ctrl, …) followed by
+        the 14 arm joints' inertia diagonal the next step's servo gains are computed from (MuJoCo leaves
+        it from the last substep, which a fresh ``mj_forward`` would not reproduce)."""
         spec = mujoco.mjtState.mjSTATE_INTEGRATION
         out = np.empty(mujoco.mj_stateSize(self.model, spec))
         mujoco.mj_getState(self.model, self.data, out, spec)
-        return out
+        return np.concatenate([out, self.data.qM[self._arm_madr]])
 
     def set_state(self, state: np.ndarray) -> None:
-        """Restore a state from :meth:`get_state` (same task, distractors and instance), including the
-        env's own command state (the speed limits move on from the commands in ``ctrl``), so that
-        stepping on from it continues the recorded episode."""
+        """Restore a state from :meth:`get_state`, including the env's own command state (the speed
+        limits move on from the commands in ``ctrl``), so that stepping on from it continues the recorded
+        episode. The layout's fixed bodies (a cabinet) and distractor colours are not in a MuJoCo state:
+        ``reset(seed=…)`` the episode's layout seed first (same task, distractors and instance)."""
         spec = mujoco.mjtState.mjSTATE_INTEGRATION
         state = np.asarray(state, dtype=np.float64)
         n = mujoco.mj_stateSize(self.model, spec)
-        if state.shape != (n,):
-            raise ValueError(f"state must have shape ({n},) for {self.task.env_id} with this model; got {state.shape}")
-        mujoco.mj_setState(self.model, self.data, state, spec)
+        if state.shape != (n + len(self._arm_madr),):
+            raise ValueError(
+                f"state must have shape ({n + len(self._arm_madr)},) for {self.task.env_id} with this model "
+                f"(get_state's); got {state.shape}"
+            )
+        mujoco.mj_setState(self.model, self.data, state[:n], spec)
         mujoco.mj_forward(self.model, self.data)
+        self.data.qM[self._arm_madr] = state[n:]
         self._arm_cmd_rad = self.data.ctrl[self.index.arm_actuators].copy()
         hand_cmd = np.zeros(12)
         for k in range(2):

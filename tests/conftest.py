@@ -97,12 +97,12 @@ def drawer_plan_dir(tmp_path_factory, record_demo):
     return save_plan(Planner().plan_file(record_demo("drawer", 1, 0)), tmp_path_factory.mktemp("plans") / "drawer")
 
 
-GENERATED_SEEDS = (1, 2)
+GENERATED_SEEDS = (0, 1)
 
 
 @pytest.fixture(scope="session")
 def generated_drawer(tmp_path_factory, drawer_plan_dir):
-    """An okami-generate run (drawer, seeds 1–2, every episode kept, one worker, LeRobot + HDF5) and its
+    """An okami-generate run (drawer, seeds 0–1, every episode kept, one worker, LeRobot + HDF5) and its
     summary: the reference the other datagen tests compare with."""
     from datagen import GenerateConfig, generate
     from okami_expert.plan import load_plan

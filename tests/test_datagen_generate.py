@@ -43,7 +43,9 @@ def test_sigkill_then_resume_gives_the_data_of_an_uninterrupted_run_with_two_wor
     out = tmp_path / "killed"
     cmd = [sys.executable, "-m", "datagen.cli", "--task", "drawer", "--plan", str(drawer_plan_dir), "--out", str(out)]
     cmd += ["--episodes", str(len(GENERATED_SEEDS)), "--workers", "2", "--keep", "all", "--format", "lerobot,hdf5"]
-    proc = subprocess.Popen(cmd + ["--quiet"], start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        cmd + ["--quiet"], start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
+    )
     deadline = time.monotonic() + 600
     while not store.read_results(out) and time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.2)

@@ -288,3 +288,38 @@ def test_arm_targets_move_at_most_the_speed_cap(drawer_env):
     for _ in range(int(np.ceil(1.0 / per_step))):
         env.step(a)
     assert env.data.ctrl[env.index.arm_actuators[0]] == pytest.approx(a[0])
+
+
+def test_the_head_camera_renders_each_modality_once_per_state(drawer_rgbd):
+    env = drawer_rgbd.unwrapped
+    obs, _ = env.reset(seed=2)  # the observation renders RGB, depth and segmentation
+    n = env.render_passes
+    again = env.render_camera(depth=True, segmentation=True)
+    assert env.render_passes == n, "served from this state's frame, not rendered again"
+    np.testing.assert_array_equal(again["rgb"], obs["pixels"]["robotview"])
+    again["rgb"][:] = 0  # a caller's edit never reaches the cache
+    assert env.render_camera()["rgb"].any()
+    env.step(gr1.READY_ACTION)
+    env.render_camera(rgb=False, depth=True)
+    assert env.render_passes == n + 1, "a new state is a new frame (the step's observation; depth served again)"
+    env.render_camera(width=48, height=48)
+    assert env.render_passes == n + 1, "other sizes and cameras bypass the cache"
+
+
+def test_get_state_set_state_resumes_the_episode_exactly(drawer_env):
+    env = drawer_env.unwrapped
+    env.reset(seed=5)
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        env.step(env.action_space.sample())
+    s = env.get_state()
+    actions = [env.action_space.low + rng.random(26) * (env.action_space.high - env.action_space.low) for _ in range(6)]
+    first = [env.step(a)[0] for a in actions]
+    env.reset(seed=5)  # the layout (fixed bodies' placement) comes from the seed; the state from set_state
+    for a in actions[::-1]:
+        env.step(a)
+    env.set_state(s)
+    second = [env.step(a)[0] for a in actions]
+    np.testing.assert_array_equal(np.stack(first), np.stack(second))  # speed caps carried over too
+    with pytest.raises(ValueError, match="state must have shape"):
+        env.set_state(s[:-1])
