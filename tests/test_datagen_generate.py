@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import GENERATED_SEEDS
+
 from datagen import GenerateConfig, generate, store
 from datagen.generate import OutputNotEmpty, ResumeMismatch, check_out
 
