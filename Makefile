@@ -11,8 +11,8 @@ setup:  ## create .venv from uv.lock (bootstraps uv with pip if missing)
 	@$(UV) --version >/dev/null 2>&1 || $(PY) -m pip install --quiet uv
 	$(UV) sync --frozen
 
-demo: setup  ## the main job on the bundled default: imitate the bundled drawer demo on 50 layouts
-	.venv/bin/okami-imitate --task drawer --video out/demo/drawer.mp4 --json out/demo/drawer.json
+demo: setup  ## the main job on the bundled default: 20 OKAMI rollouts of the bundled drawer demo → a LeRobot dataset
+	.venv/bin/okami-generate --task drawer --out datasets/okami_drawer --resume
 
 test: setup lint  ## lint, types, then the fast tier plus small end-to-end cases (what CI runs)
 	.venv/bin/python -m pytest -m "not slow" -q

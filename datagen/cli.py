@@ -137,6 +137,8 @@ def main(argv: list[str] | None = None) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERRUPTED
+    if summary.get("already_complete"):
+        print(f"okami-generate: {out} already holds all {summary['attempts']} episode(s) of this run; nothing to run")
     lo, hi = summary["ci95"]
     print(
         f"{summary['successes']}/{summary['attempts']} succeeded = {100 * summary['success_rate']:.0f}% "

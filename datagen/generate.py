@@ -145,6 +145,9 @@ def generate(
     results: dict[int, dict[str, Any]] = {s: r for s, r in store.read_results(out).items() if s in set(cfg.seeds)}
     todo = [s for s in cfg.seeds if s not in results]
     resumed = len(results)
+    finished = _finished_summary(cfg, results)
+    if not todo and finished is not None:
+        return {**finished, "already_complete": True}  # a complete run resumed: its datasets are written
 
     lerobot = None
     if "lerobot" in cfg.formats:
@@ -271,6 +274,20 @@ def generate(
     if interrupted:
         raise GenerationInterrupted(summary)
     return summary
+
+
+def _finished_summary(cfg: GenerateConfig, results: dict[int, dict[str, Any]]) -> dict[str, Any] | None:
+    """The saved summary of a run whose datasets hold exactly ``results``' kept seeds, else None."""
+    path = store.okami_dir(cfg.out) / SUMMARY_FILE
+    if not path.is_file():
+        return None
+    s = json.loads(path.read_text())
+    kept = [k for k in cfg.seeds if results.get(k, {}).get("kept")]
+    written = all(Path(p).exists() for p in s.get("paths", {}).values())
+    formats = {"lerobot", "hdf5"} & set(cfg.formats) <= set(s.get("paths", {}))
+    if s.get("interrupted") or s.get("seeds_kept") != kept or s.get("attempts") != len(cfg.seeds):
+        return None
+    return s if written and formats else None
 
 
 class GenerationInterrupted(KeyboardInterrupt):

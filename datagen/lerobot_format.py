@@ -74,6 +74,11 @@ class LeRobotWriter:
 
         logging.getLogger("lerobot").setLevel(logging.WARNING)
         os.environ.setdefault("SVT_LOG", "1")  # SVT-AV1: errors only, not its per-video configuration banner
+        import av
+        import datasets
+
+        av.logging.set_libav_level(av.logging.ERROR)  # lerobot hands logging back to libav's own (verbose) printer
+        datasets.disable_progress_bars()  # a "Map" bar per episode would bury the run's own progress bar
         self.out, self.instruction, self.depth = Path(out), instruction, depth
         remove(self.out)
         self.ds = LeRobotDataset.create(
@@ -98,10 +103,7 @@ class LeRobotWriter:
             if self.depth and data.depth is not None:
                 frame[DEPTH_KEY] = data.depth[t][..., None]
             self.ds.add_frame(frame)
-        import av
-
         self.ds.save_episode()
-        av.logging.set_level(av.logging.ERROR)  # lerobot's encoder turns libav's logging up
         self.rows.append({"episode_index": len(self.rows), "length": len(data), **data.meta})
 
     def close(self) -> Path:

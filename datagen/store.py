@@ -67,8 +67,12 @@ def write_episode(out: Path, result: dict[str, Any], data: EpisodeData | None) -
                 if a is None:
                     continue
                 img = a.ndim >= 3
-                f.create_dataset(
-                    name, data=a, chunks=(1, *a.shape[1:]) if img else None, compression="lzf" if img else None
+                f.create_dataset(  # gzip, not lzf: any HDF5 reader opens it (the robomimic file copies these chunks)
+                    name,
+                    data=a,
+                    chunks=(1, *a.shape[1:]) if img else None,
+                    compression="gzip" if img else None,
+                    compression_opts=1 if img else None,
                 )
             f.attrs["meta"] = json.dumps(data.meta)
         os.replace(tmp, path)

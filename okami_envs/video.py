@@ -17,7 +17,7 @@ def write_mp4(path: str | Path, frames: list[np.ndarray] | np.ndarray, fps: int 
         raise ValueError(f"no frames to write to {path}")
     h, w = frames[0].shape[:2]
     H, W = h + h % 2, w + w % 2
-    av.logging.set_level(av.logging.ERROR)  # lerobot's encoder leaves libav verbose: no x264 statistics
+    av.logging.set_libav_level(av.logging.ERROR)  # after lerobot's encoder, libav prints x264's statistics
     with av.open(str(path), mode="w") as container:
         stream = container.add_stream("libx264", rate=fps)
         stream.width, stream.height, stream.pix_fmt = W, H, "yuv420p"

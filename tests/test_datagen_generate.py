@@ -79,3 +79,22 @@ def test_a_new_run_refuses_a_non_empty_out(tmp_path):
     with pytest.raises(OutputNotEmpty, match="nothing to resume"):
         check_out(_cfg(tmp_path), resume=True)
     assert check_out(_cfg(tmp_path / "new"), resume=False) is False
+
+
+@pytest.mark.slow
+def test_the_ray_backend_gives_the_data_of_the_local_one(generated_drawer, tmp_path):
+    pytest.importorskip("ray", reason="Ray is not installed (pip install 'okami[ray]')")
+    ref, _ = generated_drawer
+    out = tmp_path / "ray"
+    import shutil
+
+    from okami_expert.plan import load_plan
+
+    s = generate(_cfg(out, workers=2, backend="ray"), plan=load_plan(ref / "okami" / "plan"), show_progress=False)
+    assert s["seeds_missing"] == [] and s["attempts"] == len(GENERATED_SEEDS)
+    for seed in GENERATED_SEEDS:
+        a = store.read_data(store.data_path(ref, seed))
+        b = store.read_data(store.data_path(out, seed))
+        assert np.array_equal(a.rgb, b.rgb) and np.array_equal(a.action, b.action)
+        assert np.array_equal(a.sim_state, b.sim_state)
+    shutil.rmtree(out)

@@ -1,0 +1,58 @@
+"""``okami-generate``: bad input stops before any work with one line naming the flag, exit status 2."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from datagen import cli
+
+
+def main(argv: list[str]) -> int:
+    """The CLI's exit status, whether argparse or the CLI itself refused."""
+    try:
+        return cli.main(argv)
+    except SystemExit as e:
+        return int(e.code or 0)
+
+
+@pytest.mark.parametrize(
+    ("argv", "match"),
+    [
+        (["--task", "pour"], "unknown task 'pour'"),
+        (["--task", "drawer", "--episodes", "0"], "--episodes"),
+        (["--task", "drawer", "--format", "lerobot,zarr"], "--format"),
+        (["--task", "drawer", "--image-size", "2000"], "--image-size must be at most 1024"),
+        (["--task", "drawer", "--distractors", "9"], "--distractors must be at most 8"),
+        (["--task", "drawer", "--keep", "failures"], "--keep"),
+        (["--task", "drawer", "--seed", "-1"], "--seed"),
+    ],
+)
+def test_bad_arguments_exit_2_naming_the_flag(argv, match, tmp_path, capsys):
+    assert main([*argv, "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert match in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists(), "nothing written"
+
+
+def test_a_non_empty_out_is_refused_before_planning(tmp_path, capsys):
+    (tmp_path / "mine.txt").write_text("x")
+    assert main(["--task", "drawer", "--out", str(tmp_path)]) == 2
+    assert "--resume" in capsys.readouterr().err
+
+
+def test_resume_with_other_settings_is_refused(tmp_path, capsys):
+    okami = tmp_path / "okami"
+    okami.mkdir()
+    settings = {"task": "drawer", "seed": 0, "formats": ["lerobot"], "image_size": 224, "depth": False}
+    settings |= {"keep": "successes", "method": "okami", "vision": True, "distractors": 0}
+    (okami / "config.json").write_text(json.dumps({"data_settings": settings, "plan_hash": "x"}))
+    assert main(["--task", "drawer", "--out", str(tmp_path), "--resume", "--method", "orion"]) == 2
+    assert "generated with --method 'okami', not 'orion'" in capsys.readouterr().err
+
+
+def test_an_unwritable_out_is_refused(tmp_path, capsys):
+    (tmp_path / "file").write_text("x")
+    assert main(["--task", "drawer", "--out", str(tmp_path / "file" / "out")]) == 2
+    assert "--out" in capsys.readouterr().err
