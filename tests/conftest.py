@@ -119,3 +119,33 @@ def generated_drawer(tmp_path_factory, drawer_plan_dir):
     )
     summary = generate(cfg, plan=load_plan(drawer_plan_dir), show_progress=False)
     return out, summary
+
+
+TINY_POLICY = {
+    "backbone": "tiny",
+    "image_size": 56,
+    "chunk_size": 8,
+    "dim_model": 32,
+    "dim_feedforward": 64,
+    "n_heads": 2,
+    "n_encoder_layers": 1,
+    "n_vae_encoder_layers": 1,
+    "latent_dim": 4,
+}
+"""A policy small enough that a test trains it in seconds on 2 cores."""
+
+
+@pytest.fixture(scope="session")
+def trained_tiny(tmp_path_factory, generated_drawer):
+    """An okami-train run (tiny preset, shrunk further, 20 steps) on the generated drawer dataset."""
+    import subprocess
+    import sys
+
+    out = tmp_path_factory.mktemp("runs") / "tiny"
+    extra = [f"--policy.{k}={v}" for k, v in TINY_POLICY.items()]
+    cmd = [sys.executable, "-m", "policies.train", "--dataset", str(generated_drawer[0]), "--config", "tiny"]
+    cmd += ["--steps", "20", "--device", "cpu", "--out", str(out), "--log-freq", "5", "--save-freq", "10"]
+    cmd += ["--num-workers", "0", "--", *extra]
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stdout[-3000:]
+    return out, res.stdout

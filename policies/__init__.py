@@ -1,0 +1,1 @@
+"""policies: visuomotor policies trained on okami-generate datasets (LeRobot policy plugins)."""

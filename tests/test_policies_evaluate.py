@@ -1,0 +1,37 @@
+"""``okami-eval``: a trained policy through the rollout seam on held-out layouts."""
+
+from __future__ import annotations
+
+import json
+
+from policies import evaluate
+
+
+def _exit(argv: list[str]) -> int:
+    try:
+        return evaluate.main(argv)
+    except SystemExit as e:
+        return int(e.code or 0)
+
+
+def test_one_episode_on_a_held_out_layout(trained_tiny, tmp_path, capsys):
+    out, _ = trained_tiny
+    res = tmp_path / "r.json"
+    assert (
+        _exit(["--policy", str(out), "--task", "drawer", "--episodes", "1", "--device", "cpu", "--json", str(res)]) == 0
+    )
+    doc = json.loads(res.read_text())
+    assert doc["policy_type"] == "act_dinov2" and len(doc["episodes"]) == 1
+    assert doc["episodes"][0]["seed"] == 2, "the first seed after the training dataset's (0-1)"
+    assert doc["episodes"][0]["outcome"] in ("success", "time_limit")
+    assert "95% CI" in capsys.readouterr().out
+
+
+def test_training_layouts_and_other_tasks_are_refused(trained_tiny, tmp_path, capsys):
+    out, _ = trained_tiny
+    assert _exit(["--policy", str(out), "--task", "drawer", "--seed", "1", "--episodes", "3"]) == 2
+    assert "were in the training dataset" in capsys.readouterr().err
+    assert _exit(["--policy", str(out), "--task", "salt"]) == 2
+    assert "trained on 'drawer'" in capsys.readouterr().err
+    assert _exit(["--policy", str(tmp_path), "--task", "drawer"]) == 2
+    assert "no LeRobot checkpoint" in capsys.readouterr().err
