@@ -53,7 +53,8 @@ def main() -> int:
     p.add_argument("--device", default="auto")
     p.add_argument("--backbone-weights", type=Path, default=None)
     p.add_argument("--eval-episodes", type=int, default=50)
-    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--workers", type=int, default=None, help="okami-generate workers")
+    p.add_argument("--num-workers", type=int, default=1, help="training DataLoader workers (video decoding)")
     p.add_argument("--work", type=Path, default=Path("out/visuomotor"))
     p.add_argument("--json", type=Path, default=None)
     args = p.parse_args()
@@ -72,6 +73,7 @@ def main() -> int:
     run = work / f"run_{args.config}"
     cmd = [str(BIN / "okami-train"), "--dataset", str(dataset), "--config", args.config, "--steps", str(args.steps)]
     cmd += ["--device", args.device, "--out", str(run), "--save-freq", str(args.save_freq)]
+    cmd += ["--num-workers", str(args.num_workers)]
     if args.backbone_weights:
         cmd += ["--backbone-weights", str(args.backbone_weights)]
     if (run / "checkpoints" / "last").exists():
