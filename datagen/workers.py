@@ -35,10 +35,15 @@ class WorkerInitError(RuntimeError):
     """A worker could not start (its env or expert failed to build): retrying would fail the same way."""
 
 
+def _one_core() -> None:
+    """One thread per numerical library in a worker: N workers on N cores, not N × N threads."""
+    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+
+
 def _worker_main(conn: Connection, make_job: MakeJob, arg: Any) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-        os.environ.setdefault(var, "1")  # one core per worker: no oversubscription of the machine
+    _one_core()
     try:
         job = make_job(arg)
     except BaseException:
@@ -178,8 +183,7 @@ def run_ray(
     @ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)
     class Actor:
         def __init__(self, make_job: MakeJob, arg: Any) -> None:
-            for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-                os.environ.setdefault(var, "1")
+            _one_core()
             self.job = make_job(arg)
 
         def run(self, seed: int) -> dict[str, Any]:
