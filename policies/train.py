@@ -222,8 +222,11 @@ def main(argv: list[str] | None = None) -> int:
                 losses.append((_parse_step(m.group(1)), float(m.group(2))))
         rc = proc.wait()
     except KeyboardInterrupt:
-        proc.terminate()
+        # lerobot-train does not stop on SIGINT/SIGTERM while its DataLoader runs (measured: it went on
+        # training for 2 min): end it; what it saved (every --save-freq steps) is the run's last checkpoint
+        proc.kill()
         proc.wait()
+        print(f"okami-train: interrupted; the last saved checkpoint is in {args.out / 'checkpoints' / 'last'}")
         rc = EXIT_INTERRUPTED
     if args.resume and (args.out / "loss.csv").is_file():
         with open(args.out / "loss.csv") as f:
