@@ -74,6 +74,24 @@ def _error_row(seed: int, reason: str) -> dict[str, Any]:
     return {"seed": seed, "success": False, "kept": False, "outcome": "error", "reason": reason, "steps": 0}
 
 
+def _on_death(
+    seed: int,
+    deaths: collections.Counter[int],
+    pending: collections.deque[int],
+    on_result: OnResult,
+    on_event: OnEvent,
+    what: str,
+) -> None:
+    """A worker died running ``seed``: queue it again the first time, report it as failed the second."""
+    deaths[seed] += 1
+    if deaths[seed] < MAX_ATTEMPTS:
+        on_event(f"{what} on seed {seed}: restarting it, retrying the seed")
+        pending.appendleft(seed)
+    else:
+        on_event(f"{what} on seed {seed} again: seed reported as failed")
+        on_result(_error_row(seed, f"worker died twice ({what})"))
+
+
 def run_local(
     seeds: Iterable[int],
     workers: int,
@@ -137,13 +155,7 @@ def run_local(
                     code = w.proc.exitcode
                     seed = w.seed
                     if seed is not None:
-                        deaths[seed] += 1
-                        if deaths[seed] < MAX_ATTEMPTS:
-                            on_event(f"worker died (exit code {code}) on seed {seed}: restarting it, retrying the seed")
-                            pending.appendleft(seed)
-                        else:
-                            on_event(f"worker died (exit code {code}) on seed {seed} again: seed reported as failed")
-                            on_result(_error_row(seed, f"worker died twice (exit code {code})"))
+                        _on_death(seed, deaths, pending, on_result, on_event, f"worker died (exit code {code})")
                     elif not w.ready:
                         raise WorkerInitError(f"a worker died while starting (exit code {code})")
                     pool[i] = start()
@@ -212,13 +224,7 @@ def run_ray(
                     if "creation task" in str(e):  # its __init__ raised: every restart would fail the same way
                         raise WorkerInitError(f"a Ray worker failed to start: {e}") from e
                     actors[actors.index(a)] = Actor.remote(make_job, arg)  # type: ignore[attr-defined]
-                    deaths[seed] += 1
-                    if deaths[seed] < MAX_ATTEMPTS:
-                        on_event(f"Ray worker died on seed {seed}: restarting it, retrying the seed")
-                        pending.appendleft(seed)
-                    else:
-                        on_event(f"Ray worker died on seed {seed} again: seed reported as failed")
-                        on_result(_error_row(seed, "worker died twice"))
+                    _on_death(seed, deaths, pending, on_result, on_event, "Ray worker died")
                     continue
                 if out["kind"] == "result":
                     on_result(out["row"])
