@@ -82,13 +82,14 @@ def _on_death(
     on_event: OnEvent,
     what: str,
 ) -> None:
-    """A worker died running ``seed``: queue it again the first time, report it as failed the second."""
+    """A worker died running ``seed`` (``what``: how, e.g. its exit code): queue the seed again the first
+    time, report it as failed the second."""
     deaths[seed] += 1
     if deaths[seed] < MAX_ATTEMPTS:
-        on_event(f"{what} on seed {seed}: restarting it, retrying the seed")
+        on_event(f"worker died ({what}) on seed {seed}: restarting it, retrying the seed")
         pending.appendleft(seed)
     else:
-        on_event(f"{what} on seed {seed} again: seed reported as failed")
+        on_event(f"worker died ({what}) on seed {seed} again: seed reported as failed")
         on_result(_error_row(seed, f"worker died twice ({what})"))
 
 
@@ -155,7 +156,7 @@ def run_local(
                     code = w.proc.exitcode
                     seed = w.seed
                     if seed is not None:
-                        _on_death(seed, deaths, pending, on_result, on_event, f"worker died (exit code {code})")
+                        _on_death(seed, deaths, pending, on_result, on_event, f"exit code {code}")
                     elif not w.ready:
                         raise WorkerInitError(f"a worker died while starting (exit code {code})")
                     pool[i] = start()
@@ -224,7 +225,7 @@ def run_ray(
                     if "creation task" in str(e):  # its __init__ raised: every restart would fail the same way
                         raise WorkerInitError(f"a Ray worker failed to start: {e}") from e
                     actors[actors.index(a)] = Actor.remote(make_job, arg)  # type: ignore[attr-defined]
-                    _on_death(seed, deaths, pending, on_result, on_event, "Ray worker died")
+                    _on_death(seed, deaths, pending, on_result, on_event, "Ray actor lost")
                     continue
                 if out["kind"] == "result":
                     on_result(out["row"])
