@@ -135,7 +135,7 @@ def generate(
 
     from okami_envs.env import OkamiEnv
     from okami_envs.tasks import TASKS
-    from okami_expert.cli_imitate import reason_kind, wilson_ci95
+    from okami_expert.cli_imitate import localisation_name, reason_kind, wilson_ci95
     from okami_expert.plan import load_plan, plan_hash
 
     t_start = time.perf_counter()
@@ -257,6 +257,7 @@ def generate(
         "seeds_physics_unstable": [r["seed"] for r in done if r["outcome"] == "physics_unstable"],
         "seeds_missing": [s for s in order if s not in results],
         "worker_events": events,
+        "localisation": localisation_name(cfg.vision),
         "plan_hash": plan_hash(load_plan(plan_dir)),
         "settings": cfg.to_json(),
         "versions": versions(),

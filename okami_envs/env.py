@@ -381,14 +381,7 @@ class OkamiEnv(gym.Env):
         mujoco.mj_forward(self.model, self.data)
         self.data.qM[self._arm_madr] = state[n:]
         self._arm_cmd_rad = self.data.ctrl[self.index.arm_actuators].copy()
-        hand_cmd = np.zeros(12)
-        for k in range(2):
-            lo, hi = self.index.hand_ctrl_lo[k], self.index.hand_ctrl_hi[k]
-            frac = (self.data.ctrl[self.index.hand_actuators[k]] - lo) / (hi - lo)
-            hand_cmd[6 * k : 6 * k + 6] = np.bincount(self._hand_dof_idx, weights=frac) / np.bincount(
-                self._hand_dof_idx
-            )
-        self._hand_cmd = hand_cmd
+        self._hand_cmd = self._closures(self.data.ctrl[self.index.hand_actuators])
         self._needs_reset = False
         self._state_version += 1
 
@@ -443,10 +436,15 @@ class OkamiEnv(gym.Env):
 
     def agent_pos(self) -> np.ndarray:
         """(26,) measured robot state in action layout: arm joint angles [rad], hand closures [0, 1]."""
-        q_hand = self.data.qpos[self._hand_joint_qpos]  # (2, 12)
-        frac = (q_hand - self.index.hand_ctrl_lo) / (self.index.hand_ctrl_hi - self.index.hand_ctrl_lo)
-        closure = np.stack([np.bincount(self._hand_dof_idx, weights=f) / np.bincount(self._hand_dof_idx) for f in frac])
-        return np.concatenate([self.data.qpos[self.index.arm_qpos], closure.ravel()]).astype(np.float32)
+        closure = self._closures(self.data.qpos[self._hand_joint_qpos])
+        return np.concatenate([self.data.qpos[self.index.arm_qpos], closure]).astype(np.float32)
+
+    def _closures(self, hand_values: np.ndarray) -> np.ndarray:
+        """(12,) closures [right 6, left 6] in [0, 1] of (2, 12) hand actuator values (joint positions or
+        their position commands, rad): each action dof's actuators averaged over their ranges."""
+        frac = (hand_values - self.index.hand_ctrl_lo) / (self.index.hand_ctrl_hi - self.index.hand_ctrl_lo)
+        idx = self._hand_dof_idx
+        return np.stack([np.bincount(idx, weights=f) / np.bincount(idx) for f in frac]).ravel()
 
     def _observation(self) -> Any:
         if self.obs_type == "state":
