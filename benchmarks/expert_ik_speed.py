@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     for task in args.tasks:
         plan = Planner().plan_file(default_demo(task))
         env = okami_envs.make_env(task, obs_type="state")
-        ex = OkamiExpert(plan, env, vision=False)
+        ex = OkamiExpert(plan, env, localisation="ground-truth")
         steps = 0
         for ep in range(args.episodes):
             steps += rollout(env, ex, seed=ep).steps

@@ -6,8 +6,9 @@
 
 For each demo (layout = seed 0; the bundled-demo cache, recorded on first use) and each
 layout seed, every task-relevant object's first cloud in the plan is localised as the expert does at
-step 0 — with ground truth (:class:`~okami_expert.localization.GroundTruthLocaliser`) and with the
-head camera (:class:`~okami_expert.localization.VisionLocaliser`) — and compared with the true motion
+step 0 — in each ``--localisations`` mode (vision: head-camera RGB-D + robot model; oracle-masks: + the
+renderer's segmentation; ground-truth: the simulator's state), with ``--distractors`` clutter objects —
+and compared with the true motion
 of the object from the demo's layout to this one: the position error (m) of the object's origin moved
 by the estimate, and, for objects with a yaw (not axisymmetric), the yaw error (deg).
 """
@@ -44,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
     import okami_envs
     from okami_envs.human.bundled import default_demo_path
     from okami_envs.human.record import record
-    from okami_expert.localization import GroundTruthLocaliser, NotVisible, VisionLocaliser
+    from okami_expert.localization import LOCALISATIONS, NotVisible, make_localiser
     from okami_expert.planner import Planner
     from okami_expert.registration import vertical_axis
 
@@ -52,12 +53,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--tasks", nargs="+", default=["drawer", "salt"])
     p.add_argument("--demonstrators", nargs="+", type=int, default=[1, 2, 3])
     p.add_argument("--seeds", type=int, default=30, help="layouts 1 … N (0 is the demo's own)")
+    p.add_argument("--localisations", nargs="+", choices=LOCALISATIONS, default=list(LOCALISATIONS))
+    p.add_argument("--distractors", type=int, default=0)
     p.add_argument("--json", default=None)
     args = p.parse_args(argv)
 
     rows = []
     for task in args.tasks:
-        env = okami_envs.make_env(task, obs_type="state")
+        env = okami_envs.make_env(task, obs_type="state", distractors=args.distractors)
         e = env.unwrapped
         for demonstrator in args.demonstrators:
             path = default_demo_path(task, demonstrator, 0)
@@ -68,12 +71,7 @@ def main(argv: list[str] | None = None) -> int:
             env.reset(seed=0)
             T_demo = {n: e.object_pose(n) for n in clouds}
             symmetric = {n: vertical_axis(c) is not None for n, c in clouds.items()}
-            localisers = {
-                "ground truth": GroundTruthLocaliser(
-                    e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"]
-                ),
-                "head camera": VisionLocaliser(e, plan.demo["T_world_camera"]),
-            }
+            localisers = {mode: make_localiser(mode, e, plan) for mode in args.localisations}
             for seed in tqdm(range(1, args.seeds + 1), desc=f"{task} demonstrator {demonstrator}", unit="layout"):
                 env.reset(seed=seed)
                 for name, cloud in clouds.items():

@@ -36,6 +36,7 @@ def _formats(s: str) -> tuple[str, ...]:
 
 def build_parser() -> ArgumentParser:
     from datagen.config import BACKENDS, KEEP
+    from okami_expert.cli_imitate import add_localisation_args
     from okami_expert.methods import METHODS
 
     p = ArgumentParser(prog="okami-generate", description=__doc__.splitlines()[0])
@@ -49,12 +50,7 @@ def build_parser() -> ArgumentParser:
     p.add_argument("--keep", choices=KEEP, default="successes")
     p.add_argument("--resume", action="store_true", help="finish the run already in --out")
     p.add_argument("--method", choices=sorted(METHODS), default="okami")
-    p.add_argument(
-        "--no-vision",
-        action="store_true",
-        help="localise objects from ground truth instead of the head camera's depth with the renderer's "
-        "segmentation (oracle masks)",
-    )
+    add_localisation_args(p)
     src = p.add_mutually_exclusive_group()
     src.add_argument("--demo", type=Path, default=None, help="demo file; default: the task's bundled demo")
     src.add_argument("--plan", type=Path, default=None, help="a plan directory (okami-plan)")
@@ -77,6 +73,7 @@ def main(argv: list[str] | None = None) -> int:
     from okami_envs.human.demo_file import DemoFileError
     from okami_envs.tasks import TASKS
     from okami_expert.cli_imitate import _load_plan, localisation_name
+    from okami_expert.localization import plan_appearances
     from okami_expert.plan import PlanError
     from okami_expert.planner import MasksMissing
 
@@ -101,7 +98,7 @@ def main(argv: list[str] | None = None) -> int:
             depth=args.depth,
             keep=args.keep,
             method=args.method,
-            vision=not args.no_vision,
+            localisation=args.localisation,
             backend=args.backend,
             distractors=args.distractors,
         )
@@ -115,13 +112,15 @@ def main(argv: list[str] | None = None) -> int:
         plan = None
         if not resuming or args.demo or args.plan:
             plan = _load_plan(args)
+            if cfg.localisation == "vision":
+                plan_appearances(plan)
     except (OutputError, OutputNotEmpty, ResumeMismatch, DemoFileError, MasksMissing, PlanError, ValueError) as e:
         return fail(e)
     except KeyboardInterrupt:
         print("okami-generate: interrupted before the first episode", file=sys.stderr)
         return EXIT_INTERRUPTED
     print(
-        f"okami-generate: {args.method} ({localisation_name(cfg.vision)}) on {args.task}, seeds {cfg.seed}–"
+        f"okami-generate: {args.method} ({localisation_name(cfg.localisation)}) on {args.task}, seeds {cfg.seed}–"
         f"{cfg.seed + cfg.episodes - 1}, {workers} {args.backend} worker(s), keeping {args.keep} → {out}",
         flush=True,
     )

@@ -30,9 +30,10 @@ class GenerateConfig:
     depth: bool = False
     keep: str = "successes"
     method: str = "okami"
-    vision: bool = True
-    """Localise objects from the head camera (depth + the renderer's segmentation: oracle masks), else
-    from the simulator's ground truth."""
+    localisation: str = "vision"
+    """What finds the objects (:data:`okami_expert.localization.LOCALISATIONS`): ``vision`` (the head
+    camera's RGB-D + the robot's model), ``oracle-masks`` (+ the renderer's segmentation) or
+    ``ground-truth`` (the simulator's object state)."""
     backend: str = "local"
     video_episodes: int = 3
     """Kept episodes shown in ``okami/preview.mp4`` (their head-camera frames, nothing rendered again)."""
@@ -71,7 +72,7 @@ class GenerateConfig:
             "depth": self.depth,
             "keep": self.keep,
             "method": self.method,
-            "vision": self.vision,
+            "localisation": self.localisation,
             "distractors": self.distractors,
         }
 

@@ -112,7 +112,7 @@ class EpisodeRunner:
             height=EXPERT_CAMERA_PX,
             distractors=cfg.distractors,
         )
-        self.expert = OkamiExpert(self.plan, self.env, vision=cfg.vision, method=cfg.method)
+        self.expert = OkamiExpert(self.plan, self.env, localisation=cfg.localisation, method=cfg.method)
         self.recorder = _Recorder(self.expert, self.env, cfg.image_size, cfg.depth)
 
     def run(self, seed: int) -> tuple[dict[str, Any], EpisodeData | None]:

@@ -80,6 +80,9 @@ def check_out(cfg: GenerateConfig, resume: bool) -> bool:
     if not cfg_path.is_file():
         raise OutputNotEmpty(f"--out {out}: not an okami-generate run (no okami/{CONFIG_FILE}); nothing to resume")
     old = json.loads(cfg_path.read_text())
+    legacy = old["data_settings"].pop("vision", None)
+    if legacy is not None:  # runs from before the modes were named: "vision" then meant oracle masks
+        old["data_settings"]["localisation"] = "oracle-masks" if legacy else "ground-truth"
     for k, v in cfg.data_settings().items():
         if old["data_settings"].get(k) != v:
             flag = "--" + k.replace("_", "-")
@@ -257,7 +260,8 @@ def generate(
         "seeds_physics_unstable": [r["seed"] for r in done if r["outcome"] == "physics_unstable"],
         "seeds_missing": [s for s in order if s not in results],
         "worker_events": events,
-        "localisation": localisation_name(cfg.vision),
+        "localisation": cfg.localisation,
+        "localisation_reads": localisation_name(cfg.localisation),
         "plan_hash": plan_hash(load_plan(plan_dir)),
         "settings": cfg.to_json(),
         "versions": versions(),

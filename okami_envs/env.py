@@ -155,6 +155,7 @@ class OkamiEnv(gym.Env):
             ("background", "table", "robot") + self.task.object_names + tuple(d.name for d in self._distractor_specs)
         )
         self._object_body_ids = {n: self.model.body(n).id for n in self.instance_names[3:]}
+        self._lookalike_rgb = layout.object_colours(self.model, self.task.object_names)
         self._renderer = MultiRenderer(self.model, self._geom_instance_table())
 
         lo, hi = self.index.arm_limits_rad[:, 0], self.index.arm_limits_rad[:, 1]
@@ -340,7 +341,7 @@ class OkamiEnv(gym.Env):
     def _place_objects(self, rng: np.random.Generator) -> None:
         for name, pos, yaw in layout.sample_layout(self.task, self._distractor_specs, rng, scene.TABLE_TOP_Z_M):
             self.set_object_pose(name, pos, yaw)
-        layout.recolour_distractors(self.model, self._distractor_specs, rng)
+        layout.recolour_distractors(self.model, self._distractor_specs, rng, self._lookalike_rgb)
 
     def set_object_pose(self, name: str, pos_world_m: np.ndarray, yaw_rad: float) -> None:
         """Put object ``name``'s body frame at ``pos_world_m`` with yaw ``yaw_rad`` (free or fixed body)."""
@@ -433,6 +434,23 @@ class OkamiEnv(gym.Env):
             cached = {**cached, **new}
             self._head_frame = (self._state_version, cached)
         return {k: cached[k].copy() for k in want}  # copies: a caller's edits never reach the cache
+
+    def render_robot_depth(
+        self, camera: str = HEAD_CAMERA, width: int | None = None, height: int | None = None
+    ) -> np.ndarray:
+        """(H, W) float32 z-depth (m) of the robot alone at its current joint state, everything else left
+        out (far plane there): the robot's own model seen by its camera, which a real robot can compute
+        from its URDF and joint encoders, to mask its own pixels out of what the camera sees."""
+        width, height = width or self.width, height or self.height
+        m = self.model
+        others = ~np.isin(m.geom_bodyid, self.index.robot_body_ids)
+        alpha = m.geom_rgba[others, 3].copy()
+        try:
+            m.geom_rgba[others, 3] = 0.0  # the renderer skips fully transparent geoms
+            self.render_passes += 1
+            return self._renderer.render(self.data, camera, width, height, True, False, False)["depth"]
+        finally:
+            m.geom_rgba[others, 3] = alpha
 
     def agent_pos(self) -> np.ndarray:
         """(26,) measured robot state in action layout: arm joint angles [rad], hand closures [0, 1]."""

@@ -46,10 +46,27 @@ def add_distractors(spec: mujoco.MjSpec, n: int, rng: np.random.Generator) -> li
     return out
 
 
-def recolour_distractors(model: mujoco.MjModel, distractors: list[Distractor], rng: np.random.Generator) -> None:
-    """Draw a new colour for every distractor (called at each reset)."""
-    for d in distractors:
-        model.geom_rgba[model.body(d.name).geomadr[0], :3] = rng.uniform(0.1, 0.95, 3)
+def recolour_distractors(
+    model: mujoco.MjModel, distractors: list[Distractor], rng: np.random.Generator, lookalike_rgb: np.ndarray
+) -> None:
+    """Draw a new colour for every distractor (called at each reset): every second one (``distractor1``,
+    ``distractor3`` …) takes a task object's colour (a row of ``lookalike_rgb`` (k, 3), within ±0.05),
+    so that clutter cannot be told from the task's objects by colour alone; the others any colour."""
+    for i, d in enumerate(distractors):
+        if i % 2 == 1 and len(lookalike_rgb):
+            rgb = np.clip(lookalike_rgb[rng.integers(len(lookalike_rgb))] + rng.uniform(-0.05, 0.05, 3), 0.0, 1.0)
+        else:
+            rgb = rng.uniform(0.1, 0.95, 3)
+        model.geom_rgba[model.body(d.name).geomadr[0], :3] = rgb
+
+
+def object_colours(model: mujoco.MjModel, body_names: tuple[str, ...]) -> np.ndarray:
+    """(k, 3) the distinct RGB colours of the visible geoms of the named bodies and their children."""
+    from okami_envs import scene
+
+    geoms = np.isin(model.geom_bodyid, np.concatenate([scene.bodies_of(model, n) for n in body_names]))
+    geoms &= model.geom_rgba[:, 3] > 0
+    return np.unique(np.round(model.geom_rgba[geoms, :3], 3), axis=0) if geoms.any() else np.zeros((0, 3))
 
 
 def sample_layout(

@@ -1,8 +1,12 @@
 """``okami-imitate``: plan from one human demo, then imitate it on seeded random layouts.
 
     okami-imitate --task drawer                                   # the bundled demo, 50 layouts, head camera
-    okami-imitate --task salt --demo demos/salt.hdf5 --episodes 20 --no-vision --method orion \\
-                  --video out/salt.mp4 --json out/salt.json
+    okami-imitate --task salt --demo demos/salt.hdf5 --episodes 20 --localisation ground-truth \\
+                  --method orion --distractors 4 --video out/salt.mp4 --json out/salt.json
+
+``--localisation`` says what finds the objects: ``vision`` (default; the head camera's RGB-D and the
+robot's own model, what a real robot has), ``oracle-masks`` (plus the renderer's segmentation),
+``ground-truth`` (the simulator's object state; ``--no-vision`` is an alias).
 
 Prints the success rate with a 95% (Wilson) interval and the failure reasons; writes a video of the
 first episodes (third-person view) and, with ``--json``, ``{"success_rate", "ci95", "episodes": [{"seed",
@@ -42,10 +46,11 @@ def reason_kind(reason: str) -> str:
     return re.sub(r"-?\d+(\.\d+)?", "#", reason)
 
 
-def localisation_name(vision: bool) -> str:
-    """What the expert's localisation reads, for reports: the head camera's depth segmented by the
-    renderer (an oracle for the masks) with ``vision``, else the simulator's ground truth."""
-    return "head camera + oracle masks" if vision else "ground truth"
+def localisation_name(mode: str) -> str:
+    """What a localisation mode reads, for reports (:data:`okami_expert.localization.LOCALISATION_READS`)."""
+    from okami_expert.localization import LOCALISATION_READS
+
+    return f"{mode}: {LOCALISATION_READS[mode]}"
 
 
 def run_episodes(
@@ -53,11 +58,12 @@ def run_episodes(
     plan,
     episodes: int,
     seed: int,
-    vision: bool,
+    localisation: str,
     method: str,
     video: Path | None = None,
     video_episodes: int = 3,
     show_progress: bool = True,
+    distractors: int = 0,
 ) -> dict[str, Any]:
     """Episodes ``seed`` … ``seed + episodes - 1`` of the OKAMI (or ORION) expert through
     :func:`okami_envs.rollout.rollout`. Ctrl-C stops after the finished episodes (``"interrupted": true``)."""
@@ -68,15 +74,17 @@ def run_episodes(
     from okami_envs.rollout import rollout
     from okami_expert.expert import OkamiExpert
 
-    env = okami_envs.make_env(task, obs_type="state", render_mode="rgb_array" if video else None)
-    expert = OkamiExpert(plan, env, vision=vision, method=method)
+    env = okami_envs.make_env(
+        task, obs_type="state", render_mode="rgb_array" if video else None, distractors=distractors
+    )
+    expert = OkamiExpert(plan, env, localisation=localisation, method=method)
     rows: list[dict[str, Any]] = []
     frames: list[np.ndarray] = []
     interrupted = False
     t0 = time.perf_counter()
     bar = tqdm(
         range(episodes),
-        desc=f"{method} ({localisation_name(vision)}) {task}",
+        desc=f"{method} ({localisation}) {task}",
         unit="episode",
         disable=not show_progress or None,
     )
@@ -113,8 +121,9 @@ def run_episodes(
     return {
         "task": task,
         "method": method,
-        "vision": vision,
-        "localisation": localisation_name(vision),
+        "localisation": localisation,
+        "localisation_reads": localisation_name(localisation),
+        "distractors": distractors,
         "success_rate": k / len(rows) if rows else 0.0,
         "ci95": list(wilson_ci95(k, len(rows))),
         "episodes": rows,
@@ -122,6 +131,26 @@ def run_episodes(
         "wall_s": round(wall, 1),
         "ik_ms_per_step": round(1000 * expert.ik_time_s / max(expert.ik_calls, 1), 3),
     }
+
+
+def add_localisation_args(p: argparse.ArgumentParser) -> None:
+    """``--localisation MODE`` and its alias ``--no-vision`` (= ground-truth), into ``args.localisation``."""
+    from okami_expert.localization import LOCALISATION_READS, LOCALISATIONS
+
+    g = p.add_mutually_exclusive_group()
+    g.add_argument(
+        "--localisation",
+        choices=LOCALISATIONS,
+        default="vision",
+        help="what finds the objects: " + "; ".join(f"{k}: {v}" for k, v in LOCALISATION_READS.items()),
+    )
+    g.add_argument(
+        "--no-vision",
+        dest="localisation",
+        action="store_const",
+        const="ground-truth",
+        help="alias of --localisation ground-truth",
+    )
 
 
 def _load_plan(args: argparse.Namespace):
@@ -165,12 +194,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--episodes", type=positive_int, default=50)
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed; episode i uses seed + i")
-    p.add_argument(
-        "--no-vision",
-        action="store_true",
-        help="localise objects from ground truth (the true object rendered from the demo's viewpoint) instead of the "
-        "head camera's depth with the renderer's segmentation (oracle masks)",
-    )
+    add_localisation_args(p)
+    p.add_argument("--distractors", type=non_negative_int, default=0, help="clutter objects on the table")
     p.add_argument("--method", choices=sorted(METHODS), default="okami")
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
@@ -192,18 +217,32 @@ def main(argv: list[str] | None = None) -> int:
             if path is not None:
                 check_writable(path, opt)
         plan = _load_plan(args)
+        if args.localisation == "vision":
+            from okami_expert.localization import plan_appearances
+
+            plan_appearances(plan)
     except (OutputError, DemoFileError, MasksMissing, PlanError, ValueError) as e:
         return fail(e)
     except KeyboardInterrupt:
         print("okami-imitate: interrupted before the first episode", file=sys.stderr)
         return EXIT_INTERRUPTED
-    res = run_episodes(args.task, plan, args.episodes, args.seed, not args.no_vision, args.method, args.video)
+    res = run_episodes(
+        args.task,
+        plan,
+        args.episodes,
+        args.seed,
+        args.localisation,
+        args.method,
+        args.video,
+        distractors=args.distractors,
+    )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])
     k = sum(r["success"] for r in res["episodes"])
     lo, hi = res["ci95"]
     print(
-        f"{args.method} ({localisation_name(not args.no_vision)}), {args.task}: {k}/{n} = "
+        f"{args.method} ({localisation_name(args.localisation)}), {args.task}"
+        f"{f', {args.distractors} distractors' if args.distractors else ''}: {k}/{n} = "
         f"{100 * res['success_rate']:.0f}% "
         f"(95% CI {100 * lo:.0f}–{100 * hi:.0f}%), {res['wall_s']} s, IK {res['ik_ms_per_step']} ms per control step"
     )

@@ -44,10 +44,11 @@ from okami_expert.arm_ik import ArmIK, ArmTargets
 from okami_expert.grasp import grasp_palm_offset, robot_palm_offset
 from okami_expert.hand_retarget import hand_frame, inspire_closures
 from okami_expert.kinematics import ArmKinematics
-from okami_expert.localization import MIN_POINTS, GroundTruthLocaliser, NotVisible, VisionLocaliser
+from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
 from okami_expert.plan import Plan, PlanStep, mirror_plan
 from okami_expert.retarget import human_arm_targets
+from okami_expert.scene_segmentation import ObjectSegmenter
 from okami_expert.sim_env import SimEnv
 from okami_expert.warping import warp_trajectory, warp_weights
 
@@ -61,7 +62,7 @@ MAX_CLOSE_PER_STEP: float = 0.04
 """Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
 MAX_GRASP_TILT_DEG: float = 30.0
-"""Without vision, an object the hand was to take that tipped further than this ends the episode."""
+"""With ground-truth localisation, an object the hand was to take that tipped further than this ends the episode."""
 HELD_CLOSURE: float = 0.5
 """A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
 IK_TOL_M: float = 0.001
@@ -166,25 +167,32 @@ def control_samples(
 
 class OkamiExpert:
     """Scripted expert from a plan, an :class:`okami_envs.rollout.Policy`. ``env``: an Okami env (wrapped or
-    not), whose privileged state it reads (:class:`~okami_expert.sim_env.SimEnv`); ``vision``: localise
-    objects with the head camera (else ground truth); ``speed``: >1 replays faster than the human."""
+    not), whose privileged state it reads (:class:`~okami_expert.sim_env.SimEnv`); ``localisation``: how
+    objects are found, one of :data:`~okami_expert.localization.LOCALISATIONS` (``vision``: the head
+    camera's RGB-D and the robot's model only; ``oracle-masks``: plus the renderer's segmentation;
+    ``ground-truth``: the simulator's object state), ``segmenter``: the object segmenter of ``vision``
+    (default: clusters matched by appearance); ``speed``: >1 replays faster than the human."""
 
     def __init__(
         self,
         plan: Plan,
         env,
-        vision: bool = True,
+        localisation: str = "vision",
         method: str | RetargetingMethod = "okami",
         speed: float = 1.0,
         max_joint_speed_rad_s: float | np.ndarray | None = None,
+        segmenter: ObjectSegmenter | None = None,
     ) -> None:
+        if localisation not in LOCALISATIONS:
+            raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
         if isinstance(method, str):
             if method not in METHODS:
                 raise ValueError(f"method must be one of {sorted(METHODS)}, got {method!r}")
             method = METHODS[method]
         if not plan.steps:
             raise ValueError("the plan has no steps")
-        self.plan, self.vision, self.speed = plan, vision, speed
+        self.plan, self.localisation, self.speed = plan, localisation, speed
+        self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
         self.plans = [plan, mirror_plan(plan)]  # the demo, and its mirror image for layouts on the other side
@@ -217,13 +225,11 @@ class OkamiExpert:
         self.hand_cmd = np.zeros(12)
         self.localiser = self._localiser(self.plan)
         self.grasp_G: dict[str, np.ndarray] = {}
-        self._deltas: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._deltas: dict[str, tuple[np.ndarray, np.ndarray | None]] = {}
         self.log: list[dict[str, Any]] = []
 
     def _localiser(self, plan: Plan):
-        if self.vision:
-            return VisionLocaliser(self.env, plan.demo["T_world_camera"])
-        return GroundTruthLocaliser(self.env, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
+        return make_localiser(self.localisation, self.env, plan, self.segmenter)
 
     @property
     def done(self) -> bool:
@@ -244,7 +250,7 @@ class OkamiExpert:
         later step anchored on an object that stands still until then (a push's end, beyond the reach:
         a cabinet on the left, demonstrated with the right hand). When neither reaches everything, the
         plan that gets further starts, and the episode ends at the step it cannot reach."""
-        tries: list[tuple[int, str, Plan, _StepRun | None, dict[str, tuple[np.ndarray, np.ndarray]]]] = []
+        tries: list[tuple[int, str, Plan, _StepRun | None, dict[str, tuple[np.ndarray, np.ndarray | None]]]] = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
             self._deltas.clear()
@@ -402,10 +408,11 @@ class OkamiExpert:
     # --- one step --------------------------------------------------------------------------------
     def _delta(self, name: str, cloud: np.ndarray, reuse: bool = False) -> np.ndarray:
         """``T_Δ`` of ``name``, localised now — or, with ``reuse``, the last one found for it, carried
-        forward by the object's own motion since then (ground truth without vision; none with vision)."""
+        forward by the object's own motion since then (read from the simulator with ground truth; not
+        at all otherwise)."""
         if reuse and name in self._deltas:
             T, pose_then = self._deltas[name]
-            if not self.vision:
+            if pose_then is not None:
                 now = self.env.object_pose(name)
                 tilt = np.degrees(np.arccos(np.clip(now[:3, 2] @ pose_then[:3, 2], -1.0, 1.0)))
                 if tilt > MAX_GRASP_TILT_DEG:
@@ -413,7 +420,7 @@ class OkamiExpert:
                 T = now @ np.linalg.inv(pose_then) @ T
             return T
         T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
-        self._deltas[name] = (T, self.env.object_pose(name))
+        self._deltas[name] = (T, self.env.object_pose(name) if self.localisation == "ground-truth" else None)
         return T
 
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:

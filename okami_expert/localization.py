@@ -1,15 +1,19 @@
 """Test-time object localisation: the rigid motion ``T_Δ`` (translation + yaw, world frame) that takes
-an object from where it was in the demo to where it is now.
+an object from where it was in the demo to where it is now. Three modes, named by what they read
+(:data:`LOCALISATIONS`):
 
-* :class:`VisionLocaliser` — the object's partial cloud from the robot head camera (depth +
-  segmentation) is registered to the plan's cloud of the object (centroid alignment, a yaw search,
-  then point-to-point ICP in open3d, projected to translation + yaw; each yaw hypothesis refit and
-  scored on the surfaces both the demo camera and the head camera see).
-* :class:`GroundTruthLocaliser` — no vision: the object in its true state, rendered from the demo
-  camera's viewpoint with the robot hidden, registered to the plan's cloud the same way.
+* ``vision`` — :class:`VisionLocaliser`: what a real robot has. The head camera's RGB-D, the robot's own
+  model at its measured joints (to mask its own pixels) and the plan: the object is found by an
+  :class:`~okami_expert.scene_segmentation.ObjectSegmenter` (offline default: clusters above the table
+  matched by appearance), its cloud registered to the plan's.
+* ``oracle-masks`` — :class:`OracleMaskLocaliser`: the head camera's depth cut by the renderer's instance
+  segmentation (simulator truth a real robot lacks), registered the same way.
+* ``ground-truth`` — :class:`GroundTruthLocaliser`: the object in its true state rendered from the demo
+  camera's viewpoint with the robot hidden, registered the same way (exact up to symmetry).
 
-The registration itself is pure geometry (:mod:`okami_expert.registration`). Both raise :class:`NotVisible` when the
-object cannot be seen (too few points).
+Registration (centroid alignment, a yaw search, point-to-point ICP in open3d, projected to translation
++ yaw, scored on surfaces both cameras see) is pure geometry (:mod:`okami_expert.registration`). All
+raise :class:`NotVisible` when the object cannot be seen (too few points).
 """
 
 from __future__ import annotations
@@ -17,11 +21,24 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from okami_expert.appearance import Appearance
+from okami_expert.plan import Plan, PlanError
 from okami_expert.point_clouds import backproject, clean_cloud
 from okami_expert.registration import register
+from okami_expert.scene_segmentation import ClusterSegmenter, ObjectSegmenter, RGBDFrame, robot_pixels
 from okami_expert.sim_env import SimEnv
 
 MIN_POINTS: int = 15
+
+LOCALISATIONS: tuple[str, ...] = ("vision", "oracle-masks", "ground-truth")
+"""The localisation modes, by what they read: the robot's camera and model / plus the renderer's
+segmentation / the simulator's object state."""
+
+LOCALISATION_READS: dict[str, str] = {
+    "vision": "head-camera RGB-D + robot model",
+    "oracle-masks": "head-camera depth + renderer segmentation (oracle)",
+    "ground-truth": "simulator object state (ground truth)",
+}
 
 
 class NotVisible(RuntimeError):
@@ -94,9 +111,10 @@ class GroundTruthLocaliser:
         return T
 
 
-class VisionLocaliser:
-    """The head camera's view of the object registered to the plan's cloud of it (``demo_T_world_camera``:
-    the demo camera's pose, to register on the surfaces both cameras see)."""
+class _HeadCameraLocaliser:
+    """The head camera's cloud of an object registered to the plan's cloud of it; subclasses say where
+    the cloud comes from (``demo_T_world_camera``: the demo camera's pose, to register on the surfaces
+    both cameras see)."""
 
     def __init__(self, env: SimEnv, demo_T_world_camera: np.ndarray | None = None) -> None:
         self.env = env
@@ -107,12 +125,7 @@ class VisionLocaliser:
         self._last: dict[str, np.ndarray] = {}
 
     def observed_cloud(self, name: str) -> np.ndarray:
-        e = self.env
-        out = e.render_camera(depth=True, segmentation=True, rgb=False)
-        cam = e.camera_params()
-        inst = e.instance_names.index(name)
-        pts = backproject(out["depth"], out["segmentation"] == inst, cam.K, cam.T_world_camera)
-        return clean_cloud(pts, voxel_m=0.004)
+        raise NotImplementedError
 
     def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
         test = self.observed_cloud(name)
@@ -131,3 +144,85 @@ class VisionLocaliser:
         self.last_fitness[name] = fit
         self._last[name] = T
         return T
+
+
+class OracleMaskLocaliser(_HeadCameraLocaliser):
+    """``oracle-masks``: the head camera's depth cut by the renderer's instance segmentation — the
+    simulator says which pixel is which object; a real robot has no such thing."""
+
+    def observed_cloud(self, name: str) -> np.ndarray:
+        e = self.env
+        out = e.render_camera(depth=True, segmentation=True, rgb=False)
+        cam = e.camera_params()
+        inst = e.instance_names.index(name)
+        pts = backproject(out["depth"], out["segmentation"] == inst, cam.K, cam.T_world_camera)
+        return clean_cloud(pts, voxel_m=0.004)
+
+
+class VisionLocaliser(_HeadCameraLocaliser):
+    """``vision``: the head camera's RGB-D and the robot's own model only. Each frame, the robot's
+    pixels are masked out (a robot-only depth render at the measured joint state), ``segmenter`` finds
+    the objects (default :class:`~okami_expert.scene_segmentation.ClusterSegmenter` over the plan's
+    ``appearances``), and the object's cloud is registered to the plan's."""
+
+    def __init__(
+        self,
+        env: SimEnv,
+        appearances: dict[str, Appearance],
+        demo_T_world_camera: np.ndarray | None = None,
+        segmenter: ObjectSegmenter | None = None,
+    ) -> None:
+        super().__init__(env, demo_T_world_camera)
+        self.appearances = appearances
+        self.segmenter: ObjectSegmenter = segmenter or ClusterSegmenter(appearances)
+        self._masks: tuple[int, dict[str, np.ndarray]] | None = None
+
+    def frame(self) -> RGBDFrame:
+        """The head camera's RGB-D now, with the robot's own pixels."""
+        e = self.env
+        out = e.render_camera(depth=True, rgb=True)
+        cam = e.camera_params()
+        robot = robot_pixels(out["depth"], e.render_robot_depth())
+        return RGBDFrame(out["rgb"], out["depth"], cam.K, cam.T_world_camera, robot)
+
+    def masks(self) -> dict[str, np.ndarray]:
+        """Every plan object found in the current frame (segmented once per frame: a step start asks
+        for several objects in one state)."""
+        frame = self.frame()
+        key = hash(frame.depth_m.tobytes())
+        if self._masks is None or self._masks[0] != key:
+            self._masks = (key, self.segmenter.segment(frame, list(self.appearances)))
+        return self._masks[1]
+
+    def observed_cloud(self, name: str) -> np.ndarray:
+        if name not in self.appearances:
+            raise NotVisible(f"the plan has no appearance of {name!r} to find it by")
+        mask = self.masks().get(name)
+        if mask is None:
+            return np.zeros((0, 3))
+        cam = self.env.camera_params()
+        out = self.env.render_camera(depth=True, rgb=False)
+        return clean_cloud(backproject(out["depth"], mask, cam.K, cam.T_world_camera), voxel_m=0.004)
+
+
+def plan_appearances(plan: Plan) -> dict[str, Appearance]:
+    """The plan's task-relevant objects' appearances (``objects.<name>.appearance``), for vision."""
+    looks = {n: o["appearance"] for n, o in plan.objects.items() if o.get("relevant") and "appearance" in o}
+    missing = [n for n in plan.task_relevant_objects if n not in looks]
+    if missing:
+        raise PlanError(
+            f"plan of {plan.demo.get('path')!r}: objects.{missing[0]}.appearance missing (a plan from before "
+            "appearances were recorded): re-plan the demo (okami-plan), or localise with oracle-masks / ground-truth"
+        )
+    return {n: Appearance.from_json(d) for n, d in looks.items()}
+
+
+def make_localiser(mode: str, env: SimEnv, plan: Plan, segmenter: ObjectSegmenter | None = None):
+    """The localiser of ``mode`` (one of :data:`LOCALISATIONS`) for ``plan`` in ``env``."""
+    if mode == "vision":
+        return VisionLocaliser(env, plan_appearances(plan), plan.demo["T_world_camera"], segmenter)
+    if mode == "oracle-masks":
+        return OracleMaskLocaliser(env, plan.demo["T_world_camera"])
+    if mode == "ground-truth":
+        return GroundTruthLocaliser(env, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
+    raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {mode!r}")

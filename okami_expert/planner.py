@@ -30,13 +30,16 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial import cKDTree
 
+from okami_envs.camera import backproject
 from okami_envs.human import skeleton
 from okami_envs.human.demo_file import MASKS, HumanDemo, read_demo
 from okami_expert import human_motion, temporal
+from okami_expert.appearance import Appearance, describe
 from okami_expert.identify import Evidence, MotionObjectIdentifier, ObjectIdentifier
 from okami_expert.object_clouds import DemoClouds
 from okami_expert.plan import Plan, PlanStep
 from okami_expert.relations import relation
+from okami_expert.scene_segmentation import NoTable, fit_table_plane
 from okami_expert.tracking import LucasKanadeTracker, PointTracker, keypoint_speeds_m_s
 
 HAND_LEVER_M: float = 0.1
@@ -206,11 +209,13 @@ class Planner:
                 "hand "
                 f"in {T} frames (candidates {sorted(candidates)}); is this a demonstration of a task?"
             )
+        looks = demo_appearances(demo, candidates, person)
         objects = {
             n: {
                 "id": i,
                 "relevant": n in relevant,
                 "why": "moved" if n in moved else "reference of a moved object" if n in refs else "static, unrelated",
+                **({"appearance": looks[n].to_json()} if n in looks else {}),
             }
             for n, i in candidates.items()
         }
@@ -489,3 +494,26 @@ def _sha256(path: str | Path) -> str:
         for chunk in iter(lambda: f.read(1 << 20), b""):
             h.update(chunk)
     return h.hexdigest()
+
+
+def demo_appearances(
+    demo: HumanDemo, candidates: dict[str, int], person_ids: tuple[int, ...] = (), frame: int = 0
+) -> dict[str, Appearance]:
+    """Each candidate object's look in the demo's frame ``frame`` through the demo's masks (colour,
+    height above the table: :mod:`okami_expert.appearance`), for the test-time vision to find it again.
+    Empty when the frame shows no horizontal table plane (heights are measured from it)."""
+    assert demo.instance_ids is not None
+    ids, depth, rgb = demo.instance_ids[frame], demo.depth_m[frame], demo.rgb[frame]
+    scene = ~np.isin(ids, person_ids)
+    pts = backproject(depth, scene, demo.K, demo.T_world_camera)
+    try:
+        plane, _ = fit_table_plane(pts)
+    except NoTable:
+        return {}
+    out = {}
+    for name, i in candidates.items():
+        mask = (ids == i) & (depth > 0)
+        if mask.any():
+            points = backproject(depth, mask, demo.K, demo.T_world_camera)
+            out[name] = describe(rgb, mask, points, plane.height_m(points))
+    return out

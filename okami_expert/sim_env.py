@@ -1,9 +1,10 @@
 """The privileged handle on an Okami env that the OKAMI expert reads, spelt out as a type.
 
 The expert is a scripted policy with access to the simulator, not a policy that runs on observations
-alone: it reads the MuJoCo model and state (the robot's own joint state; without vision, the objects'
-true poses) and renders cameras itself (the head camera's RGB-D, and its instance segmentation — the
-renderer's, which a real robot does not have). A learned policy needs none of this.
+alone. With ``vision`` it reads only what a real robot has: the robot's own joint state and model (a
+robot-only depth render, to mask its own pixels) and the head camera's RGB-D. The other modes read more:
+``oracle-masks`` the renderer's instance segmentation, ``ground-truth`` the objects' true poses. A
+learned policy needs none of this.
 """
 
 from __future__ import annotations
@@ -45,4 +46,8 @@ class SimEnv(Protocol):
         rgb: bool = True,
     ) -> dict[str, np.ndarray]:
         """Render a camera: ``rgb``, ``depth`` (m) and ``segmentation`` (instance ids) as asked."""
+        ...
+
+    def render_robot_depth(self, camera: str = ..., width: int | None = None, height: int | None = None) -> np.ndarray:
+        """(H, W) depth (m) of the robot alone at its current joint state (far plane elsewhere)."""
         ...

@@ -149,3 +149,27 @@ def trained_tiny(tmp_path_factory, generated_drawer):
     res = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stdout[-3000:]
     return out, res.stdout
+
+
+@pytest.fixture(scope="session")
+def plans(record_demo):
+    """``plans(task) -> Plan``: the plan of the task's demo by demonstrator 1, seed 0, made once."""
+    from okami_expert.planner import Planner
+
+    done: dict[str, object] = {}
+
+    def get(task: str):
+        if task not in done:
+            done[task] = Planner().plan_file(record_demo(task, 1, 0))
+        return done[task]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def cluttered_envs():
+    """Salt and drawer envs with 4 distractors (every second one coloured like a task object)."""
+    made = {t: okami_envs.make_env(t, obs_type="state", distractors=4) for t in ("salt", "drawer")}
+    yield made
+    for env in made.values():
+        env.close()

@@ -46,10 +46,21 @@ def test_resume_with_other_settings_is_refused(tmp_path, capsys):
     okami = tmp_path / "okami"
     okami.mkdir()
     settings = {"task": "drawer", "seed": 0, "formats": ["lerobot"], "image_size": 224, "depth": False}
-    settings |= {"keep": "successes", "method": "okami", "vision": True, "distractors": 0}
+    settings |= {"keep": "successes", "method": "okami", "localisation": "vision", "distractors": 0}
     (okami / "config.json").write_text(json.dumps({"data_settings": settings, "plan_hash": "x"}))
     assert main(["--task", "drawer", "--out", str(tmp_path), "--resume", "--method", "orion"]) == 2
     assert "generated with --method 'okami', not 'orion'" in capsys.readouterr().err
+
+
+def test_a_run_from_before_the_named_modes_resumes_only_as_oracle_masks(tmp_path, capsys):
+    """Its ``"vision": true`` read the renderer's segmentation: resuming it as today's vision is refused."""
+    okami = tmp_path / "okami"
+    okami.mkdir()
+    settings = {"task": "drawer", "seed": 0, "formats": ["lerobot"], "image_size": 224, "depth": False}
+    settings |= {"keep": "successes", "method": "okami", "vision": True, "distractors": 0}
+    (okami / "config.json").write_text(json.dumps({"data_settings": settings, "plan_hash": "x"}))
+    assert main(["--task", "drawer", "--out", str(tmp_path), "--resume"]) == 2
+    assert "generated with --localisation 'oracle-masks', not 'vision'" in capsys.readouterr().err
 
 
 def test_an_unwritable_out_is_refused(tmp_path, capsys):

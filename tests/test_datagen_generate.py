@@ -32,7 +32,7 @@ def test_the_summary_counts_every_attempt(generated_drawer):
     assert s["kept"] == len(s["seeds_kept"]) == s["attempts"]  # keep="all"
     assert s["frames_kept"] == sum(len(store.read_data(store.data_path(out, k))) for k in s["seeds_kept"])
     assert s["plan_hash"] and s["versions"]["mujoco"].startswith("3.3")
-    assert s["localisation"] == "head camera + oracle masks", "what the expert read, never called vision"
+    assert s["localisation"] == "vision" and "RGB-D" in s["localisation_reads"]
     assert json.loads((out / "okami" / "summary.json").read_text())["attempts"] == s["attempts"]
     assert (out / "okami" / "preview.mp4").stat().st_size > 0
 

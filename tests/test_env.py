@@ -323,3 +323,17 @@ def test_get_state_set_state_resumes_the_episode_exactly(drawer_env):
     np.testing.assert_array_equal(np.stack(first), np.stack(second))  # speed caps carried over too
     with pytest.raises(ValueError, match="state must have shape"):
         env.set_state(s[:-1])
+
+
+def test_the_robot_alone_from_its_model(drawer_env):
+    """The robot-only depth matches the scene's depth on the robot's pixels and leaves the model as it was."""
+    env = drawer_env.unwrapped
+    env.reset(seed=0)
+    rgba = env.model.geom_rgba.copy()
+    robot_depth = env.render_robot_depth()
+    np.testing.assert_array_equal(env.model.geom_rgba, rgba)
+    frame = env.render_camera(depth=True, segmentation=True, rgb=False)
+    robot = frame["segmentation"] == env.instance_names.index("robot")
+    assert robot.sum() > 1000
+    np.testing.assert_allclose(robot_depth[robot], frame["depth"][robot], atol=1e-4)
+    assert np.all(robot_depth[~robot] >= frame["depth"][~robot] - 1e-4), "nothing but the robot drawn"

@@ -43,7 +43,23 @@ def test_one_episode_writes_the_json(record_demo, tmp_path, capsys):
         and isinstance(doc["episodes"][0]["success"], bool)
         and doc["episodes"][0]["reason"]
     )
-    assert "okami (ground truth), drawer" in capsys.readouterr().out
+    assert "okami (ground-truth: simulator object state (ground truth)), drawer" in capsys.readouterr().out
+    assert doc["localisation"] == "ground-truth"
+
+
+def test_localisation_modes_and_the_no_vision_alias(capsys):
+    from okami_envs.cli import ArgumentParser
+    from okami_expert.cli_imitate import add_localisation_args
+
+    p = ArgumentParser(prog="x")
+    add_localisation_args(p)
+    assert p.parse_args([]).localisation == "vision"
+    assert p.parse_args(["--no-vision"]).localisation == "ground-truth"
+    assert p.parse_args(["--localisation", "oracle-masks"]).localisation == "oracle-masks"
+    with pytest.raises(SystemExit):
+        p.parse_args(["--localisation", "oracle-masks", "--no-vision"])
+    with pytest.raises(SystemExit):
+        p.parse_args(["--localisation", "segmentation"])
 
 
 def test_bad_input_exits_2(tmp_path, capsys):

@@ -25,7 +25,7 @@ def _episode(env, expert, seed):
 
 
 def test_okami_without_vision_closes_the_drawer(drawer_env, drawer_plan):
-    expert = OkamiExpert(drawer_plan, drawer_env, vision=False)
+    expert = OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth")
     e = _episode(drawer_env, expert, seed=0)
     assert e.outcome is Outcome.SUCCESS, (e.final_info["drawer_open_m"], e.reason)
     assert expert.ik_calls > 0 and expert.ik_time_s / expert.ik_calls < 0.02
@@ -33,7 +33,7 @@ def test_okami_without_vision_closes_the_drawer(drawer_env, drawer_plan):
 
 def test_a_layout_on_the_other_side_uses_the_mirrored_plan(drawer_env, drawer_plan):
     """Seed 1 puts the cabinet on the robot's left; the demo used the right hand."""
-    expert = OkamiExpert(drawer_plan, drawer_env, vision=False)
+    expert = OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth")
     drawer_env.reset(seed=1)
     side = "left" if drawer_env.unwrapped.object_pose("cabinet")[1, 3] > 0 else "right"
     e = _episode(drawer_env, expert, seed=1)
@@ -57,7 +57,7 @@ def test_mirroring_twice_is_the_identity(drawer_plan):
 
 
 def test_an_object_out_of_sight_ends_the_episode_cleanly(drawer_env, drawer_plan):
-    expert = OkamiExpert(drawer_plan, drawer_env, vision=True)
+    expert = OkamiExpert(drawer_plan, drawer_env, localisation="vision")
     obs, _ = drawer_env.reset(seed=0)
     expert.reset(0)
     e = drawer_env.unwrapped

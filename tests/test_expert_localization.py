@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import mujoco
 import numpy as np
+import pytest
 
 from okami_envs.geometry import yaw_matrix
 from okami_expert.localization import GroundTruthLocaliser
@@ -144,3 +145,40 @@ def test_ground_truth_localiser_with_a_drawer_opened_differently(record_demo, dr
             miss = np.linalg.norm((D[:3, :3] @ p + D[:3, 3]) - (truth[:3, :3] @ p + truth[:3, 3]))
             yaw_err = abs(np.angle(np.exp(1j * (np.arctan2(D[1, 0], D[0, 0]) - np.arctan2(truth[1, 0], truth[0, 0])))))
             assert miss < 0.015 and yaw_err < np.deg2rad(8), (seed, open_m, miss, np.degrees(yaw_err))
+
+
+def test_vision_localises_among_clutter_within_two_centimetres(cluttered_envs, plans):
+    """Vision (RGB-D + the robot's model) against the simulator's truth, on a layout with 4 distractors."""
+    from okami_expert.expert import localisation_cloud
+    from okami_expert.localization import make_localiser
+
+    env = cluttered_envs["salt"]
+    plan = plans("salt")
+    step = plan.steps[0]
+    cloud = localisation_cloud(step, "target").astype(np.float64)
+    env.reset(seed=0)
+    T_demo = env.object_pose(step.target_object)
+    loc = make_localiser("vision", env, plan)
+    for seed in (21, 22):
+        env.reset(seed=seed)
+        D = loc.delta(step.target_object, cloud)
+        loc._last.clear()
+        truth = env.object_pose(step.target_object) @ np.linalg.inv(T_demo)
+        o = T_demo[:3, 3]
+        assert np.linalg.norm(D[:3, :3] @ o + D[:3, 3] - (truth[:3, :3] @ o + truth[:3, 3])) < 0.02, seed
+
+
+def test_a_plan_without_appearances_cannot_localise_by_vision(plans, drawer_env):
+    import copy
+
+    from okami_expert.localization import make_localiser
+    from okami_expert.plan import PlanError
+
+    plan = copy.deepcopy(plans("drawer"))
+    for o in plan.objects.values():
+        o.pop("appearance", None)
+    with pytest.raises(PlanError, match="appearance"):
+        make_localiser("vision", drawer_env.unwrapped, plan)
+    make_localiser("oracle-masks", drawer_env.unwrapped, plan)  # the other modes need none
+    with pytest.raises(ValueError, match="localisation must be one of"):
+        make_localiser("camera", drawer_env.unwrapped, plan)

@@ -158,3 +158,14 @@ def test_a_demo_in_which_nothing_moves_is_refused(record_demo):
     )
     with pytest.raises(PlanningFailed, match=r"still\.hdf5: no (step|task-relevant object) found"):
         Planner().plan(still, source="still.hdf5")
+
+
+def test_the_plan_records_how_each_object_looks(plans):
+    """Colour and size from the demo's first frame, for vision to find the object at test time."""
+    from okami_expert.appearance import Appearance
+
+    plan = plans("salt")
+    bowl = Appearance.from_json(plan.objects["bowl"]["appearance"])
+    bottle = Appearance.from_json(plan.objects["bottle"]["appearance"])
+    assert 0.03 < bowl.height_m < 0.07 and bowl.width_m > 0.1, "a wide, low bowl"
+    assert bottle.height_m > 0.09 and bottle.width_m < 0.07, "a tall, narrow bottle"

@@ -111,6 +111,7 @@ class DemoScene:
         for inst, name in enumerate(self.instance_names[3:], start=3):
             body_to_inst[scene.bodies_of(self.model, name)] = inst
         self._renderer = MultiRenderer(self.model, body_to_inst[self.model.geom_bodyid])
+        self._lookalike_rgb = layout.object_colours(self.model, self.task.object_names)
 
     def reset(self, seed: int) -> None:
         """Lay the objects (and distractors) out as ``Okami<Task>`` does for the same seed and distractor settings."""
@@ -118,7 +119,7 @@ class DemoScene:
         mujoco.mj_resetData(self.model, self.data)
         for name, pos, yaw in layout.sample_layout(self.task, self.distractors, rng, scene.TABLE_TOP_Z_M):
             layout.set_body_pose(self.model, self.data, name, pos, yaw)
-        layout.recolour_distractors(self.model, self.distractors, rng)
+        layout.recolour_distractors(self.model, self.distractors, rng, self._lookalike_rgb)
         self.task.reset(self.model, self.data, rng)
         mujoco.mj_forward(self.model, self.data)
 

@@ -1,0 +1,275 @@
+"""Finding the plan's objects in one head-camera RGB-D frame from the camera alone — no renderer
+segmentation, no object poses.
+
+The offline default, :class:`ClusterSegmenter`: the robot's own pixels are masked first (the frame's
+``robot_mask``, from a robot-only depth render at the measured joint state: what a real robot does with
+its URDF); the table is the largest horizontal plane (RANSAC, open3d); the pixels above it are grouped
+into clusters (connected in the image, cut where the depth jumps); the clusters are matched to the
+plan's objects by appearance (colour and size, :mod:`okami_expert.appearance`), one cluster per object
+(Hungarian assignment over all of them), and pieces next to a matched cluster join it when the union
+looks more like the object (an open drawer's inside and its cabinet's top).
+
+:class:`ObjectSegmenter` is the interface a learned segmenter plugs into on a real robot (Grounded-SAM,
+SAM 2 prompted with the object names, ...): frame + object names → one boolean mask per object found.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import cv2
+import numpy as np
+import open3d as o3d
+from scipy.optimize import linear_sum_assignment
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+from okami_envs.camera import backproject
+from okami_expert.appearance import Appearance, describe, distance
+
+TABLE_INLIER_M: float = 0.002
+"""RANSAC inlier distance of the table plane (the simulator's depth is exact to ~0.1 mm; a real depth
+camera needs more)."""
+
+ABOVE_TABLE_M: float = 0.003
+"""Points at least this high above the table plane belong to objects: low enough to keep a bowl's
+5 mm floor (measured: at 8 mm two thirds of the bowl's pixels were cut and it no longer matched)."""
+
+MAX_ABOVE_TABLE_M: float = 0.6
+"""Points higher than this above the table are not on it (nothing the robot reaches for stands so tall)."""
+
+DEPTH_JUMP_M: float = 0.025
+"""Neighbouring pixels whose depths differ by more than this are on different objects (one in front of
+the other). A surface seen at a grazing angle steps ~2 cm a pixel at 80° from the head camera's 224²
+pixels, so a smaller jump would cut it; objects side by side are split by the table seen between them."""
+
+MIN_CLUSTER_PX: int = 30
+"""Clusters of fewer pixels are noise (a spilt salt grain, an object's sliver behind another)."""
+
+MAX_MATCH_COST: float = 1.3
+"""A cluster further than this (:func:`okami_expert.appearance.distance`) from every plan object is
+left unmatched: something else on the table."""
+
+ROBOT_DEPTH_TOL_M: float = 0.01
+"""A pixel is the robot's where the robot-only render is within this of the measured depth (or nearer)."""
+
+
+class NoTable(RuntimeError):
+    """No horizontal plane in view to stand objects on."""
+
+
+@dataclass(frozen=True)
+class RGBDFrame:
+    """One camera frame: ``rgb`` (H, W, 3) uint8, ``depth_m`` (H, W) z-depth in metres, intrinsics ``K``
+    (3, 3), ``T_world_camera`` (4, 4, OpenCV camera axes), and ``robot_mask`` (H, W) bool, the robot's own
+    pixels (all False when unknown)."""
+
+    rgb: np.ndarray
+    depth_m: np.ndarray
+    K: np.ndarray
+    T_world_camera: np.ndarray
+    robot_mask: np.ndarray
+
+    def __post_init__(self) -> None:
+        h, w = self.depth_m.shape
+        if self.rgb.shape != (h, w, 3):
+            raise ValueError(f"rgb must be {(h, w, 3)} to match depth, got {self.rgb.shape}")
+        if self.robot_mask.shape != (h, w):
+            raise ValueError(f"robot_mask must be {(h, w)}, got {self.robot_mask.shape}")
+
+
+class ObjectSegmenter(Protocol):
+    """Image (+ depth) and object names → one (H, W) bool mask per object found; a name not found is
+    left out. A learned segmenter (Grounded-SAM, SAM 2 prompted by name) needs only ``frame.rgb``; the
+    offline :class:`ClusterSegmenter` uses depth and the robot mask too."""
+
+    def segment(self, frame: RGBDFrame, names: Sequence[str]) -> dict[str, np.ndarray]: ...
+
+
+@dataclass(frozen=True)
+class TablePlane:
+    """The table top: ``normal`` (3,) unit, world frame, pointing up; a point's height above the table
+    is ``p · normal + offset_m`` (metres)."""
+
+    normal: np.ndarray
+    offset_m: float
+
+    def height_m(self, points_m: np.ndarray) -> np.ndarray:
+        return np.asarray(points_m, dtype=np.float64) @ self.normal + self.offset_m
+
+
+def robot_pixels(depth_m: np.ndarray, robot_depth_m: np.ndarray, tol_m: float = ROBOT_DEPTH_TOL_M) -> np.ndarray:
+    """(H, W) bool: where the robot is what the camera sees — its robot-only depth render is in front of,
+    or within ``tol_m`` of, the measured depth (pixels without robot render as the far plane), grown by
+    one pixel to take the silhouette's edge."""
+    robot_depth_m = np.asarray(robot_depth_m)
+    drawn = robot_depth_m < 0.999 * float(robot_depth_m.max()) if robot_depth_m.size else robot_depth_m > 0
+    mask = drawn & (robot_depth_m <= depth_m + tol_m)
+    return cv2.dilate(mask.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+
+
+def fit_table_plane(points_m: np.ndarray, max_planes: int = 3, seed: int = 0) -> tuple[TablePlane, np.ndarray]:
+    """The horizontal plane (normal within ~18° of world up) with most of ``points_m`` (N, 3) on it:
+    RANSAC (open3d) plane after plane, each one's inliers removed before the next. Returns the plane and
+    its inlier mask (N,)."""
+    pts = np.asarray(points_m, dtype=np.float64)
+    idx = np.arange(len(pts))
+    rng = np.random.default_rng(seed)
+    if len(idx) > 30000:  # RANSAC on a subsample, the plane's inliers found on all points after
+        idx = np.sort(rng.choice(idx, 30000, replace=False))
+    o3d.utility.random.seed(seed)
+    best: tuple[int, TablePlane] | None = None
+    left = idx
+    for _ in range(max_planes):
+        if len(left) < 100:
+            break
+        pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts[left]))
+        (a, b, c, d), inl = pcd.segment_plane(TABLE_INLIER_M, 3, 200)
+        n = np.array([a, b, c])
+        norm = float(np.linalg.norm(n))
+        n, d = n / norm, d / norm
+        if n[2] < 0:
+            n, d = -n, -d
+        if n[2] > 0.95 and (best is None or len(inl) > best[0]):
+            best = (len(inl), TablePlane(n, float(d)))
+        left = np.delete(left, inl)
+    if best is None:
+        raise NoTable(f"no horizontal plane among {len(pts)} points (tried {max_planes} planes)")
+    plane = best[1]
+    return plane, np.abs(plane.height_m(pts)) < TABLE_INLIER_M
+
+
+@dataclass
+class Cluster:
+    """One group of points above the table: its pixels ``mask`` (H, W), world points ``points_m`` (N, 3),
+    their heights above the table ``heights_m`` (N,) and its :class:`~okami_expert.appearance.Appearance`."""
+
+    mask: np.ndarray
+    points_m: np.ndarray
+    heights_m: np.ndarray
+    appearance: Appearance
+
+
+def depth_components(v: np.ndarray, u: np.ndarray, depth_m: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    """Connected components of the pixels (``v``, ``u``) (rows, columns; (N,) each) with depths
+    ``depth_m`` (N,): 4-neighbours are joined unless their depths jump by more than :data:`DEPTH_JUMP_M`.
+    Returns one label per pixel (N,), 0 … n-1.
+
+    In the image rather than in 3D (a DBSCAN of the points): a face seen at a grazing angle has its
+    points centimetres apart in depth yet stays one piece in the image (measured: DBSCAN at 1.2 cm cut
+    the drawer task's cabinet into 6 clusters)."""
+    n = len(v)
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
+    index = -np.ones(shape, dtype=np.int64)
+    index[v, u] = np.arange(n)
+    rows, cols = [], []
+    for dv, du in ((0, 1), (1, 0)):
+        a = index[: shape[0] - dv, : shape[1] - du]
+        b = index[dv:, du:]
+        both = (a >= 0) & (b >= 0)
+        ia, ib = a[both], b[both]
+        near = np.abs(depth_m[ia] - depth_m[ib]) < DEPTH_JUMP_M
+        rows.append(ia[near])
+        cols.append(ib[near])
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    graph = coo_matrix((np.ones(len(r), dtype=np.int8), (r, c)), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    return labels
+
+
+def clusters_above_table(frame: RGBDFrame, seed: int = 0) -> tuple[TablePlane, list[Cluster]]:
+    """The table plane and the clusters of points standing on or over it (robot pixels excluded),
+    largest first."""
+    h, w = frame.depth_m.shape
+    depth = np.asarray(frame.depth_m, dtype=np.float64)
+    far = float(depth.max()) if depth.size else 0.0
+    valid = (depth > 0) & (depth < 0.999 * far) & ~frame.robot_mask
+    pts = backproject(depth, valid, frame.K, frame.T_world_camera)
+    vv, uu = np.nonzero(valid)  # backproject keeps row-major mask order
+    plane, _ = fit_table_plane(pts, seed=seed)
+    height = plane.height_m(pts)
+    above = (height > ABOVE_TABLE_M) & (height < MAX_ABOVE_TABLE_M)
+    pts, height, vv, uu = pts[above], height[above], vv[above], uu[above]
+    if len(pts) == 0:
+        return plane, []
+    labels = depth_components(vv, uu, depth[vv, uu], (h, w))
+    out = []
+    for lab in range(int(labels.max()) + 1):
+        sel = labels == lab
+        if sel.sum() < MIN_CLUSTER_PX:
+            continue
+        mask = np.zeros((h, w), bool)
+        mask[vv[sel], uu[sel]] = True
+        out.append(Cluster(mask, pts[sel], height[sel], describe(frame.rgb, mask, pts[sel], height[sel])))
+    out.sort(key=lambda c: -len(c.points_m))
+    return plane, out
+
+
+MERGE_GAP_M: float = 0.02
+"""Clusters this close (nearest points) may be pieces of one object: a cabinet's top and the inside of
+its open drawer are cut apart by the depth jump between them."""
+
+MERGE_SLACK: float = 0.02
+"""A neighbouring piece joins an object's cluster when the union looks at least this nearly as much like
+the object (appearance distance) as the cluster alone."""
+
+
+@dataclass
+class ClusterSegmenter:
+    """The offline :class:`ObjectSegmenter`: clusters above the table matched to the plan's objects by
+    appearance (``appearances``: object name → its look in the demo). Every known object competes for the
+    clusters at once, so a cluster goes to the object it resembles most (Hungarian assignment); a cluster
+    matching none within ``max_cost`` (a distractor) is nobody's. Unclaimed pieces next to a matched
+    cluster join it while the union looks as much like the object (an articulated object's parts).
+    ``last_costs`` keeps the last assignment's costs."""
+
+    appearances: Mapping[str, Appearance]
+    max_cost: float = MAX_MATCH_COST
+    last_costs: dict[str, float] = field(default_factory=dict)
+
+    def segment(self, frame: RGBDFrame, names: Sequence[str]) -> dict[str, np.ndarray]:
+        unknown = [n for n in names if n not in self.appearances]
+        if unknown:
+            raise KeyError(f"no appearance for {unknown}: the plan knows {sorted(self.appearances)}")
+        _, clusters = clusters_above_table(frame)
+        known = list(self.appearances)
+        self.last_costs = {}
+        if not clusters:
+            return {}
+        cost = np.array([[distance(self.appearances[n], c.appearance) for c in clusters] for n in known])
+        rows, cols = linear_sum_assignment(np.minimum(cost, 10.0))
+        owner = {int(c): known[r] for r, c in zip(rows, cols, strict=True) if cost[r, c] <= self.max_cost}
+        trees = [cKDTree(c.points_m) for c in clusters]
+        found = {}
+        for seed_i, name in owner.items():
+            parts, best = [seed_i], float(cost[known.index(name), seed_i])
+            while True:
+                free = [j for j in range(len(clusters)) if j not in owner and j not in parts]
+                near = [j for j in free if any(_gap_m(trees[p], clusters[j].points_m) < MERGE_GAP_M for p in parts)]
+                if not near:
+                    break
+                trial = [(self._union_cost(name, clusters, parts + [j], frame.rgb), j) for j in near]
+                c_new, j = min(trial)
+                if c_new > best + MERGE_SLACK:
+                    break
+                parts.append(j)
+                best = min(best, c_new)
+            self.last_costs[name] = best
+            found[name] = np.logical_or.reduce([clusters[p].mask for p in parts])
+        return {n: found[n] for n in names if n in found}
+
+    def _union_cost(self, name: str, clusters: list[Cluster], parts: list[int], rgb: np.ndarray) -> float:
+        mask = np.logical_or.reduce([clusters[p].mask for p in parts])
+        points = np.concatenate([clusters[p].points_m for p in parts])
+        heights = np.concatenate([clusters[p].heights_m for p in parts])
+        return distance(self.appearances[name], describe(rgb, mask, points, heights))
+
+
+def _gap_m(tree: cKDTree, points_m: np.ndarray) -> float:
+    """The distance (m) between the nearest points of a cloud (its k-d tree) and ``points_m``."""
+    d, _ = tree.query(points_m[:: max(1, len(points_m) // 500)], k=1)
+    return float(d.min())

@@ -1,0 +1,77 @@
+"""Finding the plan's objects from RGB-D alone: the robot's own pixels from its model, the table by
+RANSAC, depth-aware components, and the plan's objects matched in clutter (4 distractors, half of them
+coloured like a task object) against the renderer's segmentation, which the method never reads."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from okami_expert.localization import plan_appearances
+from okami_expert.scene_segmentation import (
+    ClusterSegmenter,
+    NoTable,
+    RGBDFrame,
+    depth_components,
+    fit_table_plane,
+    robot_pixels,
+)
+
+
+def _frame(env) -> RGBDFrame:
+    out = env.render_camera(depth=True, rgb=True)
+    cam = env.camera_params()
+    robot = robot_pixels(out["depth"], env.render_robot_depth())
+    return RGBDFrame(out["rgb"], out["depth"], cam.K, cam.T_world_camera, robot)
+
+
+def test_the_robots_pixels_from_its_model_are_the_renderers_robot(cluttered_envs):
+    env = cluttered_envs["salt"]
+    env.reset(seed=3)
+    seg = env.render_camera(segmentation=True, rgb=False)["segmentation"]
+    truth = seg == env.instance_names.index("robot")
+    mask = _frame(env).robot_mask
+    assert truth.sum() > 1000
+    assert np.mean(mask[truth]) > 0.99, "every robot pixel masked"
+    assert np.sum(mask & ~truth) < 0.15 * truth.sum(), "and little more than its one-pixel rim"
+
+
+def test_table_plane_among_clutter_and_none_without_a_horizontal_plane():
+    rng = np.random.default_rng(0)
+    table = np.column_stack([rng.uniform(-0.5, 0.5, (3000, 2)), np.full(3000, 0.8)])
+    clutter = rng.uniform([-0.2, -0.2, 0.8], [0.2, 0.2, 1.0], (800, 3))
+    plane, inliers = fit_table_plane(np.vstack([table, clutter]))
+    assert plane.normal[2] > 0.999 and plane.height_m(np.array([[0.0, 0.0, 0.9]]))[0] == pytest.approx(0.1, abs=1e-3)
+    assert inliers[:3000].all() and inliers[3000:].mean() < 0.05
+    wall = np.column_stack([np.full(3000, 0.3), rng.uniform(-0.5, 0.5, (3000, 2))])
+    with pytest.raises(NoTable):
+        fit_table_plane(wall)
+
+
+def test_components_are_cut_where_the_depth_jumps():
+    depth = np.full((20, 20), 1.0)
+    depth[:, 10:] = 1.1  # a farther object right behind the first, touching it in the image
+    depth[5:15, 3:6] = 1.0 + np.linspace(0, 0.05, 10)[:, None]  # a steep but continuous face
+    v, u = np.nonzero(np.ones((20, 20), bool))
+    labels = depth_components(v, u, depth[v, u], (20, 20)).reshape(20, 20)
+    assert len(np.unique(labels)) == 2
+    assert len(np.unique(labels[:, :10])) == 1 and labels[0, 0] != labels[0, 19]
+
+
+@pytest.mark.parametrize("task", ["salt", "drawer"])
+def test_the_plans_objects_are_found_among_look_alike_clutter(cluttered_envs, plans, task):
+    env = cluttered_envs[task]
+    looks = plan_appearances(plans(task))
+    seg = ClusterSegmenter(looks)
+    colours = env._lookalike_rgb
+    for seed in (11, 12, 13):
+        env.reset(seed=seed)
+        lookalike = env.model.geom_rgba[env.model.body("distractor1").geomadr[0], :3]
+        assert np.min(np.abs(colours - lookalike).max(axis=1)) <= 0.05 + 1e-6, "a distractor coloured like the task"
+        masks = seg.segment(_frame(env), list(looks))
+        truth = env.render_camera(segmentation=True, rgb=False)["segmentation"]
+        for name in looks:
+            t = truth == env.instance_names.index(name)
+            m = masks[name]
+            assert (m & t).sum() / m.sum() > 0.97, ("nothing else taken for it", seed, name, seg.last_costs)
+            assert (m & t).sum() / t.sum() > 0.65, ("most of it found (an open drawer's inside may not be)", seed, name)
