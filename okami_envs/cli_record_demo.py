@@ -39,6 +39,13 @@ def main(argv: list[str] | None = None) -> int:
         "wrist bias, 5 mm fingers, lag)",
     )
     p.add_argument(
+        "--mask-noise",
+        type=float,
+        default=0.0,
+        help="segmentation-noise level on the instance masks: 0 exact, 1 typical Cutie error (boundaries ±2 px, 3%% "
+        "of an object's frames lost)",
+    )
+    p.add_argument(
         "--distractors", type=int, default=0, help="clutter objects on the table (0–8), as in the env's distractors="
     )
     args = p.parse_args(argv)
@@ -56,6 +63,8 @@ def main(argv: list[str] | None = None) -> int:
         return fail(f"--distractors {args.distractors} must be in [0, 8]")
     if args.noise < 0:
         return fail(f"--noise {args.noise} must be 0 or more")
+    if args.mask_noise < 0:
+        return fail(f"--mask-noise {args.mask_noise} must be 0 or more")
     if args.out is None and args.distractors:
         p.error("--distractors needs --out (the bundled-default cache holds clutter-free demos)")
     out = args.out or default_demo_path(args.task, args.demonstrator, args.seed)
@@ -64,7 +73,15 @@ def main(argv: list[str] | None = None) -> int:
     except OutputError as e:
         return fail(str(e))
     t0 = time.perf_counter()
-    path, gt = record(args.task, args.demonstrator, args.seed, out, noise=args.noise, distractors=args.distractors)
+    path, gt = record(
+        args.task,
+        args.demonstrator,
+        args.seed,
+        out,
+        noise=args.noise,
+        distractors=args.distractors,
+        mask_noise=args.mask_noise,
+    )
     steps = ", ".join(f"{s['kind']} {s['start_frame']}–{s['end_frame']}" for s in gt["steps"])
     print(
         f"{path}: {args.task}, demonstrator {args.demonstrator}, seed {args.seed}, success {gt['task_success']}, "

@@ -21,18 +21,31 @@ SHOULDER_ORIENTATION_COST, ELBOW_ORIENTATION_COST = 0.04, 0.04
 POSTURE_COST: float = 1e-3
 
 
+STRAIGHT_SIN: float = 0.5
+"""Below this sine of the elbow's bend (30°) the arm plane is only partly trusted: a straightening arm's
+plane is ill-defined and, read raw, swings at up to ~340°/s on reconstructed tracks."""
+
+
 def limb_frames(
     shoulder: np.ndarray, elbow: np.ndarray, wrist: np.ndarray, prev_normal: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(3, 3) upper-arm and forearm frames (x along the bone, z the arm-plane normal) and the normal used.
-    A straight arm has no plane: ``prev_normal`` is kept then."""
+    With ``prev_normal`` (the last frame's), the plane follows the arm's in proportion to how bent the arm
+    is (fully from 30° of bend, not at all when straight), so the swivel target turns smoothly as an elbow
+    straightens instead of jumping."""
     u = elbow - shoulder
     f = wrist - elbow
     u /= np.linalg.norm(u)
     f /= np.linalg.norm(f)
     n = np.cross(u, f)
-    if np.linalg.norm(n) < 0.05 and prev_normal is not None:
-        n = prev_normal
+    bend = float(np.linalg.norm(n))
+    if prev_normal is not None:
+        w = min(1.0, bend / STRAIGHT_SIN)
+        n = w * (n / max(bend, 1e-12)) + (1.0 - w) * prev_normal
+        if np.linalg.norm(n) < 1e-6:  # the plane flipped in one frame: keep the last one
+            n = prev_normal
+    elif bend < 1e-9:  # straight, and no plane before: any plane through the bone
+        n = np.cross(u, [1.0, 0.0, 0.0] if abs(u[0]) < 0.9 else [0.0, 1.0, 0.0])
     n = n / np.linalg.norm(n)
 
     def frame(x):

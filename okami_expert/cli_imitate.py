@@ -46,6 +46,13 @@ def reason_kind(reason: str) -> str:
     return re.sub(r"-?\d+(\.\d+)?", "#", reason)
 
 
+RELEASE_CHECKS: dict[str, str] = {
+    "drawer": "drawer within 6 cm of closed",
+    "salt": "lid over the bowl, bottle upside down, at any step",
+}
+"""The OKAMI release's own success checks (looser than the paper's and this env's), by task."""
+
+
 def localisation_name(mode: str) -> str:
     """What a localisation mode reads, for reports (:data:`okami_expert.localization.LOCALISATION_READS`)."""
     from okami_expert.localization import LOCALISATION_READS
@@ -64,6 +71,7 @@ def run_episodes(
     video_episodes: int = 3,
     show_progress: bool = True,
     distractors: int = 0,
+    mirror: bool = True,
 ) -> dict[str, Any]:
     """Episodes ``seed`` … ``seed + episodes - 1`` of the OKAMI (or ORION) expert through
     :func:`okami_envs.rollout.rollout`. Ctrl-C stops after the finished episodes (``"interrupted": true``)."""
@@ -77,7 +85,7 @@ def run_episodes(
     env = okami_envs.make_env(
         task, obs_type="state", render_mode="rgb_array" if video else None, distractors=distractors
     )
-    expert = OkamiExpert(plan, env, localisation=localisation, method=method)
+    expert = OkamiExpert(plan, env, localisation=localisation, method=method, mirror=mirror)
     rows: list[dict[str, Any]] = []
     frames: list[np.ndarray] = []
     interrupted = False
@@ -90,12 +98,18 @@ def run_episodes(
     )
     try:
         for ep in bar:
+            release: dict[str, bool] = {}
 
-            def keep_frame(t: int, obs: Any, action: np.ndarray, info: dict[str, Any], ep: int = ep) -> None:
-                if ep < video_episodes and t % 2 == 0:
+            def on_step(
+                t: int, obs: Any, action: np.ndarray, info: dict[str, Any], ep: int = ep, release=release
+            ) -> None:
+                for k, v in info.items():  # the OKAMI release's own checks, met at any step
+                    if k.startswith("okami_") and k.endswith("_criterion"):
+                        release[k] = release.get(k, False) or bool(v)
+                if video and ep < video_episodes and t % 2 == 0:
                     frames.append(env.render())
 
-            e = rollout(env, expert, seed + ep, on_step=keep_frame if video else None)
+            e = rollout(env, expert, seed + ep, on_step=on_step)
             rows.append(
                 {
                     "seed": e.seed,
@@ -104,6 +118,7 @@ def run_episodes(
                     "reason": e.reason,
                     "steps": e.steps,
                     "mirrored": bool(expert.info.get("expert_mirrored")),
+                    "release_success": bool(e.success or any(release.values())),
                     "final": e.metrics(),
                 }
             )
@@ -124,8 +139,10 @@ def run_episodes(
         "localisation": localisation,
         "localisation_reads": localisation_name(localisation),
         "distractors": distractors,
+        "mirror": mirror,
         "success_rate": k / len(rows) if rows else 0.0,
         "ci95": list(wilson_ci95(k, len(rows))),
+        "release_success_rate": sum(r["release_success"] for r in rows) / len(rows) if rows else 0.0,
         "episodes": rows,
         "interrupted": interrupted,
         "wall_s": round(wall, 1),
@@ -196,6 +213,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed; episode i uses seed + i")
     add_localisation_args(p)
     p.add_argument("--distractors", type=non_negative_int, default=0, help="clutter objects on the table")
+    p.add_argument(
+        "--no-mirror",
+        action="store_true",
+        help="the paper's protocol: the demo's arm only (by default a layout it cannot reach is served by the "
+        "mirror-image plan, this project's addition)",
+    )
     p.add_argument("--method", choices=sorted(METHODS), default="okami")
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
@@ -235,6 +258,7 @@ def main(argv: list[str] | None = None) -> int:
         args.method,
         args.video,
         distractors=args.distractors,
+        mirror=not args.no_mirror,
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])
@@ -246,6 +270,8 @@ def main(argv: list[str] | None = None) -> int:
         f"{100 * res['success_rate']:.0f}% "
         f"(95% CI {100 * lo:.0f}–{100 * hi:.0f}%), {res['wall_s']} s, IK {res['ik_ms_per_step']} ms per control step"
     )
+    kr = sum(r["release_success"] for r in res["episodes"])
+    print(f"  under the OKAMI release's own check ({RELEASE_CHECKS.get(args.task, 'none')}): {kr}/{n}")
     fails = collections.Counter(reason_kind(r["reason"]) for r in res["episodes"] if not r["success"])
     for reason, c in fails.most_common():
         print(f"  {c:3d} × {reason}")

@@ -42,7 +42,7 @@ from okami_envs.robot import SIDES
 from okami_envs.rollout import Status
 from okami_expert.arm_ik import ArmIK, ArmTargets
 from okami_expert.grasp import grasp_palm_offset, robot_palm_offset
-from okami_expert.hand_retarget import hand_frame, inspire_closures
+from okami_expert.hand_retarget import hand_frame, inspire_closures, open_hand_closures
 from okami_expert.kinematics import ArmKinematics
 from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
@@ -100,15 +100,22 @@ def _hand_poses(
     return out
 
 
-def _mean_closure(kp: np.ndarray, side: str) -> float:
-    """Mean finger closure (four fingers, 0 open … 1 closed) of (21, 3) keypoints of the ``side`` hand."""
-    return float(np.mean(inspire_closures(kp, side)[:4]))
+def _mean_closure(kp: np.ndarray, side: str, open_closures: np.ndarray | None = None) -> float:
+    """Mean finger closure (four fingers, 0 open … 1 closed) of (21, 3) keypoints of the ``side`` hand,
+    calibrated to the demo's open hand (``open_closures``, (6,))."""
+    return float(np.mean(inspire_closures(kp, side, open_closures)[:4]))
 
 
-def _starts_closed(kps: np.ndarray, side: str) -> bool:
+def _starts_closed(kps: np.ndarray, side: str, open_closures: np.ndarray | None = None) -> bool:
     """Whether the ``side`` hand of a step's (n, 2, 21, 3) keypoints starts closed (holding something):
-    its mean finger closure in the first frame exceeds ``HELD_CLOSURE``."""
-    return _mean_closure(kps[0, skeleton.HANDS.index(side)], side) > HELD_CLOSURE
+    its mean (calibrated) finger closure in the first frame exceeds ``HELD_CLOSURE``."""
+    return _mean_closure(kps[0, skeleton.HANDS.index(side)], side, open_closures) > HELD_CLOSURE
+
+
+def demo_open_closures(plan: Plan) -> dict[str, np.ndarray]:
+    """Each hand's open-hand closures (6,) over the whole demo (all steps' keypoints), to calibrate by."""
+    kps = np.concatenate([s.arrays["hand_keypoints"] for s in plan.steps]).astype(np.float64)
+    return {side: open_hand_closures(kps[:, skeleton.HANDS.index(side)], side) for side in skeleton.HANDS}
 
 
 def localisation_cloud(step: PlanStep, role: str) -> np.ndarray:
@@ -171,7 +178,8 @@ class OkamiExpert:
     objects are found, one of :data:`~okami_expert.localization.LOCALISATIONS` (``vision``: the head
     camera's RGB-D and the robot's model only; ``oracle-masks``: plus the renderer's segmentation;
     ``ground-truth``: the simulator's object state), ``segmenter``: the object segmenter of ``vision``
-    (default: clusters matched by appearance); ``speed``: >1 replays faster than the human."""
+    (default: clusters matched by appearance); ``speed``: >1 replays faster than the human; ``mirror``:
+    serve a layout the demo's arm cannot with the mirror-image plan (False: the paper's protocol)."""
 
     def __init__(
         self,
@@ -182,6 +190,7 @@ class OkamiExpert:
         speed: float = 1.0,
         max_joint_speed_rad_s: float | np.ndarray | None = None,
         segmenter: ObjectSegmenter | None = None,
+        mirror: bool = True,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -195,7 +204,9 @@ class OkamiExpert:
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
-        self.plans = [plan, mirror_plan(plan)]  # the demo, and its mirror image for layouts on the other side
+        # the demo, and (this project's addition, not the paper's) its mirror image for layouts on the other side
+        self.plans = [plan, mirror_plan(plan)] if mirror else [plan]
+        self._open_closures = [demo_open_closures(p) for p in self.plans]
         self.env: SimEnv = env.unwrapped
         self.kin = ArmKinematics.from_mujoco(self.env.model)
         self.ik = ArmIK(self.kin)
@@ -230,6 +241,11 @@ class OkamiExpert:
 
     def _localiser(self, plan: Plan):
         return make_localiser(self.localisation, self.env, plan, self.segmenter)
+
+    @property
+    def open_closures(self) -> dict[str, np.ndarray]:
+        """The current plan's open-hand closures per side (the demo's, or its mirror image's)."""
+        return self._open_closures[0 if self.plan is self.plans[0] else 1]
 
     @property
     def done(self) -> bool:
@@ -282,7 +298,7 @@ class OkamiExpert:
             step = self.plan.steps[i]
             sides = SIDES if step.moving_arm == "both" else (step.moving_arm,)
             KP = step.arrays["hand_keypoints"].astype(np.float64)
-            if _starts_closed(KP, sides[0]):
+            if _starts_closed(KP, sides[0], self.open_closures[sides[0]]):
                 break  # from here on the hand holds something: its ends follow the grasp, not known yet
             name, _, cloud = self._anchor(step)
             try:
@@ -305,7 +321,8 @@ class OkamiExpert:
         (:func:`~okami_expert.grasp.grasp_palm_offset`)."""
         if self.strategy.palm_at_finger_centroid:
             return _hand_poses(kps, side, robot_palm_offset(kps, side), centre=kps[:, 1:].mean(axis=1))
-        closes = _mean_closure(kps[0], side) <= HELD_CLOSURE < _mean_closure(kps[-1], side)
+        o = self.open_closures[side]
+        closes = _mean_closure(kps[0], side, o) <= HELD_CLOSURE < _mean_closure(kps[-1], side, o)
         if grasped_cloud_m is not None and closes and len(grasped_cloud_m) >= MIN_POINTS:
             return _hand_poses(kps, side, grasp_palm_offset(kps[-1], side, grasped_cloud_m))
         return _hand_poses(kps, side, robot_palm_offset(kps, side))
@@ -435,7 +452,7 @@ class OkamiExpert:
         J, KP = step.arrays["joints_T_world"].astype(np.float64), step.arrays["hand_keypoints"].astype(np.float64)
         n = J.shape[0]
         anchor, warp, cloud = self._anchor(step)
-        closed_at_start = _starts_closed(KP, sides[0])
+        closed_at_start = _starts_closed(KP, sides[0], self.open_closures[sides[0]])
         held = step.segment_type == "manipulation" and closed_at_start
         letting_go = step.segment_type == "release" and closed_at_start and bool(self.grasp_G)
         carried = held and self.strategy.carries_in_hand
@@ -496,8 +513,8 @@ class OkamiExpert:
             self.grasp_G.clear()
         closures = np.concatenate(
             [
-                inspire_closures(KP[:, skeleton.HANDS.index("right")], "right"),
-                inspire_closures(KP[:, skeleton.HANDS.index("left")], "left"),
+                inspire_closures(KP[:, skeleton.HANDS.index("right")], "right", self.open_closures["right"]),
+                inspire_closures(KP[:, skeleton.HANDS.index("left")], "left", self.open_closures["left"]),
             ],
             axis=1,
         )

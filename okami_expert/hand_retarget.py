@@ -49,8 +49,29 @@ def hand_frame(kp: np.ndarray, side: str) -> tuple[np.ndarray, np.ndarray]:
     return R, centre
 
 
-def inspire_closures(kp: np.ndarray, side: str) -> np.ndarray:
-    """(…, 6) Inspire closures in [0, 1] from (…, 21, 3) keypoints of the ``side`` hand."""
+OPEN_PERCENTILE: float = 5.0
+"""A demo's open hand: each closure's 5th percentile over the demo (its most open frames)."""
+
+MAX_OPEN_CLOSURE: float = 0.6
+"""The most a demo's open hand may read and be taken as open: a hand that never opens (it holds something
+all along, ≥ 0.8) must not be calibrated to read open."""
+
+
+def open_hand_closures(kp: np.ndarray, side: str) -> np.ndarray:
+    """(6,) what the ``side`` hand reads when open in a demo, from all its (T, 21, 3) keypoints: each
+    closure's :data:`OPEN_PERCENTILE` percentile, capped at :data:`MAX_OPEN_CLOSURE`. Reconstructed
+    hands rarely read 0 when open: a relaxed SMPL-H hand reads 0.51 on average (a T-pose), which would
+    look like a hand holding something."""
+    c = inspire_closures(kp.reshape(-1, 21, 3), side)
+    return np.minimum(np.percentile(c, OPEN_PERCENTILE, axis=0), MAX_OPEN_CLOSURE)
+
+
+def inspire_closures(kp: np.ndarray, side: str, open_closures: np.ndarray | None = None) -> np.ndarray:
+    """(…, 6) Inspire closures in [0, 1] from (…, 21, 3) keypoints of the ``side`` hand; with
+    ``open_closures`` (6,) (:func:`open_hand_closures`) rescaled so that the demo's open hand reads 0."""
+    if open_closures is not None:
+        o = np.asarray(open_closures, dtype=np.float64)
+        return np.clip((inspire_closures(kp, side) - o) / (1.0 - o), 0.0, 1.0)
     w = kp[..., K["wrist"], :]
     R, _ = hand_frame(kp, side)
     f_ax, n_ax = R[..., 0], R[..., 1]

@@ -9,6 +9,7 @@ from scipy.spatial import cKDTree
 
 from okami_envs.human.demo_file import HumanDemo
 from okami_expert.point_clouds import backproject, clean_cloud
+from okami_expert.scene_segmentation import TablePlane, trim_mask
 
 HIDDEN_GAP_M: float = 0.005
 """A point is hidden in a frame when something else is at least this much nearer the camera around its pixel."""
@@ -17,12 +18,16 @@ HIDDEN_GAP_M: float = 0.005
 class DemoClouds:
     """Per-(object, frame) world point clouds of a demo's objects (metres), computed on demand and cached,
     and the motion tests on them. ``ids``: object name → instance id in the demo's masks; ``voxel_m``: the
-    clouds' voxel size; ``moved_m``: a point farther than this from the object's other cloud has moved."""
+    clouds' voxel size; ``moved_m``: a point farther than this from the object's other cloud has moved;
+    ``plane``: the table, to trim each mask to its object (:func:`~okami_expert.scene_segmentation.trim_mask`:
+    a segmenter's mask spills onto the table and the background behind the object's edge)."""
 
-    def __init__(self, demo: HumanDemo, ids: dict[str, int], voxel_m: float, moved_m: float) -> None:
+    def __init__(
+        self, demo: HumanDemo, ids: dict[str, int], voxel_m: float, moved_m: float, plane: TablePlane | None = None
+    ) -> None:
         if demo.instance_ids is None:
             raise ValueError("DemoClouds needs a demo with instance masks")
-        self.demo, self.ids, self.voxel_m, self.moved_m = demo, ids, voxel_m, moved_m
+        self.demo, self.ids, self.voxel_m, self.moved_m, self.plane = demo, ids, voxel_m, moved_m, plane
         self.instance_ids: np.ndarray = demo.instance_ids
         self._cache: dict[tuple[str, int], np.ndarray] = {}
         self._moving_part: dict[str, float] = {}
@@ -35,7 +40,10 @@ class DemoClouds:
         key = (name if clean else "raw:" + name, int(t))
         if key not in self._cache:
             d = self.demo
-            pts = backproject(d.depth_m[t], self.instance_ids[t] == self.ids[name], d.K, d.T_world_camera)
+            mask = self.instance_ids[t] == self.ids[name]
+            if self.plane is not None:
+                mask = trim_mask(mask, d.depth_m[t], d.K, d.T_world_camera, self.plane)
+            pts = backproject(d.depth_m[t], mask, d.K, d.T_world_camera)
             self._cache[key] = (
                 clean_cloud(pts, self.voxel_m) if clean else clean_cloud(pts, self.voxel_m, nb_neighbors=0)
             )

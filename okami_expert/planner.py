@@ -39,7 +39,7 @@ from okami_expert.identify import Evidence, MotionObjectIdentifier, ObjectIdenti
 from okami_expert.object_clouds import DemoClouds
 from okami_expert.plan import Plan, PlanStep
 from okami_expert.relations import relation
-from okami_expert.scene_segmentation import NoTable, fit_table_plane
+from okami_expert.scene_segmentation import NoTable, TablePlane, fit_table_plane, trim_mask
 from okami_expert.tracking import LucasKanadeTracker, PointTracker, keypoint_speeds_m_s
 
 HAND_LEVER_M: float = 0.1
@@ -182,7 +182,8 @@ class Planner:
         cps, cuts, valleys = self._keyframes(motion, obj_speed, fps, T)
         lap("changepoints")
 
-        clouds = DemoClouds(demo, candidates, cfg.voxel_m, cfg.moved_m)
+        plane = demo_table_plane(demo, person)
+        clouds = DemoClouds(demo, candidates, cfg.voxel_m, cfg.moved_m, plane)
         pieces = self._label(
             cuts, T, motion.hand_speed, obj_speed, obj_names, clouds, motion.rest_m_s, motion.keypoints
         )
@@ -209,7 +210,7 @@ class Planner:
                 "hand "
                 f"in {T} frames (candidates {sorted(candidates)}); is this a demonstration of a task?"
             )
-        looks = demo_appearances(demo, candidates, person)
+        looks = demo_appearances(demo, candidates, plane)
         objects = {
             n: {
                 "id": i,
@@ -496,23 +497,35 @@ def _sha256(path: str | Path) -> str:
     return h.hexdigest()
 
 
-def demo_appearances(
-    demo: HumanDemo, candidates: dict[str, int], person_ids: tuple[int, ...] = (), frame: int = 0
-) -> dict[str, Appearance]:
-    """Each candidate object's look in the demo's frame ``frame`` through the demo's masks (colour,
-    height above the table: :mod:`okami_expert.appearance`), for the test-time vision to find it again.
-    Empty when the frame shows no horizontal table plane (heights are measured from it)."""
+def demo_table_plane(demo: HumanDemo, person_ids: tuple[int, ...] = (), frame: int = 0) -> TablePlane | None:
+    """The table plane in the demo's frame ``frame``: RANSAC on the pixels the demo's masks call
+    ``table`` (a wide demo view shows more floor than table: measured, the floor won otherwise), else on
+    everything but the person; None when no horizontal plane is in view."""
     assert demo.instance_ids is not None
-    ids, depth, rgb = demo.instance_ids[frame], demo.depth_m[frame], demo.rgb[frame]
-    scene = ~np.isin(ids, person_ids)
-    pts = backproject(depth, scene, demo.K, demo.T_world_camera)
+    ids = demo.instance_ids[frame]
+    table = np.isin(ids, [i for i, n in (demo.id_to_name or {}).items() if n == "table"])
+    where = table if table.sum() > 500 else ~np.isin(ids, person_ids)
     try:
-        plane, _ = fit_table_plane(pts)
+        return fit_table_plane(backproject(demo.depth_m[frame], where, demo.K, demo.T_world_camera))[0]
     except NoTable:
+        return None
+
+
+def demo_appearances(
+    demo: HumanDemo, candidates: dict[str, int], plane: TablePlane | None, frame: int = 0
+) -> dict[str, Appearance]:
+    """Each candidate object's look in the demo's frame ``frame`` through the demo's masks, trimmed to the
+    object (:func:`~okami_expert.scene_segmentation.trim_mask`: a mask spilling onto the table or the
+    background past the object's edge would change its colour and size) — colour and size
+    (:mod:`okami_expert.appearance`), for the test-time vision to find it again. Empty without a table
+    plane (sizes are measured from it)."""
+    assert demo.instance_ids is not None
+    if plane is None:
         return {}
+    ids, depth, rgb = demo.instance_ids[frame], demo.depth_m[frame], demo.rgb[frame]
     out = {}
     for name, i in candidates.items():
-        mask = (ids == i) & (depth > 0)
+        mask = trim_mask(ids == i, depth, demo.K, demo.T_world_camera, plane)
         if mask.any():
             points = backproject(depth, mask, demo.K, demo.T_world_camera)
             out[name] = describe(rgb, mask, points, plane.height_m(points))

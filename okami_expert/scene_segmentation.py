@@ -142,6 +142,39 @@ def fit_table_plane(points_m: np.ndarray, max_planes: int = 3, seed: int = 0) ->
     return plane, np.abs(plane.height_m(pts)) < TABLE_INLIER_M
 
 
+PIECE_GAP_M: float = 0.05
+"""Pieces of a mask farther than this from its largest piece are not the object (:func:`trim_mask`)."""
+
+
+def trim_mask(
+    mask: np.ndarray, depth_m: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray, plane: TablePlane
+) -> np.ndarray:
+    """The part of an object's (H, W) mask that is the object: above the table, and its depth-connected
+    pieces within :data:`PIECE_GAP_M` of the largest. A segmenter's mask that spills past the object's
+    edge (Cutie's, a dilated one) takes table pixels and the background seen past the edge; the table is
+    cut by height and the background by its distance (an open drawer's front, a piece of its own, stays)."""
+    valid = mask & (depth_m > 0) & np.isfinite(depth_m)
+    v, u = np.nonzero(valid)
+    out = np.zeros_like(mask, dtype=bool)
+    if len(v) == 0:
+        return out
+    pts = backproject(depth_m, valid, K, T_world_camera)
+    h = plane.height_m(pts)
+    above = (h > ABOVE_TABLE_M) & (h < MAX_ABOVE_TABLE_M)
+    v, u, pts = v[above], u[above], pts[above]
+    if len(v) == 0:
+        return out
+    labels = depth_components(v, u, depth_m[v, u].astype(np.float64), mask.shape)
+    core = int(np.argmax(np.bincount(labels)))
+    tree = cKDTree(pts[labels == core])
+    keep = np.zeros(int(labels.max()) + 1, bool)
+    for lab in range(len(keep)):
+        keep[lab] = lab == core or _gap_m(tree, pts[labels == lab]) < PIECE_GAP_M
+    sel = keep[labels]
+    out[v[sel], u[sel]] = True
+    return out
+
+
 @dataclass
 class Cluster:
     """One group of points above the table: its pixels ``mask`` (H, W), world points ``points_m`` (N, 3),

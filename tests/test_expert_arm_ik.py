@@ -34,3 +34,21 @@ def test_limb_frames_are_rotations_with_x_along_the_bone():
     # a straight arm keeps the previous normal
     _, _, n2 = limb_frames(np.zeros(3), np.array([0.0, 0, -0.3]), np.array([0.0, 0, -0.6]), prev_normal=n)
     np.testing.assert_allclose(n2, n)
+
+
+def test_the_arm_plane_turns_smoothly_as_the_elbow_straightens_and_bends_in_another_plane():
+    """The forearm swings through straight from the x–z plane to the y–z plane at 20 frames per swing:
+    read raw, the plane jumps 90° in one frame; followed, it never turns more than 20° a frame and ends
+    in the new plane."""
+    sh, el = np.zeros(3), np.array([0.0, 0.0, -0.3])
+    bends = np.concatenate([np.linspace(0.6, 0.0, 20), np.linspace(0.0, 0.6, 20)[1:]])
+    dirs = [np.array([1.0, 0, 0])] * 20 + [np.array([0, 1.0, 0])] * 19
+    n = None
+    normals = []
+    for b, d in zip(bends, dirs, strict=True):
+        wr = el + 0.25 * (np.cos(b) * np.array([0, 0, -1.0]) + np.sin(b) * d)
+        _, _, n = limb_frames(sh, el, wr, n)
+        normals.append(n)
+    steps = [np.degrees(np.arccos(np.clip(a @ b, -1, 1))) for a, b in zip(normals, normals[1:], strict=False)]
+    assert max(steps) < 20.0, max(steps)
+    np.testing.assert_allclose(np.abs(normals[-1]), [1.0, 0, 0], atol=0.05)  # the new plane's normal: ±x

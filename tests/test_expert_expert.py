@@ -41,6 +41,16 @@ def test_a_layout_on_the_other_side_uses_the_mirrored_plan(drawer_env, drawer_pl
     assert e.outcome in (Outcome.SUCCESS, Outcome.POLICY_FAILED) and e.reason, "ends with success or a stated reason"
 
 
+def test_without_mirroring_the_demos_arm_serves_every_layout(drawer_env, drawer_plan):
+    """``mirror=False`` (the paper's protocol): the cabinet on the left still gets the demo's right arm."""
+    expert = OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth", mirror=False)
+    obs, _ = drawer_env.reset(seed=1)
+    expert.reset(1)
+    expert.act(obs)
+    assert len(expert.plans) == 1 and expert.plan is drawer_plan
+    assert expert.plan.steps[0].moving_arm == drawer_plan.steps[0].moving_arm
+
+
 def test_mirroring_twice_is_the_identity(drawer_plan):
     back = mirror_plan(mirror_plan(drawer_plan))
     for a, b in zip(drawer_plan.steps, back.steps, strict=True):

@@ -47,3 +47,22 @@ def test_hand_frame_matches_the_demonstrators_convention(shapes):
         assert np.linalg.det(R) > 0.999
         # the poser put this hand at REST_HAND: fingers and palm normal agree to a few degrees
         assert R[:, 0] @ REST_HAND[side][:, 0] > 0.97 and R[:, 1] @ REST_HAND[side][:, 1] > 0.97
+
+
+def test_closures_calibrated_to_a_demos_half_closed_open_hand(shapes):
+    """A reconstructed relaxed hand reads half closed; calibrated to the demo's most open frames it reads
+    open, and a grasp still reads closed. A hand that never opens is not calibrated away."""
+    from okami_expert.hand_retarget import MAX_OPEN_CLOSURE, open_hand_closures
+
+    side = "right"
+    i = skeleton.HANDS.index(side)
+    relaxed = 0.55 * shapes["open"][i] + 0.45 * shapes["power"][i]  # between open and a power grasp
+    demo = np.stack([relaxed] * 20 + [shapes["power"][i]] * 10)
+    raw = inspire_closures(relaxed, side)
+    assert raw[:4].mean() > 0.3, raw
+    o = open_hand_closures(demo, side)
+    np.testing.assert_allclose(inspire_closures(relaxed, side, o), 0.0, atol=1e-6)
+    assert inspire_closures(shapes["power"][i], side, o)[:4].mean() > 0.8
+    holding = open_hand_closures(np.stack([shapes["power"][i]] * 10), side)
+    assert np.all(holding <= MAX_OPEN_CLOSURE)
+    assert inspire_closures(shapes["power"][i], side, holding)[:4].mean() > 0.5, "still holding"

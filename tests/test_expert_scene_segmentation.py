@@ -75,3 +75,25 @@ def test_the_plans_objects_are_found_among_look_alike_clutter(cluttered_envs, pl
             m = masks[name]
             assert (m & t).sum() / m.sum() > 0.97, ("nothing else taken for it", seed, name, seg.last_costs)
             assert (m & t).sum() / t.sum() > 0.65, ("most of it found (an open drawer's inside may not be)", seed, name)
+
+
+def test_a_spilling_mask_is_trimmed_to_its_object():
+    """A mask grown past the object onto the table and a far blob is cut back to the object and the piece
+    attached to it (an open drawer's front, a depth jump away)."""
+    from okami_expert.scene_segmentation import TablePlane, trim_mask
+
+    K = np.array([[200.0, 0, 49.5], [0, 200.0, 49.5], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])  # looking straight down from 2 m
+    T[2, 3] = 2.0
+    depth = np.full((100, 100), 1.0)  # the table top, z = 1
+    depth[40:60, 40:60] = 0.9  # the object, 10 cm tall
+    depth[60:65, 40:60] = 0.93  # a piece attached to it, 3 cm lower: a depth jump away
+    depth[10:15, 80:85] = 0.7  # something else, 10 cm away and higher
+    obj = np.zeros((100, 100), bool)
+    obj[40:65, 40:60] = True
+    spilled = np.zeros_like(obj)
+    spilled[37:68, 37:63] = True  # 3 px onto the table all round
+    spilled[10:15, 80:85] = True
+    trimmed = trim_mask(spilled, depth, K, T, TablePlane(np.array([0.0, 0.0, 1.0]), -1.0))
+    np.testing.assert_array_equal(trimmed, obj)

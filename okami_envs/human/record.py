@@ -56,21 +56,28 @@ def perform(task: str, demonstrator: int, seed: int, show_progress: bool = True,
     return Recording(scene, script, demo, gt)
 
 
-def save(recording: Recording, out: Path, noise: float = 0.0) -> tuple[Path, dict]:
+def save(recording: Recording, out: Path, noise: float = 0.0, mask_noise: float = 0.0) -> tuple[Path, dict]:
     """Write a recording to ``out`` (+ ``.mp4`` preview and ``_sheet.png``); returns the path and the ground
-    truth written. ``noise`` > 0 applies :mod:`okami_envs.human.noise` to the motion track (the video
-    stays exact; the exact track is kept in the ground truth as ``joints_T_world_exact``). The
-    recording itself is left as it was."""
+    truth written. ``noise`` > 0 applies :mod:`okami_envs.human.noise` to the motion track (the exact
+    track is kept in the ground truth as ``joints_T_world_exact``), ``mask_noise`` > 0 to the instance
+    masks (boundaries eroded or dilated, a few frames' masks lost, as a video segmenter gives them); the
+    RGB-D video stays exact. The recording itself is left as it was."""
     from okami_envs.video import write_mp4
 
-    demo = replace(recording.demo, meta={**recording.demo.meta, "noise_level": noise})
-    gt = {**recording.ground_truth, "noise": noise}
+    demo = replace(recording.demo, meta={**recording.demo.meta, "noise_level": noise, "mask_noise_level": mask_noise})
+    gt = {**recording.ground_truth, "noise": noise, "mask_noise": mask_noise}
     if noise > 0:
         from okami_envs.human.noise import apply_reconstruction_noise
 
         gt["joints_T_world_exact"] = demo.joints_T_world.astype(np.float32)
         joints, kps = apply_reconstruction_noise(demo.joints_T_world, noise, seed=int(gt["seed"]))
         demo = replace(demo, joints_T_world=joints, hand_keypoints=kps)
+    if mask_noise > 0 and demo.instance_ids is not None:
+        from okami_envs.human.noise import apply_mask_noise
+
+        names = demo.id_to_name or {}
+        keep = tuple(sorted(i for i, n in names.items() if n in ("background", "table"))) or (0,)
+        demo = replace(demo, instance_ids=apply_mask_noise(demo.instance_ids, mask_noise, int(gt["seed"]), keep))
     path = write_demo(out, demo, ground_truth=gt)
     write_mp4(out.with_suffix(".mp4"), demo.rgb, fps=int(demo.fps))
     contact_sheet(demo, gt, out.with_name(out.stem + "_sheet.png"))
@@ -85,11 +92,12 @@ def record(
     show_progress: bool = True,
     noise: float = 0.0,
     distractors: int = 0,
+    mask_noise: float = 0.0,
 ) -> tuple[Path, dict]:
     """:func:`perform` then :func:`save`: one demo to ``out``; returns the path and the ground truth."""
     recording = perform(task, demonstrator, seed, show_progress=show_progress, distractors=distractors)
     recording.scene.close()
-    return save(recording, out, noise=noise)
+    return save(recording, out, noise=noise, mask_noise=mask_noise)
 
 
 def contact_sheet(demo: HumanDemo, gt: dict, path: Path, n: int = 8) -> Path:
