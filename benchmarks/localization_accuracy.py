@@ -71,9 +71,10 @@ def main(argv: list[str] | None = None) -> int:
             env.reset(seed=0)
             T_demo = {n: e.object_pose(n) for n in clouds}
             symmetric = {n: vertical_axis(c) is not None for n, c in clouds.items()}
-            localisers = {mode: make_localiser(mode, e, plan) for mode in args.localisations}
             for seed in tqdm(range(1, args.seeds + 1), desc=f"{task} demonstrator {demonstrator}", unit="layout"):
                 env.reset(seed=seed)
+                # fresh per layout, as the expert's are per episode: a localiser searches near its last estimate
+                localisers = {mode: make_localiser(mode, e, plan) for mode in args.localisations}
                 for name, cloud in clouds.items():
                     truth = e.object_pose(name) @ np.linalg.inv(T_demo[name])
                     o = T_demo[name][:3, 3]

@@ -49,6 +49,10 @@ class GenerateConfig:
             raise ValueError(f"--keep must be one of {list(KEEP)}; got {self.keep!r}")
         if self.backend not in BACKENDS:
             raise ValueError(f"--backend must be one of {list(BACKENDS)}; got {self.backend!r}")
+        from okami_expert.localization import LOCALISATIONS
+
+        if self.localisation not in LOCALISATIONS:
+            raise ValueError(f"--localisation must be one of {list(LOCALISATIONS)}; got {self.localisation!r}")
         for name in ("episodes", "workers", "image_size"):
             v = getattr(self, name)
             if not isinstance(v, int) or v < 1:

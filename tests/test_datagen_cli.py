@@ -27,6 +27,8 @@ def main(argv: list[str]) -> int:
         (["--task", "drawer", "--distractors", "9"], "--distractors must be at most 8"),
         (["--task", "drawer", "--keep", "failures"], "--keep"),
         (["--task", "drawer", "--seed", "-1"], "--seed"),
+        (["--task", "drawer", "--localisation", "segmentation"], "--localisation"),
+        (["--task", "drawer", "--localisation", "oracle-masks", "--no-vision"], "not allowed with"),
     ],
 )
 def test_bad_arguments_exit_2_naming_the_flag(argv, match, tmp_path, capsys):
