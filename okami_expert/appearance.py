@@ -61,19 +61,21 @@ def vertical_extent_m(height_above_table_m: np.ndarray, rests_within_m: float = 
     h = np.asarray(height_above_table_m, dtype=np.float64)
     if h.size == 0:
         return 0.0
-    top, bottom = float(np.percentile(h, 98)), float(np.percentile(h, 2))
+    top, bottom = float(np.percentile(h, 99.5)), float(np.percentile(h, 0.5))
     return top - (0.0 if bottom < rests_within_m else bottom)
 
 
 def horizontal_extent_m(points_m: np.ndarray) -> float:
-    """The span (m) of world points (N, 3) along their longest horizontal axis (2nd to 98th percentile)."""
+    """The span (m) of world points (N, 3) along their longest horizontal axis (0.5th to 99.5th
+    percentile: near the whole span, so that adding a part to an object never narrows it, as the 2nd to
+    98th did when an open drawer's inside joined its cabinet)."""
     xy = np.asarray(points_m, dtype=np.float64)[:, :2]
     if len(xy) < 3:
         return 0.0
     xy = xy - xy.mean(axis=0)
     _, _, vt = np.linalg.svd(xy, full_matrices=False)
     along = xy @ vt[0]
-    return float(np.percentile(along, 98) - np.percentile(along, 2))
+    return float(np.percentile(along, 99.5) - np.percentile(along, 0.5))
 
 
 def describe(rgb: np.ndarray, mask: np.ndarray, points_m: np.ndarray, height_above_table_m: np.ndarray) -> Appearance:

@@ -242,13 +242,19 @@ def clusters_above_table(frame: RGBDFrame, seed: int = 0) -> tuple[TablePlane, l
     return plane, out
 
 
-MERGE_GAP_M: float = 0.02
-"""Clusters this close (nearest points) may be pieces of one object: a cabinet's top and the inside of
-its open drawer are cut apart by the depth jump between them."""
+MERGE_GAP_M: float = 0.05
+"""A piece touching a matched cluster in the image and this close to it in 3D (nearest points) may be part
+of the same object: a cabinet's top and the inside of its open drawer, cut apart by the depth jump
+between them, touch in the image and lie 2–3 cm apart (measured; a 2 cm limit left the drawer's inside
+out on 3 of 20 layouts and the cabinet's yaw came out 90° wrong on those)."""
 
-MERGE_SLACK: float = 0.02
-"""A neighbouring piece joins an object's cluster when the union looks at least this nearly as much like
-the object (appearance distance) as the cluster alone."""
+MERGE_SLACK: float = 0.05
+"""A piece joins when the union looks at most this much less like the object (appearance distance) than
+the cluster alone, or still looks like it within :data:`MERGE_MATCH`: the demo's view shows little of an
+open drawer's inside, so adding it can cost up to 0.1 against a close match."""
+
+MERGE_MATCH: float = 0.6
+"""A union this close to the object (appearance distance) is still the object: half :data:`MAX_MATCH_COST`."""
 
 
 @dataclass
@@ -256,8 +262,9 @@ class ClusterSegmenter:
     """The offline :class:`ObjectSegmenter`: clusters above the table matched to the plan's objects by
     appearance (``appearances``: object name → its look in the demo). Every known object competes for the
     clusters at once, so a cluster goes to the object it resembles most (Hungarian assignment); a cluster
-    matching none within ``max_cost`` (a distractor) is nobody's. Unclaimed pieces next to a matched
-    cluster join it while the union looks as much like the object (an articulated object's parts).
+    matching none within ``max_cost`` (a distractor) is nobody's. Unclaimed pieces touching a matched
+    cluster in the image and near it in 3D join it while the union looks about as much like the object
+    (an articulated object's parts).
     ``last_costs`` keeps the last assignment's costs."""
 
     appearances: Mapping[str, Appearance]
@@ -282,12 +289,19 @@ class ClusterSegmenter:
             parts, best = [seed_i], float(cost[known.index(name), seed_i])
             while True:
                 free = [j for j in range(len(clusters)) if j not in owner and j not in parts]
-                near = [j for j in free if any(_gap_m(trees[p], clusters[j].points_m) < MERGE_GAP_M for p in parts)]
+                union = np.logical_or.reduce([clusters[p].mask for p in parts])
+                rim = cv2.dilate(union.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+                near = [
+                    j
+                    for j in free
+                    if (rim & clusters[j].mask).any()
+                    and any(_gap_m(trees[p], clusters[j].points_m) < MERGE_GAP_M for p in parts)
+                ]
                 if not near:
                     break
                 trial = [(self._union_cost(name, clusters, parts + [j], frame.rgb), j) for j in near]
                 c_new, j = min(trial)
-                if c_new > best + MERGE_SLACK:
+                if c_new > max(best + MERGE_SLACK, MERGE_MATCH):
                     break
                 parts.append(j)
                 best = min(best, c_new)

@@ -51,10 +51,10 @@ def test_size_separates_objects_of_one_colour():
 
 
 def test_extents():
-    assert vertical_extent_m(np.linspace(0.005, 0.1, 50)) == pytest.approx(0.098, abs=0.003)  # stands on the table
-    assert vertical_extent_m(np.linspace(0.2, 0.3, 50)) == pytest.approx(0.096, abs=0.003)  # held in the air
+    assert vertical_extent_m(np.linspace(0.005, 0.1, 50)) == pytest.approx(0.1, abs=0.003)  # stands on the table
+    assert vertical_extent_m(np.linspace(0.2, 0.3, 50)) == pytest.approx(0.1, abs=0.003)  # held in the air
     line = np.column_stack([np.linspace(0, 0.3, 100), np.linspace(0, 0.4, 100), np.zeros(100)])
-    assert horizontal_extent_m(line) == pytest.approx(0.5 * 0.96, abs=0.01)
+    assert horizontal_extent_m(line) == pytest.approx(0.5, abs=0.01)
 
 
 def test_json_round_trip_and_bad_input():
