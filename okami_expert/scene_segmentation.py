@@ -153,18 +153,12 @@ def trim_mask(
     pieces within :data:`PIECE_GAP_M` of the largest. A segmenter's mask that spills past the object's
     edge (Cutie's, a dilated one) takes table pixels and the background seen past the edge; the table is
     cut by height and the background by its distance (an open drawer's front, a piece of its own, stays)."""
-    valid = mask & (depth_m > 0) & np.isfinite(depth_m)
-    v, u = np.nonzero(valid)
     out = np.zeros_like(mask, dtype=bool)
+    v, u, pts, _, labels = _pieces_above_table(
+        mask & (depth_m > 0) & np.isfinite(depth_m), depth_m, K, T_world_camera, plane
+    )
     if len(v) == 0:
         return out
-    pts = backproject(depth_m, valid, K, T_world_camera)
-    h = plane.height_m(pts)
-    above = (h > ABOVE_TABLE_M) & (h < MAX_ABOVE_TABLE_M)
-    v, u, pts = v[above], u[above], pts[above]
-    if len(v) == 0:
-        return out
-    labels = depth_components(v, u, depth_m[v, u].astype(np.float64), mask.shape)
     core = int(np.argmax(np.bincount(labels)))
     tree = cKDTree(pts[labels == core])
     keep = np.zeros(int(labels.max()) + 1, bool)
@@ -214,6 +208,25 @@ def depth_components(v: np.ndarray, u: np.ndarray, depth_m: np.ndarray, shape: t
     return labels
 
 
+def _pieces_above_table(
+    valid: np.ndarray,
+    depth_m: np.ndarray,
+    K: np.ndarray,
+    T_world_camera: np.ndarray,
+    plane: TablePlane,
+    points_m: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The pixels of ``valid`` (H, W, each with a depth reading) standing above the table, as rows, columns,
+    world points (N, 3), heights above the table (N,) and :func:`depth_components` labels (N,).
+    ``points_m``: the pixels' points, when already back-projected."""
+    v, u = np.nonzero(valid)  # backproject keeps this row-major order
+    pts = backproject(depth_m, valid, K, T_world_camera) if points_m is None else points_m
+    h = plane.height_m(pts)
+    above = (h > ABOVE_TABLE_M) & (h < MAX_ABOVE_TABLE_M)
+    v, u, pts, h = v[above], u[above], pts[above], h[above]
+    return v, u, pts, h, depth_components(v, u, np.asarray(depth_m, dtype=np.float64)[v, u], valid.shape)
+
+
 def clusters_above_table(frame: RGBDFrame, seed: int = 0) -> tuple[TablePlane, list[Cluster]]:
     """The table plane and the clusters of points standing on or over it (robot pixels excluded),
     largest first."""
@@ -222,14 +235,10 @@ def clusters_above_table(frame: RGBDFrame, seed: int = 0) -> tuple[TablePlane, l
     far = float(depth.max()) if depth.size else 0.0
     valid = (depth > 0) & (depth < 0.999 * far) & ~frame.robot_mask
     pts = backproject(depth, valid, frame.K, frame.T_world_camera)
-    vv, uu = np.nonzero(valid)  # backproject keeps row-major mask order
     plane, _ = fit_table_plane(pts, seed=seed)
-    height = plane.height_m(pts)
-    above = (height > ABOVE_TABLE_M) & (height < MAX_ABOVE_TABLE_M)
-    pts, height, vv, uu = pts[above], height[above], vv[above], uu[above]
+    vv, uu, pts, height, labels = _pieces_above_table(valid, depth, frame.K, frame.T_world_camera, plane, pts)
     if len(pts) == 0:
         return plane, []
-    labels = depth_components(vv, uu, depth[vv, uu], (h, w))
     out = []
     for lab in range(int(labels.max()) + 1):
         sel = labels == lab
