@@ -187,11 +187,10 @@ class VisionLocaliser(_HeadCameraLocaliser):
 
     def masks(self) -> dict[str, np.ndarray]:
         """Every plan object found in the current frame (segmented once per frame: a step start asks
-        for several objects in one state)."""
-        frame = self.frame()
-        key = hash(frame.depth_m.tobytes())
+        for several objects in one state; the frame, with its robot-only render, is built only then)."""
+        key = hash(self.env.render_camera(depth=True, rgb=False)["depth"].tobytes())  # the env's cached frame
         if self._masks is None or self._masks[0] != key:
-            self._masks = (key, self.segmenter.segment(frame, list(self.appearances)))
+            self._masks = (key, self.segmenter.segment(self.frame(), list(self.appearances)))
         return self._masks[1]
 
     def observed_cloud(self, name: str) -> np.ndarray:
