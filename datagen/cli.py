@@ -73,7 +73,6 @@ def main(argv: list[str] | None = None) -> int:
     from okami_envs.human.demo_file import DemoFileError
     from okami_envs.tasks import TASKS
     from okami_expert.cli_imitate import _load_plan, localisation_name
-    from okami_expert.localization import plan_appearances
     from okami_expert.plan import PlanError
     from okami_expert.planner import MasksMissing
 
@@ -112,8 +111,6 @@ def main(argv: list[str] | None = None) -> int:
         plan = None
         if not resuming or args.demo or args.plan:
             plan = _load_plan(args)
-            if cfg.localisation == "vision":
-                plan_appearances(plan)
     except (OutputError, OutputNotEmpty, ResumeMismatch, DemoFileError, MasksMissing, PlanError, ValueError) as e:
         return fail(e)
     except KeyboardInterrupt:

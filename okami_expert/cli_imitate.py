@@ -171,7 +171,8 @@ def add_localisation_args(p: argparse.ArgumentParser) -> None:
 
 
 def _load_plan(args: argparse.Namespace):
-    """The plan to imitate (from ``--plan``, ``--demo`` or the bundled demo), checked to be of ``--task``."""
+    """The plan to imitate (from ``--plan``, ``--demo`` or the bundled demo), checked to be of ``--task``
+    and, for ``--localisation vision``, to carry its objects' appearances."""
     from okami_envs.human.demo_file import read_demo
     from okami_expert.plan import load_plan
     from okami_expert.planner import Planner
@@ -193,6 +194,10 @@ def _load_plan(args: argparse.Namespace):
     recorded = plan.demo.get("task")
     if recorded and recorded != args.task:
         raise ValueError(f"{source}: a plan of task {recorded!r}, not {args.task!r} (use --task {recorded})")
+    if args.localisation == "vision":
+        from okami_expert.localization import plan_appearances
+
+        plan_appearances(plan)  # a plan from before appearances were recorded: say so before any work
     return plan
 
 
@@ -240,10 +245,6 @@ def main(argv: list[str] | None = None) -> int:
             if path is not None:
                 check_writable(path, opt)
         plan = _load_plan(args)
-        if args.localisation == "vision":
-            from okami_expert.localization import plan_appearances
-
-            plan_appearances(plan)
     except (OutputError, DemoFileError, MasksMissing, PlanError, ValueError) as e:
         return fail(e)
     except KeyboardInterrupt:
