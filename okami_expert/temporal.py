@@ -47,8 +47,10 @@ def normalise(signals: np.ndarray, floor: float) -> np.ndarray:
     return signals / scale
 
 
-def movement_onsets(speed: np.ndarray, rest_m_s: float = REST_M_S, min_rest: int = 2) -> list[int]:
-    """Frames where a movement starts after at least ``min_rest`` frames below ``rest_m_s``: the first
+def movement_onsets(speed: np.ndarray, rest_m_s: float = REST_M_S, min_rest: int = 1) -> list[int]:
+    """Frames where a movement starts after at least ``min_rest`` frames below ``rest_m_s`` (one: a pause
+    between two strokes that touches rest for a single frame is still a pause; with two it was neither
+    an onset nor, being below rest, a valley, and the boundary was lost): the first
     frame of the rise that crosses it (found by walking back from the crossing while the speed still
     falls, down to a tenth of ``rest_m_s``), so a smooth human start is not detected late."""
     moving = speed > rest_m_s
