@@ -2,10 +2,12 @@
 
     okami-plan --demo demos/salt.hdf5 --out plans/salt
     okami-plan --task drawer --out plans/drawer          # the bundled default demo (recorded on first use)
+    okami-plan --release annotations/human_demo/salt --out plans/salt   # the OKAMI release's own files
     OKAMI_VLM_BASE_URL=… OKAMI_VLM_MODEL=… okami-plan --demo … --out … --vlm
 
 Writes ``plan.json`` + ``arrays.npz`` (see :mod:`okami_expert.plan`), ``speed.png`` (keypoint speed
-with the keyframes) and ``keyframes.png`` (a contact sheet with masks and labels).
+with the keyframes) and ``keyframes.png`` (a contact sheet with masks and labels). From a release
+folder it also writes ``demo.hdf5``, the folder converted to a demo file (for ``okami-imitate --demo``).
 """
 
 from __future__ import annotations
@@ -22,6 +24,12 @@ def main(argv: list[str] | None = None) -> int:
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--demo", type=Path, help="demo file (.hdf5, the OKAMI layout)")
     src.add_argument("--task", help="use the bundled default demo of this task")
+    src.add_argument(
+        "--release",
+        type=Path,
+        help="an OKAMI release annotation folder (config.json, smplh_traj.pkl, masks.npz, hamer/vitpose_res.npz)",
+    )
+    p.add_argument("--fps", type=float, default=30.0, help="with --release: the video's frame rate (not in its files)")
     p.add_argument("--out", type=Path, required=True, help="plan directory to write")
     p.add_argument(
         "--vlm",
@@ -43,6 +51,18 @@ def main(argv: list[str] | None = None) -> int:
             from okami_envs.human.bundled import default_demo
 
             demo_path = default_demo(args.task)
+        elif args.release:
+            from okami_envs.human.demo_file import write_demo
+            from okami_envs.human.okami_release import load_okami_release_folder
+
+            released = load_okami_release_folder(args.release, fps=args.fps)
+            demo_path = write_demo(args.out / "demo.hdf5", released)
+            pl = released.meta["placement"]
+            print(
+                f"{args.release}: track of {released.meta['track_frames']} frames "
+                f"({released.meta['track_fps']:.1f} fps) placed on {pl['inliers']}/{pl['keypoints']} lifted hand "
+                f"keypoints (median residual {1000 * pl['residual_m']:.1f} mm, scale {pl['scale']:.3f}) → {demo_path}"
+            )
         else:
             demo_path = args.demo
         vlm = None

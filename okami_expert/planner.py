@@ -27,6 +27,7 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+import cv2
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -182,7 +183,7 @@ class Planner:
         cps, cuts, valleys = self._keyframes(motion, obj_speed, fps, T)
         lap("changepoints")
 
-        plane = demo_table_plane(demo, person)
+        plane = demo_table_plane(demo, person, object_ids=tuple(candidates.values()))
         clouds = DemoClouds(demo, candidates, cfg.voxel_m, cfg.moved_m, plane)
         pieces = self._label(
             cuts, T, motion.hand_speed, obj_speed, obj_names, clouds, motion.rest_m_s, motion.keypoints
@@ -497,14 +498,28 @@ def _sha256(path: str | Path) -> str:
     return h.hexdigest()
 
 
-def demo_table_plane(demo: HumanDemo, person_ids: tuple[int, ...] = (), frame: int = 0) -> TablePlane | None:
+TABLE_RING_PX: int = 25
+"""Without a ``table`` mask, the table is sought in the pixels within this many of the objects' masks
+(what the objects stand on), less the objects and the person."""
+
+
+def demo_table_plane(
+    demo: HumanDemo, person_ids: tuple[int, ...] = (), frame: int = 0, object_ids: tuple[int, ...] = ()
+) -> TablePlane | None:
     """The table plane in the demo's frame ``frame``: RANSAC on the pixels the demo's masks call
-    ``table`` (a wide demo view shows more floor than table: measured, the floor won otherwise), else on
-    everything but the person; None when no horizontal plane is in view."""
+    ``table`` (a wide demo view shows more floor than table: measured, the floor won otherwise), else
+    (a real recording's masks hold only the objects) on a ring of ``TABLE_RING_PX`` around
+    ``object_ids``, else on everything but the person; None when no horizontal plane is in view."""
     assert demo.instance_ids is not None
     ids = demo.instance_ids[frame]
     table = np.isin(ids, [i for i, n in (demo.id_to_name or {}).items() if n == "table"])
-    where = table if table.sum() > 500 else ~np.isin(ids, person_ids)
+    where = table
+    if table.sum() <= 500 and object_ids:
+        objects = np.isin(ids, object_ids)
+        near = cv2.dilate(objects.astype(np.uint8), np.ones((2 * TABLE_RING_PX + 1,) * 2, np.uint8)) > 0
+        where = near & ~objects & ~np.isin(ids, person_ids)
+    if where.sum() <= 500:
+        where = ~np.isin(ids, person_ids)
     try:
         return fit_table_plane(backproject(demo.depth_m[frame], where, demo.K, demo.T_world_camera))[0]
     except NoTable:

@@ -33,3 +33,18 @@ def test_an_out_that_is_a_file_exits_2_before_planning(record_demo, tmp_path, ca
     blocker.write_text("")
     assert main(["--demo", str(record_demo("drawer", 1, 0)), "--out", str(blocker)]) == 2
     assert f"--out {blocker}: exists and is a file" in capsys.readouterr().err
+
+
+def test_cli_plans_from_an_okami_release_folder(record_demo, tmp_path, capsys):
+    from okami_envs.human import read_demo
+    from okami_envs.human.okami_release import write_okami_release
+
+    folder = write_okami_release(read_demo(record_demo("drawer", 1, 0)), tmp_path / "annotations" / "drawer")
+    out = tmp_path / "plans" / "drawer"
+    assert main(["--release", str(folder), "--out", str(out), "--no-figures"]) == 0
+    doc = json.loads((out / "plan.json").read_text())
+    assert [s["segment_type"] for s in doc["steps"]] == ["reach", "manipulation", "release"]
+    assert read_demo(out / "demo.hdf5").meta["source"] == "okami_release"
+    assert "lifted hand keypoints" in capsys.readouterr().out
+    assert main(["--release", str(tmp_path / "nowhere"), "--out", str(tmp_path / "p")]) == 2
+    assert "nowhere: not a folder" in capsys.readouterr().err

@@ -1,4 +1,4 @@
-"""The human demo file: round trip, the OKAMI release adapter, and clear errors on bad files."""
+"""The human demo file: round trip and clear errors on bad files (the release's file set: test_human_okami_release)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from okami_envs.human import DemoFileError, HumanDemo, read_demo, read_ground_truth, skeleton, write_demo
-from okami_envs.human.okami_release import hand_keypoints_from_joints, joints_from_smplh_traj, load_okami_release
+from okami_envs.human.okami_release import hand_keypoints_from_joints
 
 
 def _demo(T=5, H=12, W=16, masks=True) -> HumanDemo:
@@ -130,7 +130,7 @@ def _corrupt(tmp_path, edit):
         (lambda f: f["data"].attrs.__delitem__("data_config"), r"no 'data_config'"),
         (
             lambda f: f["data"].attrs.__setitem__("data_config", json.dumps({"intrinsics": {}})),
-            r"intrinsics\.front_camera",
+            r"intrinsics\.<camera>.*one of \('front_camera', 'iphone'\)",
         ),
         (lambda f: f["data/human_demo/masks"].attrs.__delitem__("id_to_name"), r"masks has no 'id_to_name'"),
     ],
@@ -216,42 +216,3 @@ def test_writer_rejects_inconsistent_arrays(tmp_path):
     demo.hand_keypoints = demo.hand_keypoints[:-1]
     with pytest.raises(DemoFileError, match=r"hand_keypoints must have shape \(5, 2, 21, 3\)"):
         write_demo(tmp_path / "w.hdf5", demo)
-
-
-def test_okami_release_adapter(tmp_path):
-    """A file in the release's layout (uint16 depth without a units attribute) + a smplh_traj list."""
-    demo = _demo(masks=False)
-    rel = tmp_path / "release.hdf5"
-    with h5py.File(rel, "w") as f:
-        f.create_dataset("data/human_demo/obs/agentview_rgb", data=demo.rgb)
-        f.create_dataset("data/human_demo/obs/agentview_depth", data=(demo.depth_m * 1000).astype(np.uint16))
-        f["data"].attrs["data_config"] = json.dumps(
-            {
-                "intrinsics": {"front_camera": {"fx": 1.0, "fy": 2.0, "cx": 3.0, "cy": 4.0}},
-                "extrinsics": {"front_camera": {"translation": [0, 0, 1], "rotation": np.eye(3).tolist()}},
-            }
-        )
-    rng = np.random.default_rng(1)
-    frames = []
-    for _ in range(demo.n_frames):
-        body = np.tile(np.eye(4), (52, 1, 1))
-        body[:, :3, 3] = rng.normal(0, 0.3, (52, 3))
-        fingers = np.tile(np.eye(4), (15, 1, 1))
-        fingers[:, :3, 3] = rng.normal(0, 0.05, (15, 3))
-        frames.append({"body": body, "left_fingers": fingers, "right_fingers": fingers})
-    loaded = load_okami_release(rel, frames)
-    assert loaded.fx == 1.0 and loaded.depth_m.dtype == np.float32
-    np.testing.assert_allclose(loaded.depth_m, demo.depth_m, atol=1e-3)
-    wrist = frames[2]["body"][skeleton.SMPLH_JOINTS.index("right_wrist")]
-    np.testing.assert_allclose(loaded.joint("right_index1")[2], wrist @ frames[2]["right_fingers"][0])
-    # MANO keypoint 5 (index_1) is SMPL-H index1; the tip lies beyond index3 along index2 → index3
-    kp = loaded.hand("right")[2]
-    idx1, idx2, idx3 = (loaded.joint(f"right_index{k}")[2, :3, 3] for k in (1, 2, 3))
-    np.testing.assert_allclose(kp[5], idx1)
-    np.testing.assert_allclose(kp[8], idx3 + 0.8 * (idx3 - idx2))
-    out = write_demo(tmp_path / "converted.hdf5", loaded)
-    assert read_demo(out).meta["source"] == "okami_release"
-    with pytest.raises(DemoFileError, match="5 frames but the smplh_traj has 4"):
-        load_okami_release(rel, frames[:4])
-    with pytest.raises(DemoFileError, match="frame 0 lacks"):
-        joints_from_smplh_traj([{"body": np.eye(4)}])

@@ -309,15 +309,25 @@ def read_dataset(
         raise DemoFileError(f"{where}: {key} cannot be read, the file is damaged ({e})") from e
 
 
+CAMERA_NAMES: tuple[str, ...] = ("front_camera", "iphone")
+"""The camera names ``data_config`` may use: ours and the release's RealSense (``front_camera``), the
+release's iPhone recordings (``iphone``)."""
+
+
 def read_data_config(f: h5py.File, where: str) -> dict[str, Any]:
     """The camera of an open demo file from ``data.attrs["data_config"]``: fx, fy, cx, cy (pixels, fx and
-    fy positive) and ``T_world_camera`` (4, 4)."""
+    fy positive) and ``T_world_camera`` (4, 4). The camera may be named any of :data:`CAMERA_NAMES`, or
+    anything when the file has only one."""
     if "data" not in f or "data_config" not in f["data"].attrs:
         raise DemoFileError(f"{where}: data attrs has no 'data_config' (camera intrinsics and extrinsics)")
+    cam = "front_camera"
     try:
         cfg = json.loads(attr_str(f["data"].attrs["data_config"]))
-        intr = cfg["intrinsics"]["front_camera"]
-        extr = cfg["extrinsics"]["front_camera"]
+        named = list(cfg["intrinsics"])
+        known = [n for n in CAMERA_NAMES if n in named]
+        cam = known[0] if known else (named[0] if len(named) == 1 else "front_camera")
+        intr = cfg["intrinsics"][cam]
+        extr = cfg["extrinsics"][cam]
         T = np.eye(4)
         T[:3, :3] = np.asarray(extr["rotation"], dtype=np.float64).reshape(3, 3)
         T[:3, 3] = np.asarray(extr["translation"], dtype=np.float64).reshape(3)
@@ -330,17 +340,17 @@ def read_data_config(f: h5py.File, where: str) -> dict[str, Any]:
         }
     except (KeyError, TypeError, ValueError, json.JSONDecodeError) as e:
         raise DemoFileError(
-            f"{where}: data_config must hold intrinsics.front_camera.{{fx,fy,cx,cy}} and "
-            f"extrinsics.front_camera.{{translation[3], rotation[3x3]}}: {e!r}"
+            f"{where}: data_config must hold intrinsics.<camera>.{{fx,fy,cx,cy}} and "
+            f"extrinsics.<camera>.{{translation[3], rotation[3x3]}}, <camera> one of {CAMERA_NAMES} "
+            f"(read as {cam!r}): {e!r}"
         ) from e
     for k in ("fx", "fy"):
         if not (np.isfinite(out[k]) and out[k] > 0):
             raise DemoFileError(
-                f"{where}: data_config intrinsics.front_camera.{k} = {out[k]}; expected a positive focal length in "
-                "pixels"
+                f"{where}: data_config intrinsics.{cam}.{k} = {out[k]}; expected a positive focal length in pixels"
             )
     if not np.all(np.isfinite(T)):
-        raise DemoFileError(f"{where}: data_config extrinsics.front_camera contains NaN or inf")
+        raise DemoFileError(f"{where}: data_config extrinsics.{cam} contains NaN or inf")
     return out
 
 
