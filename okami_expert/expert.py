@@ -319,13 +319,13 @@ class OkamiExpert:
         centroid). ``grasped_cloud_m``: the demo cloud of the object an open hand closes on at the end
         (OKAMI): the robot's palm then goes where the Inspire holds that object
         (:func:`~okami_expert.grasp.grasp_palm_offset`)."""
-        if self.strategy.palm_at_finger_centroid:
-            return _hand_poses(kps, side, robot_palm_offset(kps, side), centre=kps[:, 1:].mean(axis=1))
         o = self.open_closures[side]
+        if self.strategy.palm_at_finger_centroid:
+            return _hand_poses(kps, side, robot_palm_offset(kps, side, o), centre=kps[:, 1:].mean(axis=1))
         closes = _mean_closure(kps[0], side, o) <= HELD_CLOSURE < _mean_closure(kps[-1], side, o)
         if grasped_cloud_m is not None and closes and len(grasped_cloud_m) >= MIN_POINTS:
-            return _hand_poses(kps, side, grasp_palm_offset(kps[-1], side, grasped_cloud_m))
-        return _hand_poses(kps, side, robot_palm_offset(kps, side))
+            return _hand_poses(kps, side, grasp_palm_offset(kps[-1], side, grasped_cloud_m, o))
+        return _hand_poses(kps, side, robot_palm_offset(kps, side, o))
 
     def _end_miss(self, ends: dict[str, np.ndarray], sides: tuple[str, ...], q_starts) -> float:
         """The least, over IK started from each of ``q_starts``, of the worst palm position miss (m)."""
@@ -468,7 +468,7 @@ class OkamiExpert:
         q_ret = np.tile(q_now, (n, 1))
         palm = {s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"]) for s in sides}
         if self.strategy.retargets_body:
-            targets = human_arm_targets(J, KP, self.ik, self.torso_R0)
+            targets = human_arm_targets(J, KP, self.ik, self.torso_R0, self.open_closures)
             q = q_now
             for k in range(n):  # body retargeting: the posture the robot's arm takes along the step
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)

@@ -19,16 +19,18 @@ offset scales with the human's finger closure (:func:`robot_palm_offset`): for a
 (a push) the palms themselves coincide."""
 
 
-def robot_palm_offset(kp: np.ndarray, side: str) -> np.ndarray:
+def robot_palm_offset(kp: np.ndarray, side: str, open_closures: np.ndarray | None = None) -> np.ndarray:
     """(3,) the hand-frame offset from the human's palm centre to the robot's, for (21, 3) keypoints of
     a closed hand, or for the (n, 21, 3) keypoints of a whole step: one offset for the step, from the
     closest the hand gets to closed at either end (a reach that ends in a grasp approaches already
     offset, a release leaves so; a push with a flat hand has none), so the palm does not slide along
-    the object while the fingers close."""
+    the object while the fingers close. ``open_closures`` (6,): the demo's open hand
+    (:func:`~okami_expert.hand_retarget.open_hand_closures`), so a relaxed reconstructed hand, which
+    reads half closed, is not offset as if it held something."""
     kp = np.asarray(kp)
     if kp.ndim == 2:
-        return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side)[:4]))
-    ends = inspire_closures(kp[[0, -1]], side)[:, :4].mean(axis=1)
+        return HUMAN_TO_ROBOT_PALM_M * float(np.mean(inspire_closures(kp, side, open_closures)[:4]))
+    ends = inspire_closures(kp[[0, -1]], side, open_closures)[:, :4].mean(axis=1)
     return HUMAN_TO_ROBOT_PALM_M * float(ends.max())
 
 
@@ -54,14 +56,16 @@ def object_centre_along(cloud_m: np.ndarray, origin_m: np.ndarray, axis: np.ndar
     return float(0.5 * (lo + hi))
 
 
-def grasp_palm_offset(kp: np.ndarray, side: str, object_cloud_m: np.ndarray) -> np.ndarray:
+def grasp_palm_offset(
+    kp: np.ndarray, side: str, object_cloud_m: np.ndarray, open_closures: np.ndarray | None = None
+) -> np.ndarray:
     """(3,) the hand-frame offset from the human's palm centre to the robot's for a hand that closes on
     an object: along the fingers, so that the object's centre (from its demo cloud, world frame, m)
     lands ``INSPIRE_GRASP_ALONG_M`` along the robot's fingers, wherever the person held it (a big hand
     holds a bottle near its heel, a small one near the finger bases); out of the palm and sideways,
     ``HUMAN_TO_ROBOT_PALM_M``; all scaled by the hand's closure, as in :func:`robot_palm_offset`.
-    ``kp``: (21, 3) keypoints of the ``side`` hand at the grasp."""
+    ``kp``: (21, 3) keypoints of the ``side`` hand at the grasp; ``open_closures`` as there."""
     R, c = hand_frame(np.asarray(kp, dtype=np.float64), side)
     off = HUMAN_TO_ROBOT_PALM_M.copy()
     off[0] = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, R[:, 0]) - INSPIRE_GRASP_ALONG_M
-    return off * float(np.mean(inspire_closures(kp, side)[:4]))
+    return off * float(np.mean(inspire_closures(kp, side, open_closures)[:4]))

@@ -28,16 +28,24 @@ from okami_expert.hand_retarget import hand_frame
 
 
 def human_arm_targets(
-    joints_T_world: np.ndarray, hand_keypoints: np.ndarray, ik: ArmIK, torso_R0: np.ndarray
+    joints_T_world: np.ndarray,
+    hand_keypoints: np.ndarray,
+    ik: ArmIK,
+    torso_R0: np.ndarray,
+    open_closures: dict[str, np.ndarray] | None = None,
 ) -> list[ArmTargets]:
     """Robot-frame targets for every frame of a (n, 52, 4, 4) joint / (n, 2, 21, 3) keypoint slice.
 
-    ``torso_R0``: the human torso's orientation in the demo's first frame (its lean since then is undone)."""
+    ``torso_R0``: the human torso's orientation in the demo's first frame (its lean since then is undone);
+    ``open_closures``: each hand's open-hand closures (6,), the palm offsets' calibration."""
     J = skeleton.SMPLH_JOINTS
     out = []
     normals: dict[str, np.ndarray | None] = {s: None for s in SIDES}
     spine = J.index("spine3")
-    offsets = {side: robot_palm_offset(hand_keypoints[:, skeleton.HANDS.index(side)], side) for side in SIDES}
+    oc = open_closures or {}
+    offsets = {
+        side: robot_palm_offset(hand_keypoints[:, skeleton.HANDS.index(side)], side, oc.get(side)) for side in SIDES
+    }
     for t in range(joints_T_world.shape[0]):
         dR = joints_T_world[t, spine, :3, :3] @ torso_R0.T  # lean since the first frame
         palms, uppers, fores = {}, {}, {}

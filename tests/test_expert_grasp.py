@@ -14,15 +14,15 @@ from okami_expert.grasp import INSPIRE_GRASP_ALONG_M, grasp_palm_offset, object_
 from okami_expert.hand_retarget import hand_frame, inspire_closures
 
 
-def _power_grasp_keypoints(height_m: float) -> np.ndarray:
-    """(21, 3) right-hand keypoints of a person ``height_m`` tall closing a power grasp, turned as for
-    taking a bottle: fingers forward (+x), palm facing +y, thumb up."""
+def _power_grasp_keypoints(height_m: float, shape: str = "power") -> np.ndarray:
+    """(21, 3) right-hand keypoints of a person ``height_m`` tall closing a power grasp (or another hand
+    ``shape``), turned as for taking a bottle: fingers forward (+x), palm facing +y, thumb up."""
     scene = DemoScene(TASKS["salt"], body_model.BodyShape(height_m))
     scene.reset(0)
     poser = HumanPoser(scene.human_model, scene.human_data)
     for side in ("left", "right"):
         poser.set_arm(side, REST_WRIST_M[side], REST_HAND[side])
-    poser.set_hand_shape("right", "power")
+    poser.set_hand_shape("right", shape)
     kp = hand_keypoints_from_joints(scene.human_joint_poses()[None])[0, skeleton.HANDS.index("right")]
     scene.close()
     R, c = hand_frame(kp.astype(np.float64), "right")
@@ -58,3 +58,20 @@ def test_a_grasp_puts_the_object_where_the_inspire_holds_it():
     # a box has no axis: the middle of its extent along the direction
     box = np.array([[x, y, 0.0] for x in np.linspace(0.1, 0.16, 7) for y in (0.0, 0.04)])
     assert abs(object_centre_along(box, np.zeros(3), np.array([1.0, 0.0, 0.0])) - 0.13) < 0.002
+
+
+def test_palm_offsets_calibrated_to_the_demos_open_hand():
+    """A relaxed reconstructed hand reads part closed: calibrated to the demo's most open frames, a step
+    with such a hand gets no palm offset (a push), while a real grasp keeps its full offset."""
+    from okami_expert.grasp import HUMAN_TO_ROBOT_PALM_M, robot_palm_offset
+    from okami_expert.hand_retarget import open_hand_closures
+
+    power = _power_grasp_keypoints(1.72)
+    relaxed = 0.55 * _power_grasp_keypoints(1.72, "open") + 0.45 * power  # what a reconstruction gives at rest
+    raw = robot_palm_offset(np.stack([relaxed] * 5), "right")
+    assert np.linalg.norm(raw) > 0.1 * np.linalg.norm(HUMAN_TO_ROBOT_PALM_M), raw
+    demo_open = open_hand_closures(np.stack([relaxed] * 20 + [power] * 5), "right")
+    np.testing.assert_allclose(robot_palm_offset(np.stack([relaxed] * 5), "right", demo_open), 0.0, atol=1e-9)
+    grasp = robot_palm_offset(np.stack([relaxed, power]), "right", demo_open)
+    assert np.linalg.norm(grasp) > 0.5 * np.linalg.norm(raw), (grasp, raw)
+    assert np.mean(inspire_closures(power, "right", demo_open)[:4]) > 0.5
