@@ -110,16 +110,23 @@ def _prepare_out(cfg: GenerateConfig, plan, resume: bool) -> Path:
             )
         if plan_hash(saved) != old["plan_hash"]:
             raise ResumeMismatch(f"{okami / 'plan'}: the saved plan no longer matches the run's hash")
+        if old["settings"] != cfg.to_json():  # e.g. more --episodes: the config says what the run now covers
+            _write_config(cfg_path, {**old, "settings": cfg.to_json()})
         return okami / "plan"
     if plan is None:
         raise ValueError("a plan is needed to start a run")
     okami.mkdir(parents=True, exist_ok=True)
     save_plan(plan, okami / "plan")
-    doc = {"data_settings": cfg.data_settings(), "plan_hash": plan_hash(plan), "settings": cfg.to_json()}
+    _write_config(
+        cfg_path, {"data_settings": cfg.data_settings(), "plan_hash": plan_hash(plan), "settings": cfg.to_json()}
+    )
+    return okami / "plan"
+
+
+def _write_config(cfg_path: Path, doc: dict[str, Any]) -> None:
     tmp = cfg_path.with_name(f".{CONFIG_FILE}.partial")
     tmp.write_text(json.dumps(doc, indent=1))
     tmp.replace(cfg_path)
-    return okami / "plan"
 
 
 def generate(

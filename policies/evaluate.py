@@ -47,7 +47,13 @@ def training_seeds(ckpt: Path) -> tuple[list[int], str | None]:
         return [], None
     doc = json.loads(cfg.read_text())
     first = int(doc["data_settings"]["seed"])
-    return list(range(first, first + int(doc["settings"]["episodes"]))), str(doc["data_settings"]["task"])
+    seeds = set(range(first, first + int(doc["settings"]["episodes"])))
+    summary = cfg.with_name("summary.json")
+    if summary.is_file():  # the seeds the run really laid out (a resumed run may have extended the range)
+        sm = json.loads(summary.read_text())
+        seeds |= {int(x) for x in sm.get("seeds_kept", [])}
+        seeds |= {int(x["seed"]) if isinstance(x, dict) else int(x) for x in sm.get("seeds_failed", [])}
+    return sorted(seeds), str(doc["data_settings"]["task"])
 
 
 class LeRobotPolicy:

@@ -82,6 +82,18 @@ def test_a_new_run_refuses_a_non_empty_out(tmp_path):
     assert check_out(_cfg(tmp_path / "new"), resume=False) is False
 
 
+def test_a_resume_with_more_episodes_records_them_in_the_config(drawer_plan_dir, tmp_path):
+    """The run's config says what the run now covers (evaluation reads its seeds from there)."""
+    from datagen.generate import _prepare_out
+    from okami_expert.plan import load_plan
+
+    plan = load_plan(drawer_plan_dir)
+    _prepare_out(_cfg(tmp_path, episodes=2), plan, resume=False)
+    _prepare_out(_cfg(tmp_path, episodes=5), None, resume=True)
+    doc = json.loads((store.okami_dir(tmp_path) / "config.json").read_text())
+    assert doc["settings"]["episodes"] == 5 and doc["data_settings"]["seed"] == GENERATED_SEEDS[0]
+
+
 @pytest.mark.slow
 def test_the_ray_backend_gives_the_data_of_the_local_one(generated_drawer, tmp_path):
     pytest.importorskip("ray", reason="Ray is not installed (pip install 'okami[ray]')")

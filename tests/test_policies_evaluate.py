@@ -35,3 +35,20 @@ def test_training_layouts_and_other_tasks_are_refused(trained_tiny, tmp_path, ca
     assert "trained on 'drawer'" in capsys.readouterr().err
     assert _exit(["--policy", str(tmp_path), "--task", "drawer"]) == 2
     assert "no LeRobot checkpoint" in capsys.readouterr().err
+
+
+def test_training_seeds_cover_a_dataset_extended_by_resume(tmp_path):
+    """A dataset generated for 20 episodes, then resumed to 100: every seed it laid out is a training seed
+    (its config once recorded only the first run's 20, and an evaluation then reused seeds 20–69)."""
+    root = tmp_path / "dataset"
+    (root / "okami").mkdir(parents=True)
+    (root / "okami" / "config.json").write_text(
+        json.dumps({"data_settings": {"seed": 0, "task": "drawer"}, "settings": {"episodes": 20}})
+    )
+    (root / "okami" / "summary.json").write_text(
+        json.dumps({"seeds_kept": [s for s in range(100) if s != 93], "seeds_failed": [{"seed": 93}]})
+    )
+    ckpt = tmp_path / "ckpt"
+    ckpt.mkdir()
+    (ckpt / "train_config.json").write_text(json.dumps({"dataset": {"root": str(root)}}))
+    assert evaluate.training_seeds(ckpt) == (list(range(100)), "drawer")
