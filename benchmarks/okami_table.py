@@ -1,0 +1,193 @@
+"""The OKAMI success table: Salt and Drawer × localisation mode × clutter, 50 held-out layouts a cell.
+
+    .venv/bin/python benchmarks/okami_table.py --out results/okami_table --workers 2      # the full table
+    .venv/bin/python benchmarks/okami_table.py --tasks drawer --episodes 2 --out /tmp/t   # a smoke run
+
+Cells: every task × demo noise (``--noise``, default 1: the motion track *and* the demo's masks noised at
+that level, as ``okami-record-demo --noise L --mask-noise L`` records them) × ``--localisations`` (vision,
+oracle-masks, ground-truth) × ``--distractors`` (0 and 4) × ``--methods``; plus, with ``--noise0-row``
+(default on), the noise-free demo under vision localisation as its own row. Each cell plans from the demo
+of demonstrator 1, layout 0 (recorded on first use into ``$OKAMI_CACHE/table_demos``) and runs
+``--episodes`` layouts from ``--seed`` (default 5000: never used to tune anything — tuning used layouts
+0–149 and 1000–1029). Each cell is written to ``--out/<cell>.json`` as it finishes and skipped on a rerun
+with the same settings, so an interrupted run resumes; ``--workers`` runs cells in parallel processes.
+Prints and writes ``table.md`` (success with its 95% Wilson interval, the OKAMI release's own check beside
+the env's, the commonest failure) and ``table.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+REPO = Path(__file__).resolve().parent.parent
+
+
+def demo_path(task: str, noise: float) -> Path:
+    """The table's demo of ``task`` at ``noise`` (track and masks), recorded on first use."""
+    from okami_envs.human.bundled import cache_dir
+
+    path = cache_dir().parent / "table_demos" / f"{task}_d1_s0_n{noise:g}.hdf5"
+    if not path.exists():
+        from okami_envs.human.record import record
+
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f".{path.stem}.{os.getpid()}.hdf5")
+        record(task, 1, 0, tmp, show_progress=False, noise=noise, mask_noise=noise)
+        for suffix in (".hdf5", ".mp4"):
+            if tmp.with_suffix(suffix).exists():
+                tmp.with_suffix(suffix).replace(path.with_suffix(suffix))
+    return path
+
+
+def cell_name(c: dict[str, Any]) -> str:
+    return f"{c['task']}_{c['method']}_{c['localisation']}_d{c['distractors']}_n{c['noise']:g}"
+
+
+def run_cell(c: dict[str, Any]) -> dict[str, Any]:
+    """Plan from the cell's demo and run its episodes (in a worker process)."""
+    from okami_expert.cli_imitate import run_episodes
+    from okami_expert.planner import Planner
+
+    demo = demo_path(c["task"], c["noise"])
+    plan = Planner().plan_file(demo)
+    res = run_episodes(
+        c["task"],
+        plan,
+        c["episodes"],
+        c["seed"],
+        c["localisation"],
+        c["method"],
+        None,
+        show_progress=False,
+        distractors=c["distractors"],
+        mirror=c["mirror"],
+    )
+    return {"cell": c, "demo": str(demo), "plan_steps": len(plan.steps), **res}
+
+
+def check_methods(names: list[str]) -> list[str]:
+    from okami_expert.methods import METHODS
+
+    bad = [n for n in names if n not in METHODS]
+    if bad:
+        raise SystemExit(f"okami_table: unknown method(s) {bad}; valid: {sorted(METHODS)}")
+    return names
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True, text=True
+        ).stdout.strip()
+    except OSError:
+        return "unknown"
+
+
+def table_md(results: list[dict[str, Any]]) -> str:
+    rows = [
+        "| task | demo noise | method | localisation | distractors | success (95% CI) | release check "
+        "| commonest failure |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    from okami_expert.cli_imitate import reason_kind
+
+    for r in results:
+        c, eps = r["cell"], r["episodes"]
+        n, k = len(eps), sum(e["success"] for e in eps)
+        kr = sum(e["release_success"] for e in eps)
+        lo, hi = r["ci95"]
+        fails = collections.Counter(reason_kind(e["reason"]) for e in eps if not e["success"])
+        top = f"{fails.most_common(1)[0][1]} × {fails.most_common(1)[0][0]}" if fails else "—"
+        rows.append(
+            f"| {c['task']} | {c['noise']:g} | {c['method']} | {c['localisation']} | {c['distractors']} | "
+            f"{k}/{n} = {100 * k / max(n, 1):.0f}% ({100 * lo:.0f}–{100 * hi:.0f}%) | {kr}/{n} | {top} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    from okami_expert.localization import LOCALISATIONS
+
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--tasks", nargs="+", default=["salt", "drawer"])
+    p.add_argument("--noise", type=float, nargs="+", default=[1.0], help="demo noise levels (track and masks)")
+    p.add_argument("--noise0-row", action=argparse.BooleanOptionalAction, default=True)
+    p.add_argument("--localisations", nargs="+", choices=LOCALISATIONS, default=list(LOCALISATIONS))
+    p.add_argument("--distractors", type=int, nargs="+", default=[0, 4])
+    p.add_argument("--methods", nargs="+", default=["okami"], help="okami, orion")
+    p.add_argument("--no-mirror", action="store_true", help="the paper's protocol (the demo's arm only)")
+    p.add_argument("--episodes", type=int, default=50)
+    p.add_argument("--seed", type=int, default=5000)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--out", type=Path, default=REPO / "results" / "okami_table")
+    args = p.parse_args(argv)
+
+    check_methods(args.methods)
+    base = {"episodes": args.episodes, "seed": args.seed, "mirror": not args.no_mirror}
+    cells = [
+        {**base, "task": t, "noise": n, "method": m, "localisation": loc, "distractors": d}
+        for t in args.tasks
+        for n in args.noise
+        for m in args.methods
+        for loc in args.localisations
+        for d in args.distractors
+    ]
+    if args.noise0_row and 0.0 not in args.noise:
+        cells += [
+            {**base, "task": t, "noise": 0.0, "method": m, "localisation": "vision", "distractors": d}
+            for t in args.tasks
+            for m in args.methods
+            for d in args.distractors
+        ]
+    args.out.mkdir(parents=True, exist_ok=True)
+    done: dict[str, dict[str, Any]] = {}
+    todo = []
+    for c in cells:
+        f = args.out / f"{cell_name(c)}.json"
+        if f.exists():
+            r = json.loads(f.read_text())
+            if r.get("cell") == c and not r.get("interrupted"):
+                done[cell_name(c)] = r
+                continue
+        todo.append(c)
+    print(f"{len(cells)} cells, {len(done)} already in {args.out}, {len(todo)} to run ({args.episodes} episodes each)")
+    for t in {c["task"] for c in todo}:  # record the demos once, before the workers race to
+        for n in {c["noise"] for c in todo if c["task"] == t}:
+            print(f"demo: {demo_path(t, n)}")
+    commit = _commit()
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=max(1, args.workers), mp_context=get_context("spawn")) as pool:
+        futures = {pool.submit(run_cell, c): c for c in todo}
+        for fut in as_completed(futures):
+            c = futures[fut]
+            r = fut.result()
+            r["commit"] = commit
+            (args.out / f"{cell_name(c)}.json").write_text(json.dumps(r, indent=1))
+            done[cell_name(c)] = r
+            k = sum(e["success"] for e in r["episodes"])
+            print(
+                f"[{time.perf_counter() - t0:7.0f} s] {cell_name(c)}: {k}/{len(r['episodes'])} "
+                f"(release check {sum(e['release_success'] for e in r['episodes'])}), {r['wall_s']} s",
+                flush=True,
+            )
+    results = [done[cell_name(c)] for c in cells if cell_name(c) in done]
+    md = table_md(results)
+    (args.out / "table.md").write_text(md)
+    (args.out / "table.json").write_text(json.dumps([{**r, "episodes": r["episodes"]} for r in results], indent=1))
+    print(md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
