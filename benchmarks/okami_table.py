@@ -117,6 +117,7 @@ def table_md(results: list[dict[str, Any]]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from okami_envs.cli import write_json
     from okami_expert.localization import LOCALISATIONS
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -173,7 +174,7 @@ def main(argv: list[str] | None = None) -> int:
             c = futures[fut]
             r = fut.result()
             r["commit"] = commit
-            (args.out / f"{cell_name(c)}.json").write_text(json.dumps(r, indent=1))
+            write_json(args.out / f"{cell_name(c)}.json", r)  # atomic: a crash never leaves a cell half-written
             done[cell_name(c)] = r
             k = sum(e["success"] for e in r["episodes"])
             print(
@@ -184,7 +185,7 @@ def main(argv: list[str] | None = None) -> int:
     results = [done[cell_name(c)] for c in cells if cell_name(c) in done]
     md = table_md(results)
     (args.out / "table.md").write_text(md)
-    (args.out / "table.json").write_text(json.dumps([{**r, "episodes": r["episodes"]} for r in results], indent=1))
+    write_json(args.out / "table.json", results)
     print(md)
     return 0
 

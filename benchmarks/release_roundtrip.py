@@ -10,7 +10,6 @@ native file's.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import tempfile
@@ -22,6 +21,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 
 def main(argv: list[str] | None = None) -> int:
+    from okami_envs.cli import write_json
     from okami_envs.human import read_demo, skeleton
     from okami_envs.human.bundled import cache_dir, default_demo_path
     from okami_envs.human.okami_release import load_okami_release_folder, write_okami_release
@@ -88,8 +88,7 @@ def main(argv: list[str] | None = None) -> int:
                 flush=True,
             )
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(rows, indent=1))
+        write_json(args.json, rows)
     return 0
 
 

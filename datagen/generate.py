@@ -15,6 +15,7 @@ from typing import Any
 from datagen import lerobot_format, store
 from datagen.config import EXPERT_CAMERA_PX, GenerateConfig
 from datagen.workers import BACKENDS, MakeJob
+from okami_envs.cli import write_json
 
 CONFIG_FILE: str = "config.json"
 SUMMARY_FILE: str = "summary.json"
@@ -111,22 +112,16 @@ def _prepare_out(cfg: GenerateConfig, plan, resume: bool) -> Path:
         if plan_hash(saved) != old["plan_hash"]:
             raise ResumeMismatch(f"{okami / 'plan'}: the saved plan no longer matches the run's hash")
         if old["settings"] != cfg.to_json():  # e.g. more --episodes: the config says what the run now covers
-            _write_config(cfg_path, {**old, "settings": cfg.to_json()})
+            write_json(cfg_path, {**old, "settings": cfg.to_json()})
         return okami / "plan"
     if plan is None:
         raise ValueError("a plan is needed to start a run")
     okami.mkdir(parents=True, exist_ok=True)
     save_plan(plan, okami / "plan")
-    _write_config(
+    write_json(
         cfg_path, {"data_settings": cfg.data_settings(), "plan_hash": plan_hash(plan), "settings": cfg.to_json()}
     )
     return okami / "plan"
-
-
-def _write_config(cfg_path: Path, doc: dict[str, Any]) -> None:
-    tmp = cfg_path.with_name(f".{CONFIG_FILE}.partial")
-    tmp.write_text(json.dumps(doc, indent=1))
-    tmp.replace(cfg_path)
 
 
 def generate(
@@ -280,9 +275,7 @@ def generate(
         "paths": paths,
         "interrupted": interrupted,
     }
-    tmp = store.okami_dir(out) / f".{SUMMARY_FILE}.partial"
-    tmp.write_text(json.dumps(summary, indent=1))
-    tmp.replace(store.okami_dir(out) / SUMMARY_FILE)
+    write_json(store.okami_dir(out) / SUMMARY_FILE, summary)
     if interrupted:
         raise GenerationInterrupted(summary)
     return summary
