@@ -11,7 +11,8 @@ of demonstrator 1, layout 0 (recorded on first use into ``$OKAMI_CACHE/table_dem
 ``--episodes`` layouts from ``--seed`` (default 5000: never used to tune anything — tuning used layouts
 0–149 and 1000–1029). Each cell is written to ``--out/<cell>.json`` as it finishes and skipped on a rerun
 with the same settings, so an interrupted run resumes; ``--workers`` runs cells in parallel processes.
-Prints and writes ``table.md`` (success with its 95% Wilson interval, the OKAMI release's own check beside
+Prints and writes ``table.md`` over every cell in ``--out`` (so runs with different settings add rows to
+one table: success with its 95% Wilson interval, the OKAMI release's own check beside
 the env's, the commonest failure) and ``table.json``.
 """
 
@@ -51,7 +52,8 @@ def demo_path(task: str, noise: float) -> Path:
 
 
 def cell_name(c: dict[str, Any]) -> str:
-    return f"{c['task']}_{c['method']}_{c['localisation']}_d{c['distractors']}_n{c['noise']:g}"
+    name = f"{c['task']}_{c['method']}_{c['localisation']}_d{c['distractors']}_n{c['noise']:g}"
+    return name if c["mirror"] else f"{name}_nomirror"
 
 
 def run_cell(c: dict[str, Any]) -> dict[str, Any]:
@@ -94,11 +96,32 @@ def _commit() -> str:
         return "unknown"
 
 
+def all_cells(out: Path) -> list[dict[str, Any]]:
+    """Every finished cell in ``out`` (this run's and earlier runs' with other settings), in table order:
+    task, demo noise (highest first), method, mirror, localisation (vision first), distractors."""
+    from okami_expert.localization import LOCALISATIONS
+
+    rows = []
+    for f in sorted(out.glob("*.json")):
+        if f.name == "table.json":
+            continue
+        r = json.loads(f.read_text())
+        if isinstance(r, dict) and "cell" in r and not r.get("interrupted"):
+            rows.append(r)
+
+    def key(r: dict[str, Any]) -> tuple[Any, ...]:
+        c = r["cell"]
+        loc = LOCALISATIONS.index(c["localisation"]) if c["localisation"] in LOCALISATIONS else 99
+        return (c["task"] != "salt", c["task"], -c["noise"], c["method"], not c["mirror"], loc, c["distractors"])
+
+    return sorted(rows, key=key)
+
+
 def table_md(results: list[dict[str, Any]]) -> str:
     rows = [
-        "| task | demo noise | method | localisation | distractors | success (95% CI) | release check "
+        "| task | demo noise | method | mirror | localisation | distractors | success (95% CI) | release check "
         "| commonest failure |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     from okami_expert.cli_imitate import reason_kind
 
@@ -110,7 +133,8 @@ def table_md(results: list[dict[str, Any]]) -> str:
         fails = collections.Counter(reason_kind(e["reason"]) for e in eps if not e["success"])
         top = f"{fails.most_common(1)[0][1]} × {fails.most_common(1)[0][0]}" if fails else "—"
         rows.append(
-            f"| {c['task']} | {c['noise']:g} | {c['method']} | {c['localisation']} | {c['distractors']} | "
+            f"| {c['task']} | {c['noise']:g} | {c['method']} | {'yes' if c['mirror'] else 'no'} | "
+            f"{c['localisation']} | {c['distractors']} | "
             f"{k}/{n} = {100 * k / max(n, 1):.0f}% ({100 * lo:.0f}–{100 * hi:.0f}%) | {kr}/{n} | {top} |"
         )
     return "\n".join(rows) + "\n"
@@ -182,7 +206,7 @@ def main(argv: list[str] | None = None) -> int:
                 f"(release check {sum(e['release_success'] for e in r['episodes'])}), {r['wall_s']} s",
                 flush=True,
             )
-    results = [done[cell_name(c)] for c in cells if cell_name(c) in done]
+    results = all_cells(args.out)
     md = table_md(results)
     (args.out / "table.md").write_text(md)
     write_json(args.out / "table.json", results)
