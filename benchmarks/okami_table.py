@@ -6,14 +6,14 @@
 Cells: every task × demo noise (``--noise``, default 1: the motion track *and* the demo's masks noised at
 that level, as ``okami-record-demo --noise L --mask-noise L`` records them) × ``--localisations`` (vision,
 oracle-masks, ground-truth) × ``--distractors`` (0 and 4) × ``--methods``; plus, with ``--noise0-row``
-(default on), the noise-free demo under vision localisation as its own row. Each cell plans from the demo
-of demonstrator 1, layout 0 (recorded on first use into ``$OKAMI_CACHE/table_demos``) and runs
-``--episodes`` layouts from ``--seed`` (default 5000: never used to tune anything — tuning used layouts
-0–149 and 1000–1029). Each cell is written to ``--out/<cell>.json`` as it finishes and skipped on a rerun
-with the same settings, so an interrupted run resumes; ``--workers`` runs cells in parallel processes.
-Prints and writes ``table.md`` over every cell in ``--out`` (so runs with different settings add rows to
-one table: success with its 95% Wilson interval, the OKAMI release's own check beside
-the env's, the commonest failure) and ``table.json``.
+(default on), the noise-free demo under vision localisation as its own row. Each cell plans from the
+bundled default demo (demonstrator 1, layout 0) recorded at the cell's noise (on first use, into
+``$OKAMI_CACHE/demos``) and runs ``--episodes`` layouts from ``--seed`` (default 5000: never used to
+tune anything — tuning used layouts 0–149 and 1000–1029). Each cell is written to ``--out/<cell>.json``
+as it finishes and skipped on a rerun with the same settings, so an interrupted run resumes;
+``--workers`` runs cells in parallel processes. Prints and writes ``table.md`` over every cell in
+``--out`` (so runs with different settings add rows to one table: success with its 95% Wilson interval,
+the OKAMI release's own check beside the env's, the commonest failure) and ``table.json``.
 """
 
 from __future__ import annotations
@@ -35,20 +35,10 @@ REPO = Path(__file__).resolve().parent.parent
 
 
 def demo_path(task: str, noise: float) -> Path:
-    """The table's demo of ``task`` at ``noise`` (track and masks), recorded on first use."""
-    from okami_envs.human.bundled import cache_dir
+    """The table's demo of ``task`` at ``noise`` (track and masks): the bundled default demo so noised."""
+    from okami_envs.human.bundled import default_demo
 
-    path = cache_dir().parent / "table_demos" / f"{task}_d1_s0_n{noise:g}.hdf5"
-    if not path.exists():
-        from okami_envs.human.record import record
-
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.stem}.{os.getpid()}.hdf5")
-        record(task, 1, 0, tmp, show_progress=False, noise=noise, mask_noise=noise)
-        for suffix in (".hdf5", ".mp4"):
-            if tmp.with_suffix(suffix).exists():
-                tmp.with_suffix(suffix).replace(path.with_suffix(suffix))
-    return path
+    return default_demo(task, noise=noise, mask_noise=noise, show_progress=False)
 
 
 def cell_name(c: dict[str, Any]) -> str:

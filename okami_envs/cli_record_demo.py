@@ -67,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
         return fail(f"--mask-noise {args.mask_noise} must be 0 or more")
     if args.out is None and args.distractors:
         p.error("--distractors needs --out (the bundled-default cache holds clutter-free demos)")
-    out = args.out or default_demo_path(args.task, args.demonstrator, args.seed)
+    out = args.out or default_demo_path(args.task, args.demonstrator, args.seed, args.noise, args.mask_noise)
     try:
         check_writable(out, "--out")
     except OutputError as e:

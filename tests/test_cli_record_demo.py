@@ -34,3 +34,17 @@ def test_bad_input_is_one_line_and_exit_2(args, match, capsys):
     assert cli_record_demo.main(args) == 2
     err = capsys.readouterr().err
     assert match in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_noisy_recording_without_out_goes_to_its_own_cache_name(tmp_path, monkeypatch, capsys):
+    """``--noise`` without ``--out`` must not overwrite the clean bundled default."""
+    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path))
+    written = []
+
+    def fake(task, demonstrator, seed, out, **kwargs):
+        written.append(out)
+        return out, {"task_success": True, "steps": [{"kind": "grasp", "start_frame": 0, "end_frame": 9}]}
+
+    monkeypatch.setattr(cli_record_demo, "record", fake)
+    assert cli_record_demo.main(["--task", "salt", "--noise", "1", "--mask-noise", "0.5"]) == 0
+    assert written == [bundled.default_demo_path("salt", 1, 0, 1.0, 0.5)] != [bundled.default_demo_path("salt")]

@@ -50,3 +50,23 @@ def test_a_finished_recording_lands_under_its_name(tmp_path, monkeypatch):
         [path.name, path.stem + ".mp4", path.stem + "_sheet.png"]
     )
     assert bundled.default_demo("salt") == path and len(calls) == 1, "cached: recorded once"
+
+
+def test_a_noisy_demo_has_its_own_name_and_is_recorded_noisy(tmp_path, monkeypatch):
+    """A noisy demo never lands under (or is served from) the clean demo's name."""
+    from okami_envs.human import record
+
+    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path))
+    calls = []
+
+    def fake(task, demonstrator, seed, out, **kwargs):
+        calls.append(kwargs)
+        for p in (out, out.with_suffix(".mp4"), out.with_name(out.stem + "_sheet.png")):
+            p.write_bytes(repr(kwargs).encode())
+
+    monkeypatch.setattr(record, "record", fake)
+    clean, noisy = bundled.default_demo("drawer"), bundled.default_demo("drawer", noise=1.0)
+    assert clean != noisy and noisy == bundled.default_demo_path("drawer", noise=1.0, mask_noise=1.0)
+    assert clean == bundled.default_demo_path("drawer") and "_n" not in clean.name
+    assert calls[0]["noise"] == 0.0 and calls[1] == {"show_progress": True, "noise": 1.0, "mask_noise": 1.0}
+    assert bundled.default_demo("drawer", noise=1.0, mask_noise=0.5) not in (clean, noisy)

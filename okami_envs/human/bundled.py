@@ -11,26 +11,33 @@ def cache_dir() -> Path:
     return Path(os.environ.get("OKAMI_CACHE", Path.home() / ".cache" / "okami")) / "demos"
 
 
-def default_demo_path(task: str, demonstrator: int = 1, seed: int = 0) -> Path:
-    """Where the cached demo of (task, demonstrator, seed) lives; the name carries the file format version
-    and the demo scene's revision, so a change to either records anew."""
+def default_demo_path(
+    task: str, demonstrator: int = 1, seed: int = 0, noise: float = 0.0, mask_noise: float = 0.0
+) -> Path:
+    """Where the cached demo of (task, demonstrator, seed, motion-track noise, mask noise) lives; the name
+    carries the file format version and the demo scene's revision, so a change to either records anew,
+    and the noise levels when not 0, so a noisy demo never takes a clean one's place."""
     from okami_envs.human.demo_file import FORMAT_VERSION
     from okami_envs.human.demo_scene import SCENE_REVISION
 
-    return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}r{SCENE_REVISION}.hdf5"
+    noisy = f"_n{noise:g}m{mask_noise:g}" if noise or mask_noise else ""
+    return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}r{SCENE_REVISION}{noisy}.hdf5"
 
 
-def default_demo(task: str) -> Path:
-    """The bundled default demo of ``task``, recorded on first use (to a temporary name, then renamed, so
-    an interrupted recording never leaves a half-written demo in the cache)."""
+def default_demo(task: str, noise: float = 0.0, mask_noise: float | None = None, show_progress: bool = True) -> Path:
+    """The bundled default demo of ``task`` (demonstrator 1, layout 0), its motion track and masks noised at
+    ``noise`` and ``mask_noise`` (default: ``noise``) as ``okami-record-demo --noise --mask-noise`` does;
+    recorded on first use (to a temporary name, then renamed, so an interrupted recording never leaves a
+    half-written demo in the cache)."""
     from okami_envs.human.record import record
 
-    path = default_demo_path(task)
+    mask_noise = noise if mask_noise is None else mask_noise
+    path = default_demo_path(task, noise=noise, mask_noise=mask_noise)
     if not path.exists():
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f".{path.stem}.{os.getpid()}.hdf5")
         try:
-            record(task, 1, 0, tmp)
+            record(task, 1, 0, tmp, show_progress=show_progress, noise=noise, mask_noise=mask_noise)
             for suffix in (".hdf5", ".mp4"):
                 tmp.with_suffix(suffix).replace(path.with_suffix(suffix))
             tmp.with_name(tmp.stem + "_sheet.png").replace(path.with_name(path.stem + "_sheet.png"))
