@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     worst = 0.0
     for task in args.tasks:
-        plan = Planner().plan_file(default_demo(task))
+        plan = Planner().plan_file(default_demo(task, noise=0.0))
         env = okami_envs.make_env(task, obs_type="state")
         ex = OkamiExpert(plan, env, localisation="ground-truth")
         steps = 0

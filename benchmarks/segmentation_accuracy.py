@@ -42,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
 
     rows = []
     for task in args.tasks:
-        looks = plan_appearances(Planner().plan_file(default_demo(task)))
+        looks = plan_appearances(Planner().plan_file(default_demo(task, noise=0.0)))
         seg = ClusterSegmenter(looks)
         env = okami_envs.make_env(task, obs_type="state", distractors=args.distractors)
         for seed in range(args.seed, args.seed + args.layouts):

@@ -52,7 +52,12 @@ def build_parser() -> ArgumentParser:
     p.add_argument("--method", choices=sorted(METHODS), default="okami")
     add_localisation_args(p)
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--demo", type=Path, default=None, help="demo file; default: the task's bundled demo")
+    src.add_argument(
+        "--demo",
+        type=Path,
+        default=None,
+        help="demo file; default: the task's bundled demo (demonstrator 1, layout 0, noise 1)",
+    )
     src.add_argument("--plan", type=Path, default=None, help="a plan directory (okami-plan)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed (episode i: seed + i)")
     p.add_argument("--distractors", type=non_negative_int, default=0, help="clutter objects per layout (0-8)")

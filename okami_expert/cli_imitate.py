@@ -209,7 +209,7 @@ def main(argv: list[str] | None = None) -> int:
         "--demo",
         type=Path,
         default=None,
-        help="demo file; default: the bundled demo of the task (recorded on first use)",
+        help="demo file; default: the bundled demo (demonstrator 1, layout 0, noise 1; recorded on first use)",
     )
     src.add_argument(
         "--plan", type=Path, default=None, help="a plan directory (okami-plan) instead of planning from the demo"

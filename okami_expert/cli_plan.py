@@ -23,7 +23,7 @@ def main(argv: list[str] | None = None) -> int:
     p = ArgumentParser(prog="okami-plan", description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--demo", type=Path, help="demo file (.hdf5, the OKAMI layout)")
-    src.add_argument("--task", help="use the bundled default demo of this task")
+    src.add_argument("--task", help="use the bundled default demo of this task (demonstrator 1, layout 0, noise 1)")
     src.add_argument(
         "--release",
         type=Path,

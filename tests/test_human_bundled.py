@@ -45,15 +45,17 @@ def test_a_finished_recording_lands_under_its_name(tmp_path, monkeypatch):
 
     monkeypatch.setattr(record, "record", fake)
     path = bundled.default_demo("salt")
-    assert path == bundled.default_demo_path("salt") and path.read_bytes() == b"x"
+    n = bundled.BUNDLED_DEMO_NOISE
+    assert path == bundled.default_demo_path("salt", noise=n, mask_noise=n) and path.read_bytes() == b"x"
     assert sorted(p.name for p in path.parent.iterdir()) == sorted(
         [path.name, path.stem + ".mp4", path.stem + "_sheet.png"]
     )
     assert bundled.default_demo("salt") == path and len(calls) == 1, "cached: recorded once"
 
 
-def test_a_noisy_demo_has_its_own_name_and_is_recorded_noisy(tmp_path, monkeypatch):
-    """A noisy demo never lands under (or is served from) the clean demo's name."""
+def test_the_bundled_demo_is_noisy_and_a_clean_one_has_its_own_name(tmp_path, monkeypatch):
+    """The default is recorded at noise 1 (track and masks); a noisy demo never lands under (or is served
+    from) the clean demo's name."""
     from okami_envs.human import record
 
     monkeypatch.setenv("OKAMI_CACHE", str(tmp_path))
@@ -65,7 +67,7 @@ def test_a_noisy_demo_has_its_own_name_and_is_recorded_noisy(tmp_path, monkeypat
             p.write_bytes(repr(kwargs).encode())
 
     monkeypatch.setattr(record, "record", fake)
-    clean, noisy = bundled.default_demo("drawer"), bundled.default_demo("drawer", noise=1.0)
+    clean, noisy = bundled.default_demo("drawer", noise=0.0), bundled.default_demo("drawer")
     assert clean != noisy and noisy == bundled.default_demo_path("drawer", noise=1.0, mask_noise=1.0)
     assert clean == bundled.default_demo_path("drawer") and "_n" not in clean.name
     assert calls[0]["noise"] == 0.0 and calls[1] == {"show_progress": True, "noise": 1.0, "mask_noise": 1.0}

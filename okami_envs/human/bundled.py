@@ -1,10 +1,15 @@
-"""The bundled default demos: one per task (demonstrator 1, layout seed 0), recorded deterministically on
+"""The bundled default demos: one per task (demonstrator 1, layout seed 0, motion track and masks noised at
+:data:`BUNDLED_DEMO_NOISE` as a reconstruction from a real video would be), recorded deterministically on
 first use into a cache (``$OKAMI_CACHE/demos`` or ``~/.cache/okami/demos``) and reused after."""
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
+
+BUNDLED_DEMO_NOISE = 1.0
+"""The noise level of the bundled demos (``okami-record-demo --noise 1 --mask-noise 1``): the paper's figures
+come from reconstructed human motion and Cutie's masks, not from exact ones."""
 
 
 def cache_dir() -> Path:
@@ -24,11 +29,14 @@ def default_demo_path(
     return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}r{SCENE_REVISION}{noisy}.hdf5"
 
 
-def default_demo(task: str, noise: float = 0.0, mask_noise: float | None = None, show_progress: bool = True) -> Path:
-    """The bundled default demo of ``task`` (demonstrator 1, layout 0), its motion track and masks noised at
-    ``noise`` and ``mask_noise`` (default: ``noise``) as ``okami-record-demo --noise --mask-noise`` does;
-    recorded on first use (to a temporary name, then renamed, so an interrupted recording never leaves a
-    half-written demo in the cache)."""
+def default_demo(
+    task: str, noise: float = BUNDLED_DEMO_NOISE, mask_noise: float | None = None, show_progress: bool = True
+) -> Path:
+    """The bundled default demo of ``task`` (demonstrator 1, layout 0), its motion track noised at ``noise``
+    (default :data:`BUNDLED_DEMO_NOISE`) and its masks at ``mask_noise`` (default: ``noise``), as
+    ``okami-record-demo --noise --mask-noise`` records them; ``noise=0`` gives the exact demo. Recorded on
+    first use (to a temporary name, then renamed, so an interrupted recording never leaves a half-written
+    demo in the cache)."""
     from okami_envs.human.record import record
 
     mask_noise = noise if mask_noise is None else mask_noise
