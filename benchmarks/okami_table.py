@@ -166,17 +166,12 @@ def main(argv: list[str] | None = None) -> int:
             for d in args.distractors
         ]
     args.out.mkdir(parents=True, exist_ok=True)
-    done: dict[str, dict[str, Any]] = {}
-    todo = []
-    for c in cells:
-        f = args.out / f"{cell_name(c)}.json"
-        if f.exists():
-            r = json.loads(f.read_text())
-            if r.get("cell") == c and not r.get("interrupted"):
-                done[cell_name(c)] = r
-                continue
-        todo.append(c)
-    print(f"{len(cells)} cells, {len(done)} already in {args.out}, {len(todo)} to run ({args.episodes} episodes each)")
+    finished = [r["cell"] for r in all_cells(args.out)]
+    todo = [c for c in cells if c not in finished]
+    print(
+        f"{len(cells)} cells, {len(cells) - len(todo)} already in {args.out}, {len(todo)} to run "
+        f"({args.episodes} episodes each)"
+    )
     for t in {c["task"] for c in todo}:  # record the demos once, before the workers race to
         for n in {c["noise"] for c in todo if c["task"] == t}:
             print(f"demo: {demo_path(t, n)}")
@@ -189,7 +184,6 @@ def main(argv: list[str] | None = None) -> int:
             r = fut.result()
             r["commit"] = commit
             write_json(args.out / f"{cell_name(c)}.json", r)  # atomic: a crash never leaves a cell half-written
-            done[cell_name(c)] = r
             k = sum(e["success"] for e in r["episodes"])
             print(
                 f"[{time.perf_counter() - t0:7.0f} s] {cell_name(c)}: {k}/{len(r['episodes'])} "
