@@ -82,8 +82,15 @@ def backproject(depth_m: np.ndarray, mask: np.ndarray | None, K: np.ndarray, T_w
     reading (finite, > 0): z-depth along the optical axis, OpenCV camera frame, ``T_world_camera``."""
     valid = np.isfinite(depth_m) & (depth_m > 0)
     v, u = np.nonzero(valid if mask is None else valid & mask)
-    z = depth_m[v, u].astype(np.float64)
-    p_camera = np.stack([(u - K[0, 2]) / K[0, 0] * z, (v - K[1, 2]) / K[1, 1] * z, z], axis=1)
+    return pixels_to_world(u, v, depth_m[v, u].astype(np.float64), K, T_world_camera)
+
+
+def pixels_to_world(
+    u: np.ndarray, v: np.ndarray, z_m: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray
+) -> np.ndarray:
+    """(..., 3) world points (m) of pixel coordinates ``u``, ``v`` (any shape, sub-pixel allowed) at z-depths
+    ``z_m`` along the optical axis: the pinhole back-projection, OpenCV camera frame, ``T_world_camera``."""
+    p_camera = np.stack([(u - K[0, 2]) / K[0, 0] * z_m, (v - K[1, 2]) / K[1, 1] * z_m, z_m], axis=-1)
     return p_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
 
 

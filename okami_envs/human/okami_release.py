@@ -43,6 +43,7 @@ import numpy as np
 from scipy.ndimage import median_filter
 from scipy.spatial.transform import Rotation
 
+from okami_envs.camera import pixels_to_world
 from okami_envs.human import skeleton
 from okami_envs.human.demo_file import OBS, DemoFileError, HumanDemo, attr_str, read_data_config, read_dataset
 
@@ -157,8 +158,7 @@ def lift_keypoints(
         win = win[np.isfinite(win) & (win > 0)]
         z[t, h, k] = np.median(win) if win.size else 0.0
     ok &= z > 0
-    p_camera = np.stack([(uv[..., 0] - K[0, 2]) / K[0, 0] * z, (uv[..., 1] - K[1, 2]) / K[1, 1] * z, z], axis=-1)
-    p_world = p_camera @ T_world_camera[:3, :3].T + T_world_camera[:3, 3]
+    p_world = pixels_to_world(uv[..., 0], uv[..., 1], z, K, T_world_camera)
     return np.where(ok[..., None], p_world, np.nan), ok
 
 
