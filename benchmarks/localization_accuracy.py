@@ -43,8 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     from tqdm import tqdm
 
     import okami_envs
-    from okami_envs.human.bundled import default_demo_path
-    from okami_envs.human.record import record
+    from okami_envs.human.bundled import default_demo
     from okami_expert.localization import LOCALISATIONS, NotVisible, make_localiser
     from okami_expert.planner import Planner
     from okami_expert.registration import vertical_axis
@@ -63,9 +62,7 @@ def main(argv: list[str] | None = None) -> int:
         env = okami_envs.make_env(task, obs_type="state", distractors=args.distractors)
         e = env.unwrapped
         for demonstrator in args.demonstrators:
-            path = default_demo_path(task, demonstrator, 0)
-            if not path.exists():
-                record(task, demonstrator, 0, path, show_progress=False)
+            path = default_demo(task, 0.0, show_progress=False, demonstrator=demonstrator)
             plan = Planner().plan_file(path)
             clouds = {n: np.asarray(c, dtype=np.float64) for n, c in _first_clouds(plan).items()}
             env.reset(seed=0)

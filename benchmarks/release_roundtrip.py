@@ -23,9 +23,8 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 def main(argv: list[str] | None = None) -> int:
     from okami_envs.cli import write_json
     from okami_envs.human import read_demo, skeleton
-    from okami_envs.human.bundled import cache_dir, default_demo_path
+    from okami_envs.human.bundled import default_demo
     from okami_envs.human.okami_release import load_okami_release_folder, write_okami_release
-    from okami_envs.human.record import record
     from okami_expert.planner import Planner
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -46,14 +45,7 @@ def main(argv: list[str] | None = None) -> int:
     print("| --- | --- | --- | --- | --- | --- |")
     for task in args.tasks:
         for d in args.demonstrators:
-            path = (
-                default_demo_path(task, d, args.seed)  # the bundled demo's cache (its name: format and scene)
-                if args.noise == 0
-                else cache_dir().parent / "bench_demos" / f"{task}_d{d}_s{args.seed}_n{args.noise:g}.hdf5"
-            )
-            if not path.exists():
-                path.parent.mkdir(parents=True, exist_ok=True)
-                record(task, d, args.seed, path, show_progress=False, noise=args.noise, mask_noise=args.noise)
+            path = default_demo(task, args.noise, show_progress=False, demonstrator=d, seed=args.seed)
             native = read_demo(path)
             with tempfile.TemporaryDirectory() as tmp:
                 folder = write_okami_release(native, Path(tmp) / task, track_fps=args.track_fps)

@@ -30,9 +30,16 @@ def default_demo_path(
 
 
 def default_demo(
-    task: str, noise: float = BUNDLED_DEMO_NOISE, mask_noise: float | None = None, show_progress: bool = True
+    task: str,
+    noise: float = BUNDLED_DEMO_NOISE,
+    mask_noise: float | None = None,
+    show_progress: bool = True,
+    *,
+    demonstrator: int = 1,
+    seed: int = 0,
 ) -> Path:
-    """The bundled default demo of ``task`` (demonstrator 1, layout 0), its motion track noised at ``noise``
+    """The bundled default demo of ``task`` (``demonstrator`` 1, layout ``seed`` 0; the benchmarks ask for
+    other demonstrators and layouts through the same cache), its motion track noised at ``noise``
     (default :data:`BUNDLED_DEMO_NOISE`) and its masks at ``mask_noise`` (default: ``noise``), as
     ``okami-record-demo --noise --mask-noise`` records them; ``noise=0`` gives the exact demo. Recorded on
     first use (to a temporary name, then renamed, so an interrupted recording never leaves a half-written
@@ -40,12 +47,12 @@ def default_demo(
     from okami_envs.human.record import record
 
     mask_noise = noise if mask_noise is None else mask_noise
-    path = default_demo_path(task, noise=noise, mask_noise=mask_noise)
+    path = default_demo_path(task, demonstrator, seed, noise, mask_noise)
     if not path.exists():
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(f".{path.stem}.{os.getpid()}.hdf5")
         try:
-            record(task, 1, 0, tmp, show_progress=show_progress, noise=noise, mask_noise=mask_noise)
+            record(task, demonstrator, seed, tmp, show_progress=show_progress, noise=noise, mask_noise=mask_noise)
             for suffix in (".hdf5", ".mp4"):
                 tmp.with_suffix(suffix).replace(path.with_suffix(suffix))
             tmp.with_name(tmp.stem + "_sheet.png").replace(path.with_name(path.stem + "_sheet.png"))
