@@ -1,0 +1,100 @@
+"""Where a Salt episode's physics time goes, and what MuJoCo solver settings change it (one episode each).
+
+    .venv/bin/python benchmarks/salt_physics_probe.py                         # the settings as shipped
+    .venv/bin/python benchmarks/salt_physics_probe.py --variants as-is iterations=8 cone=0 impratio=1
+
+Runs the OKAMI expert (ground-truth localisation) from the bundled noise-1 salt demo on layout ``--seed``
+(default 5000) once per variant, each ``model.opt`` field set after ``make_env``, and prints per variant:
+wall time, control steps, physics ms per control step (median before the first step whose cost exceeds
+3× the first 20 steps' median, and its 5th–95th percentile after), the constraint solver's share of
+``mj_step`` (MuJoCo's own timers), Newton iterations per substep at the end of each step (median / max),
+success and grains in the bowl. A probe, not a success rate: a variant must be re-measured on the tables.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+
+def _timed_rollout(rollout, env, expert, seed: int):
+    """One rollout with each control step's physics timed: (episode, ms per step, Newton iterations per
+    step, the constraint solver's share of mj_step)."""
+    import mujoco
+
+    e = env.unwrapped
+    ms: list[float] = []
+    niter: list[int] = []
+    acc = {"solver": 0.0, "total": 0.0}
+    physics_step = e._physics_step
+
+    def timed() -> None:
+        c0, s0 = e.data.timer[mujoco.mjtTimer.mjTIMER_CONSTRAINT].duration, e.data.timer[0].duration
+        t = time.perf_counter()
+        physics_step()
+        ms.append(1000 * (time.perf_counter() - t))
+        acc["solver"] += e.data.timer[mujoco.mjtTimer.mjTIMER_CONSTRAINT].duration - c0
+        acc["total"] += e.data.timer[0].duration - s0
+        niter.append(int(e.data.solver_niter[0]))
+
+    e._physics_step = timed
+    try:
+        ep = rollout(env, expert, seed)
+    finally:
+        e._physics_step = physics_step
+    return ep, ms, niter, acc["solver"] / max(acc["total"], 1e-9)
+
+
+def main(argv: list[str] | None = None) -> int:
+    import okami_envs
+    from okami_envs.human.bundled import default_demo
+    from okami_envs.rollout import rollout
+    from okami_expert.expert import OkamiExpert
+    from okami_expert.planner import Planner
+
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--seed", type=int, default=5000)
+    p.add_argument("--variants", nargs="+", default=["as-is"], help="as-is, or FIELD=VALUE of mujoco's opt")
+    args = p.parse_args(argv)
+
+    plan = Planner().plan_file(default_demo("salt", show_progress=False))
+    env = okami_envs.make_env("salt", obs_type="state")
+    e = env.unwrapped
+    shipped = {f: getattr(e.model.opt, f) for f in ("tolerance", "iterations", "cone", "impratio")}
+    print(f"shipped opt: {shipped}, substeps {e._substeps}, nv {e.model.nv}")
+    print(
+        "| variant | wall s | steps | ms/step before grasp | ms/step p5–p95 after | solver share "
+        "| Newton it. median / max | success (grains) |"
+    )
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for variant in args.variants:
+        for f, v in shipped.items():
+            setattr(e.model.opt, f, v)
+        if variant != "as-is":
+            field, value = variant.split("=")
+            setattr(e.model.opt, field, type(shipped[field])(float(value)))
+        expert = OkamiExpert(plan, env, localisation="ground-truth", method="okami")
+        t0 = time.perf_counter()
+        ep, ms, niter, share = _timed_rollout(rollout, env, expert, args.seed)
+        wall = time.perf_counter() - t0
+        a = np.asarray(ms)
+        base = float(np.median(a[:20]))
+        onset = int(np.argmax(a > 3 * base)) if np.any(a > 3 * base) else len(a)
+        after = a[onset:] if onset < len(a) else a[-1:]
+        print(
+            f"| {variant} | {wall:.1f} | {ep.steps} | {np.median(a[:onset]):.0f} | {np.percentile(after, 5):.0f}–"
+            f"{np.percentile(after, 95):.0f} | {100 * share:.0f}% | {int(np.median(niter))} / "
+            f"{max(niter)} | {ep.success} ({ep.metrics().get('grains_in_bowl', 0):.0f}) |",
+            flush=True,
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
