@@ -68,11 +68,8 @@ def main(argv: list[str] | None = None) -> int:
                 **episode.metrics(),
             }
         )
-        what = (
-            f"drawer closed: {'yes' if ok else 'no'} (still open {1000 * info['drawer_open_m']:.1f} mm)"
-            if args.task == "drawer"
-            else f"salt poured: {'yes' if ok else 'no'} ({info['grains_in_bowl']} grains in the bowl)"
-        )
+        task = policy.env.task  # the unwrapped env's
+        what = f"{task.instruction}: {'yes' if ok else 'no'} ({task.summary(info)})"
         line = f"episode {ep} seed {seed}: {what}"
         if frames:
             line += f" -> {write_mp4(args.out / f'{args.task}_seed{seed}.mp4', frames, fps=20)}"

@@ -19,6 +19,24 @@ def rotation_about(axis: np.ndarray, angle_rad: float) -> np.ndarray:
     return np.eye(3) + np.sin(angle_rad) * K + (1 - np.cos(angle_rad)) * K @ K
 
 
+def arc_between(p0_m: np.ndarray, p1_m: np.ndarray, pivot_m: np.ndarray, axis: np.ndarray, s: float) -> np.ndarray:
+    """The point at progress ``s`` ∈ [0, 1] on the arc about the line through ``pivot_m`` along ``axis``
+    from ``p0_m`` to ``p1_m`` (world frame, metres): the angle about the line, the distance from it and
+    the position along it are interpolated linearly (the short way round). A hand closing a hinged lid
+    moves like this."""
+    u = np.asarray(axis, dtype=np.float64)
+    u = u / np.linalg.norm(u)
+    r0, r1 = np.asarray(p0_m) - pivot_m, np.asarray(p1_m) - pivot_m
+    a0, a1 = float(r0 @ u), float(r1 @ u)
+    q0, q1 = r0 - a0 * u, r1 - a1 * u
+    n0, n1 = float(np.linalg.norm(q0)), float(np.linalg.norm(q1))
+    if n0 < 1e-9 or n1 < 1e-9:
+        return (1 - s) * np.asarray(p0_m) + s * np.asarray(p1_m)
+    angle = float(np.arctan2(np.cross(q0, q1) @ u, q0 @ q1))
+    radial = rotation_about(u, s * angle) @ (q0 / n0)
+    return pivot_m + ((1 - s) * a0 + s * a1) * u + ((1 - s) * n0 + s * n1) * radial
+
+
 def min_jerk(s: np.ndarray | float) -> np.ndarray | float:
     """Minimum-jerk time scaling of progress s ∈ [0, 1] (clipped)."""
     s = np.clip(s, 0.0, 1.0)

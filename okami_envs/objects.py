@@ -261,6 +261,78 @@ def add_cabinet(
     return body
 
 
+@dataclass(frozen=True)
+class LaptopSize:
+    width_m: float = 0.30  # along the laptop's y
+    depth_m: float = 0.18  # along its x; the lid is as long
+    base_m: float = 0.02  # base thickness
+    lid_m: float = 0.008  # lid thickness
+
+
+LID_FRICTION_NM: float = 0.28
+"""Dry friction of the laptop's hinge (N·m). Gravity's torque on the default lid (0.35 kg, 18 cm) is
+0.31 N·m × |cos θ|: the hinge holds the lid wherever it is left between ≈ 25° and the 130° stop (creeping
+< 0.3° a second: MuJoCo's friction loss is a soft constraint, made as stiff as the 2 ms step allows), as
+a laptop's hinge does, and a lid let go of below ≈ 25° falls shut. A hand at the lid's free edge
+overcomes it with ≈ 1.6 N."""
+
+
+def add_laptop(
+    spec: mujoco.MjSpec,
+    name: str,
+    size: LaptopSize,
+    base_rgba: Rgba,
+    lid_rgba: Rgba,
+    screen_rgba: Rgba,
+    keys_rgba: Rgba,
+    lid_mass_kg: float = 0.35,
+) -> mujoco.MjsBody:
+    """A fixed laptop: a base (keyboard on top) and a lid on a hinge ``{name}_lid_hinge`` along the base's
+    back top edge (radians, 0 = closed onto the base, π/2 = upright, more = tilted back), held at its
+    angle by friction. The laptop's front faces its local +x. Sites: ``{name}_hinge`` on the hinge axis
+    (centre), ``{name}_lid_top`` at the centre of the lid's free edge."""
+    body = spec.worldbody.add_body(name=name)
+    d, w, tb, tl = size.depth_m / 2, size.width_m / 2, size.base_m, size.lid_m
+    body.add_geom(name=f"{name}_base", type=BOX, size=[d, w, tb / 2], pos=[0, 0, tb / 2], rgba=list(base_rgba))
+    body.add_geom(
+        name=f"{name}_keys",
+        type=BOX,
+        size=[0.45 * d, 0.85 * w, 0.0008],
+        pos=[-0.15 * d, 0, tb],
+        rgba=list(keys_rgba),
+        contype=0,
+        conaffinity=0,
+    )
+    body.add_site(name=f"{name}_hinge", pos=[-d, 0, tb], size=[0.005, 0, 0], group=3)
+    lid = body.add_body(name=f"{name}_lid", pos=[-d, 0, tb])
+    lid.add_joint(
+        name=f"{name}_lid_hinge",
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=[0, -1, 0],  # positive angles lift the free edge (+x when closed) up
+        range=[0.0, np.deg2rad(130.0)],
+        damping=0.2,
+        frictionloss=LID_FRICTION_NM,
+        solref_friction=[0.004, 1.0],  # twice the 2 ms physics step: the stiffest stable friction
+        armature=0.005,
+        solref_limit=[0.005, 1.0],
+    )
+    lid.add_geom(
+        name=f"{name}_lid", type=BOX, size=[d, w, tl / 2], pos=[d, 0, tl / 2], rgba=list(lid_rgba), mass=lid_mass_kg
+    )
+    lid.add_geom(  # the screen, on the lid's inner face (which lies on the keyboard when closed)
+        name=f"{name}_screen",
+        type=BOX,
+        size=[d - 0.012, w - 0.012, 0.0006],
+        pos=[d + 0.004, 0, -0.0004],
+        rgba=list(screen_rgba),
+        contype=0,
+        conaffinity=0,
+    )
+    lid.add_site(name=f"{name}_lid_top", pos=[2 * d, 0, tl / 2], size=[0.005, 0, 0], group=3)
+    spec.add_exclude(bodyname1=name, bodyname2=f"{name}_lid")  # the hinge's lower limit keeps it on the base
+    return body
+
+
 def add_distractor(spec: mujoco.MjSpec, name: str, kind: str, half_extent_m: np.ndarray, rgba: Rgba) -> mujoco.MjsBody:
     """A clutter object on a free joint: ``kind`` in {'box', 'cylinder', 'sphere'}. ``half_extent_m`` is
     (hx, hy, hz); cylinders use hx as radius, spheres hx as radius."""

@@ -161,6 +161,50 @@ def drawer_script(env, approach_deg: float = 35.0) -> WaypointScript:
     )
 
 
+HOOK: np.ndarray = np.array([0.8, 0.8, 0.8, 0.8, 0.0, 0.0])
+"""Hand closure for a hook: four fingers curled (down over an edge), thumb open and not rotated."""
+HOOK_TIPS_AT_FN_M: tuple[float, float] = (0.115, 0.035)
+"""Where the curled fingers of a hooked hand (``HOOK``) touch an edge: 11.5 cm along the fingers from the
+wrist, 3.5 cm out of the palm plane (the distal finger sites' place at that closure)."""
+
+
+def laptop_script(env) -> WaypointScript:
+    """Close the laptop: the hand level and palm down above the lid's top edge, fingers pointing over it
+    and curled down behind it; the fingertips then follow the edge about the hinge (pulling the lid past
+    upright, then pressing it down) to 3° past closed, and the hand lifts away. The hand on the laptop's
+    side does it."""
+    task = env.task
+    d = env.data
+    centre, _ = task.hinge(d)
+    side = gr1.side_of(centre)
+    hand = HandFrame(env, side)
+    th0 = task.lid_angle_rad(d)
+    back = -d.xmat[env.model.body("laptop").id].reshape(3, 3)[:, 0]  # from the laptop's front to its hinge
+    back[2] = 0.0
+    back /= np.linalg.norm(back)
+    down = np.array([0.0, 0.0, -1.0])
+    fingers = _unit(back + 0.2 * down)
+
+    def tips(th: float, clear_m: float = 0.0, lift_m: float = 0.0) -> dict[str, np.ndarray]:
+        p = task.hook_point(d, th) + clear_m * task.lid_frame(d, th)[1] - lift_m * down
+        return hand.targets(p, fingers, down, HOOK_TIPS_AT_FN_M)
+
+    def arc(s: float) -> dict[str, np.ndarray]:
+        return tips((1 - s) * th0 + s * np.deg2rad(-3.0))
+
+    return WaypointScript(
+        side,
+        [
+            Segment(tips(th0, 0.02, 0.08), 35, OPEN),
+            Segment(tips(th0, 0.02, 0.02), 12, HOOK),
+            Segment(tips(th0), 10, HOOK),
+            Segment({}, 45, HOOK, path=arc),
+            Segment(tips(np.deg2rad(-3.0)), 6, HOOK),
+            Segment(tips(0.0, 0.0, 0.08), 15, OPEN),
+        ],
+    )
+
+
 POWER_GRASP_AT_FN_M: tuple[float, float] = (0.105, 0.05)
 """Where a 4–5 cm bottle's axis sits in the hand for the power grasp: 10.5 cm along the fingers from
 the wrist, 5 cm out of the palm plane (tuned: lifts the bottle in every tried layout)."""
@@ -266,7 +310,11 @@ class ScriptedPolicy:
     builds the task's script from the true layout (fist push for the drawer, power grasp and pour for
     the salt), then plays it; ``status`` is ``DONE`` once the script has played out."""
 
-    SCRIPTS: dict[str, Callable[[Any], WaypointScript]] = {"drawer": drawer_script, "salt": SaltScript}
+    SCRIPTS: dict[str, Callable[[Any], WaypointScript]] = {
+        "drawer": drawer_script,
+        "salt": SaltScript,
+        "laptop": laptop_script,
+    }
 
     def __init__(self, env) -> None:
         self.env = env.unwrapped

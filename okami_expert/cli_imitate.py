@@ -46,13 +46,6 @@ def reason_kind(reason: str) -> str:
     return re.sub(r"-?\d+(\.\d+)?", "#", reason)
 
 
-RELEASE_CHECKS: dict[str, str] = {
-    "drawer": "drawer within 6 cm of closed",
-    "salt": "lid over the bowl, bottle upside down, at any step",
-}
-"""The OKAMI release's own success checks (looser than the paper's and this env's), by task."""
-
-
 def localisation_name(mode: str) -> str:
     """What a localisation mode reads, for reports (:data:`okami_expert.localization.LOCALISATION_READS`)."""
     from okami_expert.localization import LOCALISATION_READS
@@ -272,7 +265,11 @@ def main(argv: list[str] | None = None) -> int:
         f"(95% CI {100 * lo:.0f}–{100 * hi:.0f}%), {res['wall_s']} s, IK {res['ik_ms_per_step']} ms per control step"
     )
     kr = sum(r["release_success"] for r in res["episodes"])
-    print(f"  under the OKAMI release's own check ({RELEASE_CHECKS.get(args.task, 'none')}): {kr}/{n}")
+    from okami_envs.tasks import TASKS
+
+    check = TASKS[args.task].release_check
+    if check is not None:
+        print(f"  under the OKAMI release's own check ({check}): {kr}/{n}")
     fails = collections.Counter(reason_kind(r["reason"]) for r in res["episodes"] if not r["success"])
     for reason, c in fails.most_common():
         print(f"  {c:3d} × {reason}")

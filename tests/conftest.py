@@ -29,6 +29,11 @@ def drawer_env():
 
 
 @pytest.fixture(scope="session")
+def laptop_env():
+    yield from _env("laptop", "state")
+
+
+@pytest.fixture(scope="session")
 def salt_rgbd():
     """RGB-D + segmentation observations at the default 224×224: for camera tests."""
     yield from _env("salt", "rgbd")
@@ -40,13 +45,18 @@ def drawer_rgbd():
 
 
 @pytest.fixture(scope="session")
-def envs(salt_env, drawer_env):
-    return {"salt": salt_env, "drawer": drawer_env}
+def laptop_rgbd():
+    yield from _env("laptop", "rgbd")
 
 
 @pytest.fixture(scope="session")
-def rgbd_envs(salt_rgbd, drawer_rgbd):
-    return {"salt": salt_rgbd, "drawer": drawer_rgbd}
+def envs(salt_env, drawer_env, laptop_env):
+    return {"salt": salt_env, "drawer": drawer_env, "laptop": laptop_env}
+
+
+@pytest.fixture(scope="session")
+def rgbd_envs(salt_rgbd, drawer_rgbd, laptop_rgbd):
+    return {"salt": salt_rgbd, "drawer": drawer_rgbd, "laptop": laptop_rgbd}
 
 
 @pytest.fixture(scope="session")

@@ -104,3 +104,34 @@ def test_salt_demo_preset_1_pours_salt_into_the_bowl(performed):
 @pytest.mark.parametrize("preset, seed", [(2, 4), (3, 4), (1, 21)])
 def test_salt_demo_other_presets_and_layouts(performed, preset, seed):
     _check_salt_demo(*_record(performed, "salt", preset, seed))
+
+
+def _check_laptop_demo(scene, script, demo, gt):
+    assert scene.task.success(scene.model, scene.data), (
+        f"lid still {np.rad2deg(scene.task.lid_angle_rad(scene.data)):.0f}°"
+    )
+    steps = gt["steps"]
+    assert [s["segment"] for s in steps] == ["reach", "reach", "reach", "manipulation", "release"]
+    assert all(s["target"] == "laptop" for s in steps)
+    side = script[0].side
+    wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
+    for g, s in zip(script, steps, strict=True):
+        np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
+    # the swing follows the hinge: the hooked fingers stay (within 1.5 cm) on a circle about its axis
+    push, g = steps[3], script[3]
+    assert g.arc_point_in_hand_m is not None and np.allclose(g.R_world_hand, script[2].R_world_hand)
+    centre, axis = scene.task.hinge(scene.data)
+    rel = wrist[push["start_frame"] : push["end_frame"] + 1] + g.R_world_hand @ g.arc_point_in_hand_m - centre
+    radius = np.linalg.norm(rel - (rel @ axis)[:, None] * axis, axis=1)
+    assert np.ptp(radius) < 0.03 and np.linalg.norm(wrist[push["end_frame"]] - wrist[push["start_frame"]]) > 0.15
+    _person_in_frame_throughout(demo)
+
+
+def test_laptop_demo_hooks_the_lid_and_swings_it_shut(performed):
+    _check_laptop_demo(*_record(performed, "laptop", 1, seed=0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset, seed", [(2, 1), (3, 0), (1, 1), (3, 5)])
+def test_laptop_demo_other_presets_and_layouts(performed, preset, seed):
+    _check_laptop_demo(*_record(performed, "laptop", preset, seed))

@@ -24,6 +24,22 @@ def test_fist_closes_the_drawer_more_layouts(drawer_env, seed):
     assert rollout(drawer_env, ScriptedPolicy(drawer_env), 100 + seed).success
 
 
+@pytest.mark.parametrize("seed", [0, 7])
+def test_hooked_fingers_close_the_laptop(laptop_env, seed):
+    env = laptop_env
+    angles = []
+    e = rollout(env, ScriptedPolicy(env), seed, on_step=lambda t, obs, a, info: angles.append(info["lid_angle_deg"]))
+    assert angles[0] >= 95.0 and e.outcome is Outcome.SUCCESS and e.final_info["lid_angle_deg"] < 5.0
+
+
+@pytest.mark.slow
+def test_scripted_laptop_over_many_layouts():
+    env = okami_envs.make_env("laptop", obs_type="state")
+    results = [rollout(env, ScriptedPolicy(env), seed).success for seed in range(100, 120)]
+    env.close()
+    assert sum(results) >= 18, results
+
+
 def _pour(env, seed):
     bottle = env.model.body("bottle").id
     lifted = []  # bottle bottom 10 cm above the table at some step

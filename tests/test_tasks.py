@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import mujoco
 import numpy as np
+import pytest
 
 from okami_envs import robot as gr1
 from okami_envs.tasks import drawer as drawer_task
+from okami_envs.tasks import laptop as laptop_task
 from okami_envs.tasks import salt as salt_task
 
 
@@ -98,3 +100,44 @@ def test_okami_pour_criterion(salt_env):
     d.qpos[adr : adr + 3] = bowl + np.array([0.09, 0.0, 0.1 + h])  # 9 cm away: fails
     mujoco.mj_forward(m, d)
     assert not env._info()["okami_pour_criterion"]
+
+
+def test_laptop_success_both_ways(laptop_env):
+    env = laptop_env
+    _, info = env.reset(seed=0)
+    lo, hi = laptop_task.OPEN_RANGE_DEG
+    assert not info["is_success"] and lo <= info["lid_angle_deg"] <= hi
+    for deg, ok in ((0.0, True), (4.9, True), (5.2, False), (30.0, False), (100.0, False)):
+        env.task.set_lid_angle_rad(env.data, np.deg2rad(deg))
+        mujoco.mj_forward(env.model, env.data)
+        info = env._info()
+        assert info["is_success"] is ok and info["lid_angle_deg"] == pytest.approx(deg), deg
+    env.task.set_lid_angle_rad(env.data, 0.0)  # success ends the episode
+    _, reward, terminated, _, info = env.step(gr1.READY_ACTION)
+    assert terminated and info["is_success"] and reward == 1.0
+
+
+@pytest.mark.parametrize(("deg", "stays"), [(112.0, True), (95.0, True), (60.0, True), (15.0, False)])
+def test_laptop_hinge_friction_holds_the_lid_open_above_about_25_degrees(laptop_env, deg, stays):
+    """Friction holds the lid wherever it is left down to ≈ 25°, where gravity's torque on the lid
+    overcomes it (a lid let go of near closed falls shut)."""
+    env = laptop_env
+    env.reset(seed=1)
+    env.task.set_lid_angle_rad(env.data, np.deg2rad(deg))
+    mujoco.mj_forward(env.model, env.data)
+    for _ in range(30):
+        env.step(gr1.READY_ACTION)
+    after = np.rad2deg(env.task.lid_angle_rad(env.data))
+    assert bool(abs(after - deg) < 1.0) is stays, after
+
+
+def test_laptop_hook_point_swings_with_the_lid(laptop_env):
+    env = laptop_env
+    env.reset(seed=2)
+    pts = env.task.interaction_points(env.model, env.data)
+    centre, axis = env.task.hinge(env.data)
+    r_open, r_closed = (np.linalg.norm(np.cross(pts[k] - centre, axis)) for k in ("laptop/hook", "laptop/hook_closed"))
+    assert r_open == pytest.approx(r_closed, abs=1e-9), "both on one circle about the hinge"
+    front = env.data.xmat[env.model.body("laptop").id].reshape(3, 3)[:, 0]
+    assert (pts["laptop/hook_closed"] - centre) @ front > env.task.params.size.depth_m - 0.03, "near the front edge"
+    assert pts["laptop/hook"][2] > pts["laptop/hook_closed"][2] + 0.12

@@ -86,12 +86,30 @@ class DemoScene:
                     active=False,
                     name=f"grasp_{side}_{obj}",
                 )
+        for side in ("left", "right"):
+            # the curled fingers' contact proxy (a bar across the distal finger joints, index to pinky): it
+            # collides only while the hand is hooked over an edge (the recorder switches it on). Added after
+            # every other body, so the ids (and contact order) of the rest of the scene do not change.
+            f = spec.worldbody.add_body(name=f"finger_collider_{side}", mocap=True, pos=[0, 0, -1.2])
+            f.add_geom(
+                name=f"finger_collider_{side}_bar",
+                type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                size=[0.011 * hand_scale, 0.03 * hand_scale, 0],
+                group=3,
+                rgba=[0, 0, 0, 0],
+                friction=[1.5, 0.01, 0.001],
+                contype=0,
+                conaffinity=0,
+                solref=[0.004, 1.0],
+                priority=1,
+            )
         spec.visual.quality.offsamples = 0
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         objects.catch_grains(self.model, np.zeros(0, dtype=int))
         self.task.bind(self.model)
         self.collider_body = {s: self.model.body(f"hand_collider_{s}").id for s in ("left", "right")}
+        self.finger_body = {s: self.model.body(f"finger_collider_{s}").id for s in ("left", "right")}
         self.weld_id = {
             (s, o): self.model.equality(f"grasp_{s}_{o}").id
             for s in ("left", "right")

@@ -16,7 +16,7 @@ import numpy as np
 from tqdm import tqdm
 
 from okami_envs import scene as okami_scene
-from okami_envs.geometry import hand_frame, min_jerk
+from okami_envs.geometry import arc_between, hand_frame, min_jerk
 from okami_envs.human import body_model, skeleton
 from okami_envs.human.demo_file import HumanDemo
 from okami_envs.human.okami_release import hand_keypoints_from_joints
@@ -78,6 +78,7 @@ class Recorder:
         self._tracked = np.concatenate([okami_scene.bodies_of(scene.model, n) for n in tracked_names])
         self.object_pos: list[np.ndarray] = []
         self.welds: dict[tuple[str, str], int] = {}
+        self._finger_at: dict[str, np.ndarray] = {}
 
     # --- posing -----------------------------------------------------------------------------------
     def _pose(self) -> float:
@@ -110,10 +111,33 @@ class Recorder:
         mujoco.mju_mat2Quat(q, R.ravel())
         return self.poser.joint_pos(f"{side}_wrist"), q
 
+    def _finger_pose(self, side: str) -> tuple[np.ndarray, np.ndarray]:
+        """The finger bar's pose: centred between the index and pinky distal joints, its axis along them."""
+        a, b = self.poser.joint_pos(f"{side}_index3"), self.poser.joint_pos(f"{side}_pinky3")
+        z = (a - b) / max(float(np.linalg.norm(a - b)), 1e-9)
+        x = np.cross(z, [0.0, 0.0, 1.0]) if abs(z[2]) < 0.9 else np.cross(z, [1.0, 0.0, 0.0])
+        x /= np.linalg.norm(x)
+        q = np.zeros(4)
+        mujoco.mju_mat2Quat(q, np.column_stack([x, np.cross(z, x), z]).ravel())
+        return 0.5 * (a + b), q
+
+    def _finger_contacts(self, side: str) -> None:
+        """The finger bar collides while the hand is (at least 70% of the way) in the hook shape."""
+        m = self.scene.model
+        b = self.scene.finger_body[side]
+        shape, amount = self.shape[side]
+        on = int(shape == "hook" and amount >= 0.7)
+        m.geom_contype[m.body_geomadr[b]] = m.geom_conaffinity[m.body_geomadr[b]] = on
+        m.body_contype[b] = m.body_conaffinity[b] = on
+
     def _advance(self, dt: float, start_pose: dict) -> None:
-        """Step the task physics by ``dt``, moving the palm colliders linearly from ``start_pose``."""
+        """Step the task physics by ``dt``, moving the palm (and finger) colliders linearly from ``start_pose``."""
         m, d = self.scene.model, self.scene.data
         end_pose = {s: self._collider_pose(s) for s in ("left", "right")}
+        end_f = {s: self._finger_pose(s) for s in ("left", "right")}
+        start_f = {s: self._finger_at.get(s, end_f[s][0]) for s in ("left", "right")}
+        for s in ("left", "right"):
+            self._finger_contacts(s)
         n = max(1, int(round(dt / m.opt.timestep)))
         for k in range(1, n + 1):
             a = k / n
@@ -121,7 +145,11 @@ class Recorder:
                 mid = m.body_mocapid[self.scene.collider_body[s]]
                 d.mocap_pos[mid] = (1 - a) * start_pose[s][0] + a * end_pose[s][0]
                 d.mocap_quat[mid] = end_pose[s][1]
+                fid = m.body_mocapid[self.scene.finger_body[s]]
+                d.mocap_pos[fid] = (1 - a) * start_f[s] + a * end_f[s][0]
+                d.mocap_quat[fid] = end_f[s][1]
             mujoco.mj_step(m, d)
+        self._finger_at = {s: end_f[s][0] for s in ("left", "right")}
 
     def _attach(self, side: str, obj: str) -> None:
         m, d = self.scene.model, self.scene.data
@@ -189,8 +217,13 @@ class Recorder:
             for k in range(1, n + 1):
                 prog = float(min_jerk(k / n))
                 start = {sd: self._collider_pose(sd) for sd in ("left", "right")}
-                self.wrist[g.side] = (1 - prog) * w0 + prog * g.wrist_pos_m
                 self.R[g.side] = _slerp_R(R0, g.R_world_hand, prog)
+                if g.pivot_m is not None and g.axis is not None:
+                    off = np.zeros(3) if g.arc_point_in_hand_m is None else g.arc_point_in_hand_m
+                    p = arc_between(w0 + R0 @ off, g.wrist_pos_m + g.R_world_hand @ off, g.pivot_m, g.axis, prog)
+                    self.wrist[g.side] = p - self.R[g.side] @ off
+                else:
+                    self.wrist[g.side] = (1 - prog) * w0 + prog * g.wrist_pos_m
                 self.lean = (1 - prog) * lean0 + prog * lean1
                 if g.hand_shape == shape0[0]:
                     self.shape[g.side] = (g.hand_shape, shape0[1] + prog * (1.0 - shape0[1]))

@@ -29,8 +29,10 @@ HAND_SHAPES: dict[str, dict[str, tuple[float, float, float]]] = {
         "thumb": (1.0, 0.5, 0.4),
     },
     "fist": {f: (1.5, 1.6, 1.2) for f in FINGERS} | {"thumb": (1.2, 0.9, 0.8)},
+    "hook": {f: (0.4, 1.3, 0.9) for f in FINGERS} | {"thumb": (0.3, 0.1, 0.1)},
 }
-"""Named hand shapes: open (pre-grasp), flat (pushing), power (wrap a bottle), pinch, fist."""
+"""Named hand shapes: open (pre-grasp), flat (pushing), power (wrap a bottle), pinch, fist, hook (fingers
+curled over an edge to pull it, thumb out of the way)."""
 
 
 class HumanPoser:

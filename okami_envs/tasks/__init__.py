@@ -2,8 +2,9 @@
 
 from okami_envs.tasks.base import Placement, Task
 from okami_envs.tasks.drawer import DrawerTask
+from okami_envs.tasks.laptop import LaptopTask
 from okami_envs.tasks.salt import SaltTask
 
-TASKS: dict[str, type[Task]] = {"salt": SaltTask, "drawer": DrawerTask}
+TASKS: dict[str, type[Task]] = {"salt": SaltTask, "drawer": DrawerTask, "laptop": LaptopTask}
 
-__all__ = ["TASKS", "DrawerTask", "Placement", "SaltTask", "Task"]
+__all__ = ["TASKS", "DrawerTask", "LaptopTask", "Placement", "SaltTask", "Task"]

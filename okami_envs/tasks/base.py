@@ -60,6 +60,9 @@ class Task(ABC):
     instances: ClassVar[dict[str, Any]]
     """Object variations selectable with ``instance=``: name → the task's frozen instance dataclass. Must
     contain 'default'."""
+    release_check: ClassVar[str | None] = None
+    """The OKAMI release's own (looser) success check in words, reported as the ``okami_*_criterion``
+    metric; None where the release has none."""
     graspable_objects: ClassVar[tuple[str, ...]] = ()
     """Free objects a human demonstrator may pick up (they follow the hand through a weld)."""
 
@@ -98,6 +101,10 @@ class Task(ABC):
     def metrics(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:
         """Task metrics reported in ``info`` every step (floats or bools)."""
         return {}
+
+    def summary(self, info: dict[str, Any]) -> str:
+        """The task's state in a few words from a step's ``info`` (its metrics), for logs."""
+        return ", ".join(f"{k} {v:.3g}" if isinstance(v, float) else f"{k} {v}" for k, v in info.items())
 
     @abstractmethod
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:

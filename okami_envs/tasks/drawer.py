@@ -39,6 +39,7 @@ class DrawerTask(Task):
     env_id = "OkamiDrawer-v0"
     instruction = "close the drawer"
     max_episode_steps = 200  # 10 s at 20 Hz
+    release_check = "drawer within 6 cm of closed"
     instances: ClassVar[dict[str, DrawerInstance]] = {
         "default": DrawerInstance(objects.CabinetSize(0.30, 0.22, 0.18), (0.82, 0.78, 0.7, 1), (0.55, 0.38, 0.22, 1)),
         "small_white": DrawerInstance(
@@ -91,6 +92,9 @@ class DrawerTask(Task):
     def metrics(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:
         o = self.drawer_open_m(data)
         return {"drawer_open_m": o, "okami_drawer_criterion": bool(o <= OKAMI_CLOSED_TOL_M)}
+
+    def summary(self, info: dict) -> str:
+        return f"still open {1000 * info['drawer_open_m']:.1f} mm"
 
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """The drawer front's centre now, and where it will be once closed."""

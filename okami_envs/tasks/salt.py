@@ -43,6 +43,7 @@ class SaltTask(Task):
     env_id = "OkamiSalt-v0"
     instruction = "pick up the salt bottle and sprinkle salt into the bowl"
     max_episode_steps = 300  # 15 s at 20 Hz
+    release_check = "lid over the bowl, bottle upside down, at any step"
     instances: ClassVar[dict[str, SaltInstance]] = {
         "default": SaltInstance(
             bottle=objects.BottleSize(0.022, 0.12),
@@ -228,6 +229,9 @@ class SaltTask(Task):
         """The hand that takes the bottle also pours: both points belong to the bottle's side."""
         side = side_of(points["bottle/grasp"])
         return {name: side for name in points}
+
+    def summary(self, info: dict) -> str:
+        return f"{info['grains_in_bowl']} grains in the bowl"
 
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """The bottle's grasp point (its axis at 45% height) and the pour point 15 cm above the bowl."""

@@ -25,7 +25,9 @@ class Subgoal:
     the demonstrator's speed factor), then pause ``pause_s``.
 
     ``attach`` / ``detach`` name an object that starts / stops following the hand at the end of this
-    subgoal (a grasp closing / a release opening)."""
+    subgoal (a grasp closing / a release opening). With ``pivot_m`` and ``axis`` the hand moves so that its
+    point ``arc_point_in_hand_m`` (hand frame, metres; the wrist when None) travels on the arc about that
+    line (a hinge, :func:`okami_envs.geometry.arc_between`) instead of a straight line."""
 
     kind: str
     side: str
@@ -39,11 +41,16 @@ class Subgoal:
     pause_s: float = 0.0
     attach: str | None = None
     detach: str | None = None
+    pivot_m: np.ndarray | None = None
+    axis: np.ndarray | None = None
+    arc_point_in_hand_m: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
             raise ValueError(f"unknown subgoal kind {self.kind!r}; valid: {KINDS}")
         if self.segment not in SEGMENTS:
             raise ValueError(f"unknown segment {self.segment!r}; valid: {SEGMENTS}")
+        if (self.pivot_m is None) != (self.axis is None):
+            raise ValueError("an arc subgoal needs both pivot_m and axis")
         if self.side not in ("left", "right"):
             raise ValueError(f"side must be 'left' or 'right', got {self.side!r}")

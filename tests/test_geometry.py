@@ -1,0 +1,29 @@
+"""``okami_envs.geometry``: the hinge arc a hand follows when it swings a lid."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from okami_envs.geometry import arc_between, rotation_about
+
+
+def test_arc_about_a_hinge_keeps_its_radius_and_ends_where_asked():
+    pivot, axis = np.array([0.1, -0.2, 1.0]), np.array([0.0, -1.0, 0.0])
+    p0 = pivot + np.array([0.0, 0.05, 0.2])  # 20 cm up from the hinge, 5 cm along it
+    p1 = pivot + rotation_about(axis, -np.deg2rad(100.0)) @ np.array([0.0, 0.0, 0.2]) + np.array([0.0, 0.02, 0.0])
+    np.testing.assert_allclose(arc_between(p0, p1, pivot, axis, 0.0), p0, atol=1e-12)
+    np.testing.assert_allclose(arc_between(p0, p1, pivot, axis, 1.0), p1, atol=1e-12)
+    for s in np.linspace(0, 1, 11):
+        p = arc_between(p0, p1, pivot, axis, s)
+        radial = (p - pivot) - ((p - pivot) @ -axis) * -axis
+        assert np.linalg.norm(radial) == pytest.approx(0.2), s
+        assert (p - pivot) @ -axis == pytest.approx(0.05 + s * (0.02 - 0.05)), s
+    mid = arc_between(p0, p1, pivot, axis, 0.5) - pivot
+    np.testing.assert_allclose(mid[[0, 2]], rotation_about(axis, -np.deg2rad(50.0))[[0, 2]] @ [0, 0, 0.2], atol=1e-12)
+
+
+def test_arc_through_the_axis_falls_back_to_a_line():
+    pivot, axis = np.zeros(3), np.array([0.0, 0.0, 1.0])
+    p = arc_between(np.zeros(3), np.array([0.1, 0.0, 0.0]), pivot, axis, 0.5)
+    np.testing.assert_allclose(p, [0.05, 0.0, 0.0])
