@@ -6,13 +6,17 @@
     okami-train --dataset datasets/okami_salt --out runs/salt --resume          # on from runs/salt's last checkpoint
 
 It builds lerobot-train's arguments from a preset (:data:`PRESETS`), runs it, and keeps its loss log as
-``<out>/loss.csv`` (+ ``loss.png``). Checkpoints, optimiser state and resuming are lerobot-train's. Any
-argument after ``--`` goes to lerobot-train unchanged (e.g. ``-- --policy.n_encoder_layers=2``).
+``<out>/loss.csv`` (+ ``loss.png``). By default the dataset's video is first re-encoded once at the
+policy's input side into ``<dataset>/okami/frames_<side>px`` (:mod:`policies.frames`; reused by later
+runs) and lerobot-train reads that; ``--video-frames`` trains on the dataset's own video. Checkpoints,
+optimiser state and resuming are lerobot-train's. Any argument after ``--`` goes to lerobot-train
+unchanged (e.g. ``-- --policy.n_encoder_layers=2``).
 """
 
 from __future__ import annotations
 
 import csv
+import os
 import re
 import subprocess
 import sys
@@ -116,6 +120,36 @@ def _dataset_task(dataset: Path) -> str:
     return str(json.loads(cfg.read_text())["data_settings"]["task"])
 
 
+def train_env(device: str, num_workers: int) -> dict[str, str]:
+    """lerobot-train's environment: on CPU, ``OMP_NUM_THREADS`` = the cores the DataLoader workers leave
+    (at least 1) unless already set; torch's default (every core) makes the training step and the workers'
+    decoding contend, which cost 1.45× in step time on 2 cores with 1 worker."""
+    env = dict(os.environ)
+    if device == "cpu" and "OMP_NUM_THREADS" not in env:
+        env["OMP_NUM_THREADS"] = str(max(1, (os.cpu_count() or 1) - num_workers))
+    return env
+
+
+def image_side(config: str, extra: list[str]) -> int:
+    """The policy's input side in pixels: the preset's, or the last ``--policy.image_size=N`` passed through."""
+    side = int(PRESETS[config]["policy.image_size"])
+    for a in extra:
+        if a.startswith("--policy.image_size="):
+            side = int(a.split("=", 1)[1])
+    return side
+
+
+def _decoded(dataset: Path, config: str, extra: list[str]) -> Path:
+    """``dataset`` with its video decoded once at the policy's input side, kept beside it in
+    ``<dataset>/okami/frames_<side>px`` and reused by later runs (lerobot-train wants ``--out`` not to exist)."""
+    from policies.frames import decoded_copy
+
+    side = image_side(config, extra)
+    dst = Path(dataset) / "okami" / f"frames_{side}px"
+    print(f"okami-train: training on {dst} ({dataset}'s video decoded once into {side}² H.264 frames)", flush=True)
+    return decoded_copy(dataset, dst, side)
+
+
 def write_loss_log(lines: list[tuple[int, float]], out: Path) -> Path | None:
     """``<out>/loss.csv`` (step, loss) and a ``loss.png`` plot of it; None when nothing was logged."""
     if not lines:
@@ -164,6 +198,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--log-freq", type=positive_int, default=50)
     p.add_argument("--save-freq", type=positive_int, default=2_000)
     p.add_argument("--num-workers", type=non_negative_int, default=2, help="DataLoader workers")
+    p.add_argument(
+        "--video-frames",
+        action="store_true",
+        help="train on the dataset's own video (default: a copy re-encoded at the policy's input side)",
+    )
     args = p.parse_args(argv)
 
     device = device_auto() if args.device == "auto" else args.device
@@ -185,19 +224,7 @@ def main(argv: list[str] | None = None) -> int:
             except BackboneWeightsError as e:
                 return usage_error(p.prog, f"--backbone-weights: {e}")
         try:
-            cmd = lerobot_train_args(
-                args.dataset,
-                args.out,
-                args.config,
-                args.steps,
-                device,
-                args.backbone_weights,
-                args.freeze_backbone,
-                args.seed,
-                args.log_freq,
-                args.save_freq,
-                args.num_workers,
-            )
+            _dataset_task(args.dataset)
         except ValueError as e:
             return usage_error(p.prog, e)
     print(
@@ -210,9 +237,31 @@ def main(argv: list[str] | None = None) -> int:
             "--backbone-weights; weights cannot be downloaded here)",
             flush=True,
         )
+    if not args.resume:
+        dataset = args.dataset if args.video_frames else _decoded(args.dataset, args.config, extra)
+        cmd = lerobot_train_args(
+            dataset,
+            args.out,
+            args.config,
+            args.steps,
+            device,
+            args.backbone_weights,
+            args.freeze_backbone,
+            args.seed,
+            args.log_freq,
+            args.save_freq,
+            args.num_workers,
+        )
     full = [sys.executable, "-m", "lerobot.scripts.lerobot_train", *cmd, *extra]
     losses: list[tuple[int, float]] = []
-    proc = subprocess.Popen(full, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
+    proc = subprocess.Popen(
+        full,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        bufsize=1,
+        env=train_env(device, args.num_workers),
+    )
     try:
         assert proc.stdout is not None
         for line in proc.stdout:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -30,7 +31,11 @@ def test_a_run_trains_through_lerobot_train_and_logs_its_loss(trained_tiny):
     rows = (out / "loss.csv").read_text().splitlines()
     assert rows[0] == "step,loss" and [int(r.split(",")[0]) for r in rows[1:]] == [5, 10, 15, 20]
     assert (out / "loss.png").stat().st_size > 0
-    assert json.loads((ckpt / "train_config.json").read_text())["steps"] == 20
+    tc = json.loads((ckpt / "train_config.json").read_text())
+    assert tc["steps"] == 20
+    frames = Path(tc["dataset"]["root"])
+    assert frames.name == "frames_56px" and frames.parent.name == "okami", "trained on the re-encoded copy"
+    assert json.loads((frames / "okami" / "frames.json").read_text())["image_size"] == 56
 
 
 def test_resume_continues_from_the_last_checkpoint(trained_tiny, tmp_path):
