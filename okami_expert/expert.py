@@ -59,6 +59,8 @@ CLOSE_WHEN_WITHIN_M: float = 0.008
 robot waits (up to ``MAX_WAIT_STEPS``) for its palm to arrive and its fingers to close."""
 MAX_WAIT_STEPS: int = 40
 MAX_CLOSE_PER_STEP: float = 0.04
+MOVE_CLOSED_M: float = 0.05
+"""A step whose hand closes and then travels this far (palm path, metres) closes where the demo did."""
 """Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
 MAX_GRASP_TILT_DEG: float = 30.0
@@ -85,6 +87,30 @@ class _StepRun:
     k: int = 0
     waited: int = 0
     ik_err_m: list[float] = field(default_factory=list)
+    close_k: int = -1
+    """The sample at which the fingers may close: the step's last, or where a hand closes mid-step and
+    then moves closed (:func:`closing_sample`)."""
+
+    def __post_init__(self) -> None:
+        if self.close_k < 0:
+            self.close_k = closing_sample(self.palm, self.closures, self.sides)
+
+
+def closing_sample(palm: dict[str, np.ndarray], closures: np.ndarray, sides: tuple[str, ...]) -> int:
+    """Where in a step (sample index) its fingers close: the first sample at which a hand is within 0.05 of
+    its fullest closure, if it closes by more than 0.3 and its palm then travels more than
+    ``MOVE_CLOSED_M`` (a hook that pulls, a hand closed on a handle that slides); else the last sample (a
+    grasp closes at the end of its reach)."""
+    n = len(closures)
+    for s in sides:
+        c = closures[:, slice(0, 4) if s == "right" else slice(6, 10)].mean(axis=1)
+        if c.max() - c[0] <= 0.3:
+            continue
+        k = int(np.argmax(c >= c.max() - 0.05))
+        p = palm[s][k:, :3, 3]
+        if float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) > MOVE_CLOSED_M:
+            return k
+    return n - 1
 
 
 def _hand_poses(
@@ -403,14 +429,17 @@ class OkamiExpert:
         self.kin.forward(self._measured_q())
         err = max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - r.palm[s][r.k][:3, 3])) for s in r.sides)
         r.ik_err_m.append(err)
-        # fingers close only once the palm is at the step's final pose (the human closes on the way in;
-        # the Inspire's long fingers would knock the object over); at the end, wait for the closure
-        to_end = max(float(np.linalg.norm(self.kin.pose(f"{s}_palm")[:3, 3] - r.palm[s][-1][:3, 3])) for s in r.sides)
+        # fingers close only once the palm is where the demo's closed (the step's final pose, or mid-step
+        # for a hand that then moves closed: the human closes on the way in; the Inspire's long fingers
+        # would knock the object over); at the end, wait for the closure
+        palm_now = {s: self.kin.pose(f"{s}_palm")[:3, 3] for s in r.sides}
+        to_end = max(float(np.linalg.norm(palm_now[s] - r.palm[s][-1][:3, 3])) for s in r.sides)
+        to_close = max(float(np.linalg.norm(palm_now[s] - r.palm[s][r.close_k][:3, 3])) for s in r.sides)
         want = r.closures[r.k].copy()
         last = r.k == len(r.q_posture) - 1
         if last:
             want = np.maximum(want, r.closures[-1])
-        if to_end > CLOSE_WHEN_WITHIN_M:
+        if r.k <= r.close_k and to_close > CLOSE_WHEN_WITHIN_M:
             want = np.minimum(want, np.maximum(self.hand_cmd, r.closures[0]))
         self.hand_cmd = self.hand_cmd + np.clip(
             want - self.hand_cmd, -1.0, MAX_CLOSE_PER_STEP

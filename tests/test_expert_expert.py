@@ -90,3 +90,32 @@ def test_replay_keeps_the_human_timing_unless_the_joints_would_outrun_their_limi
     per_step = np.abs(np.diff(np.interp(slow, np.arange(31), q[:, 0])))
     assert len(slow) >= 61 and per_step.max() <= 1.0 / 20.0 + 1e-9
     assert slow[0] == 0.0 and slow[-1] == 30.0
+
+
+def _step_profile(close_at: int, travel_after_m: float, rise: float = 0.7, n: int = 40):
+    """Palm poses (right hand) and (n, 12) closures: the fingers close over 5 samples ending at
+    ``close_at``, then the palm moves ``travel_after_m`` in a straight line."""
+    palm = np.tile(np.eye(4), (n, 1, 1))
+    s = np.clip((np.arange(n) - close_at) / max(n - 1 - close_at, 1), 0.0, 1.0)
+    palm[:, 0, 3] = travel_after_m * s
+    c = np.clip((np.arange(n) - (close_at - 5)) / 5.0, 0.0, 1.0) * rise
+    closures = np.zeros((n, 12))
+    closures[:, :4] = c[:, None]
+    return {"right": palm}, closures
+
+
+def test_fingers_close_where_the_demo_closed_them_when_the_hand_then_moves_closed():
+    from okami_expert.expert import closing_sample
+
+    # a hook: closed at sample 15, then the palm pulls 12 cm → the fingers may close at sample 15
+    assert closing_sample(*_step_profile(15, 0.12), ("right",)) == 15
+    # a grasp: closed at the end of the reach, the palm still → the last sample, as before
+    assert closing_sample(*_step_profile(39, 0.0), ("right",)) == 39
+    # closed early but the hand barely moves afterwards (settling) → the last sample
+    assert closing_sample(*_step_profile(15, 0.02), ("right",)) == 39
+    # a flat hand that hardly closes (a push) → the last sample
+    assert closing_sample(*_step_profile(15, 0.12, rise=0.2), ("right",)) == 39
+    # the left hand's closures are columns 6–9
+    palm, closures = _step_profile(15, 0.12)
+    closures[:, 6:10], closures[:, :4] = closures[:, :4].copy(), 0.0
+    assert closing_sample({"left": palm["right"]}, closures, ("left",)) == 15
