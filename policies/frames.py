@@ -62,9 +62,9 @@ def decoded_copy(src: Path, dst: Path, side_px: int, show_progress: bool = True)
     """Write (or reuse) the decoded copy of dataset ``src`` at ``dst`` with ``side_px``² images.
 
     Built in ``<dst>.partial`` and renamed when finished, so an interrupted copy is never trained on;
-    ``okami/config.json`` and ``okami/dataset_episodes.jsonl`` come along (the task and the layout seeds
-    ``okami-eval`` checks held-out layouts against). Raises ValueError naming ``src`` if it has no camera
-    video feature.
+    every file of ``okami/`` comes along (``config.json``, ``summary.json``, ``dataset_episodes.jsonl``:
+    the task and the layout seeds ``okami-eval`` checks held-out layouts against). Raises ValueError
+    naming ``src`` if it has no camera video feature.
     """
     from lerobot.configs.video import RGBEncoderConfig
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
@@ -128,9 +128,9 @@ def decoded_copy(src: Path, dst: Path, side_px: int, show_progress: bool = True)
     out.finalize()
     bar.close()
     (partial / "okami").mkdir(exist_ok=True)
-    for name in ("config.json", "dataset_episodes.jsonl"):
-        if (src / "okami" / name).is_file():
-            shutil.copy2(src / "okami" / name, partial / "okami" / name)
+    for f in (src / "okami").iterdir():  # config, summary, episode log: what okami-eval reads the seeds from
+        if f.is_file():
+            shutil.copy2(f, partial / "okami" / f.name)
     (partial / MARKER).write_text(json.dumps({**_source_id(src), "image_size": side_px}))
     partial.replace(dst)
     return dst

@@ -43,7 +43,7 @@ def test_decoded_copy_holds_the_source_frames(generated_drawer, tmp_path):
         assert got.shape == (56, 56, 3) and np.abs(got - want).mean() < 5.0, (
             "H.264 at CRF 18, 4:2:0 chroma: 2–5/255 off"
         )
-    for name in ("config.json", "dataset_episodes.jsonl"):
+    for name in ("config.json", "summary.json", "dataset_episodes.jsonl"):
         assert (dst / "okami" / name).read_bytes() == (src / "okami" / name).read_bytes()
     assert not (tmp_path / "frames.partial").exists()
 
