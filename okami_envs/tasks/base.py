@@ -32,6 +32,20 @@ class Placement:
     yaw_range_rad: tuple[float, float]
     radius_m: float
 
+    @classmethod
+    def facing_robot(
+        cls, front_x_range_m: tuple[float, float], depth_m: float, width_m: float, clearance_m: float
+    ) -> Placement:
+        """A box-shaped object whose front (its local +x) faces the robot (yaw π ± 15°), its front edge at
+        world x in ``front_x_range_m``, its centre ±15 cm sideways; footprint radius = half its diagonal
+        plus ``clearance_m``."""
+        return cls(
+            x_range_m=(front_x_range_m[0] + depth_m / 2, front_x_range_m[1] + depth_m / 2),
+            y_range_m=(-0.15, 0.15),
+            yaw_range_rad=(np.pi - 0.26, np.pi + 0.26),
+            radius_m=0.5 * np.hypot(width_m, depth_m) + clearance_m,
+        )
+
     def sample(self, rng: np.random.Generator) -> tuple[np.ndarray, float]:
         xy = np.array([rng.uniform(*self.x_range_m), rng.uniform(*self.y_range_m)])
         return xy, float(rng.uniform(*self.yaw_range_rad))

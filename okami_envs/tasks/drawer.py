@@ -58,15 +58,8 @@ class DrawerTask(Task):
     def placements(self) -> dict[str, Placement]:
         """The cabinet's front faces the robot (yaw π ± 15°); the closed drawer front lies 22–32 cm
         ahead of the table's front edge (x ∈ [-0.18, -0.08] m), the cabinet centre ±15 cm sideways."""
-        d = self.params.size.depth_m
-        return {
-            "cabinet": Placement(
-                x_range_m=(-0.18 + d / 2, -0.08 + d / 2),
-                y_range_m=(-0.15, 0.15),
-                yaw_range_rad=(np.pi - 0.26, np.pi + 0.26),
-                radius_m=0.5 * np.hypot(self.params.size.width_m, d) + 0.08,
-            )
-        }
+        size = self.params.size
+        return {"cabinet": Placement.facing_robot((-0.18, -0.08), size.depth_m, size.width_m, 0.08)}
 
     def bind(self, model: mujoco.MjModel) -> None:
         super().bind(model)

@@ -69,15 +69,8 @@ class LaptopTask(Task):
         """The laptop's front faces the robot (yaw π ± 15°), its front edge 2–11 cm ahead of the table's
         front edge (x ∈ [-0.38, -0.29] m), its centre ±15 cm sideways: the open lid's top edge, 9 cm
         behind the hinge at 115°, stays within the arm's reach."""
-        d = self.params.size.depth_m
-        return {
-            "laptop": Placement(
-                x_range_m=(-0.38 + d / 2, -0.29 + d / 2),
-                y_range_m=(-0.15, 0.15),
-                yaw_range_rad=(np.pi - 0.26, np.pi + 0.26),
-                radius_m=0.5 * np.hypot(self.params.size.width_m, d) + 0.06,
-            )
-        }
+        size = self.params.size
+        return {"laptop": Placement.facing_robot((-0.38, -0.29), size.depth_m, size.width_m, 0.06)}
 
     def bind(self, model: mujoco.MjModel) -> None:
         super().bind(model)
