@@ -179,9 +179,7 @@ def laptop_script(env) -> WaypointScript:
     side = gr1.side_of(centre)
     hand = HandFrame(env, side)
     th0 = task.lid_angle_rad(d)
-    back = -d.xmat[env.model.body("laptop").id].reshape(3, 3)[:, 0]  # from the laptop's front to its hinge
-    back[2] = 0.0
-    back /= np.linalg.norm(back)
+    back = task.towards_hinge(d)
     down = np.array([0.0, 0.0, -1.0])
     fingers = _unit(back + 0.2 * down)
 

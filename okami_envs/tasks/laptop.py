@@ -111,6 +111,13 @@ class LaptopTask(Task):
         R = data.xmat[self._laptop_body].reshape(3, 3)
         return data.site_xpos[self._hinge_site].copy(), -R[:, 1]
 
+    def towards_hinge(self, data: mujoco.MjData) -> np.ndarray:
+        """The horizontal unit vector (world) from the laptop's front towards its hinge: where a hand
+        hooking the lid from the front points its fingers."""
+        back = -data.xmat[self._laptop_body].reshape(3, 3)[:, 0]
+        back[2] = 0.0
+        return back / np.linalg.norm(back)
+
     def interaction_points(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """Where a hand's curled fingers hook the lid: just behind the centre of its free edge, now and once
         the lid is closed (the edge then lies over the base's front)."""
@@ -133,9 +140,7 @@ class LaptopTask(Task):
         joints = scene.human_joint_poses()
         wrist_j, middle_j = (21, 40) if side == "right" else (20, 25)  # SMPL-H wrist and middle-finger base
         palm_m = float(np.linalg.norm(joints[middle_j, :3, 3] - joints[wrist_j, :3, 3]))
-        back = -d.xmat[self._laptop_body].reshape(3, 3)[:, 0]  # from the laptop's front towards its hinge
-        back[2] = 0.0
-        back /= np.linalg.norm(back)
+        back = self.towards_hinge(d)
         down = np.array([0.0, 0.0, -1.0])
         R = hand_frame(back + 0.2 * down, down)
         # where the hooked fingers' distal joints sit in the hand frame (fingers, palm normal), in palm
