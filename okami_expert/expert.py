@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation, Slerp
 
 from okami_envs import robot as gr1
@@ -41,9 +42,10 @@ from okami_envs.human import skeleton
 from okami_envs.robot import SIDES
 from okami_envs.rollout import Status
 from okami_expert.arm_ik import ArmIK, ArmTargets
-from okami_expert.grasp import grasp_palm_offset, robot_palm_offset
+from okami_expert.articulation import Hinge, fit_hinge
+from okami_expert.grasp import bearing_point, fits_in_hand, grasp_palm_offset, hook_palm_offset, robot_palm_offset
 from okami_expert.hand_retarget import hand_frame, inspire_closures, open_hand_closures
-from okami_expert.kinematics import ArmKinematics
+from okami_expert.kinematics import ArmKinematics, distal_in_palm
 from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
 from okami_expert.plan import Plan, PlanStep, mirror_plan
@@ -144,12 +146,53 @@ def demo_open_closures(plan: Plan) -> dict[str, np.ndarray]:
     return {side: open_hand_closures(kps[:, skeleton.HANDS.index(side)], side) for side in skeleton.HANDS}
 
 
+STATIC_REGISTER_SHARE: float = 0.5
+"""An object is registered by its static part alone when that is at least this share of its cloud (a
+cabinet without its drawer); a smaller static part (a laptop's base under its open lid) would slide
+over the parts that moved."""
+
+
+def plan_hinges(plan: Plan, open_closures: dict[str, np.ndarray]) -> dict[str, Hinge]:
+    """The hinged parts the plan's hands turn, by object: for the first step in which a hand holds
+    (closure above ``HELD_CLOSURE``) a part of a target too wide to wrap
+    (:func:`~okami_expert.grasp.fits_in_hand`), the hinge its bearing point's path is an arc about
+    (:func:`~okami_expert.articulation.fit_hinge`). ``open_closures``: per side, as :func:`demo_open_closures`."""
+    out: dict[str, Hinge] = {}
+    for i, step in enumerate(plan.steps):
+        name, cloud = step.target_object, step.arrays["target_cloud_start"]
+        if name in out or len(cloud) < MIN_POINTS or fits_in_hand(cloud):
+            continue
+        for s in SIDES if step.moving_arm == "both" else (step.moving_arm,):
+            kps = step.arrays["hand_keypoints"][:, skeleton.HANDS.index(s)].astype(np.float64)
+            held = inspire_closures(kps, s, open_closures[s])[:, :4].mean(axis=1) > HELD_CLOSURE
+            hinge = fit_hinge(bearing_point(kps), i, held)
+            if hinge is not None:
+                out[name] = hinge
+                break
+    return out
+
+
 def localisation_cloud(step: PlanStep, role: str) -> np.ndarray:
     """The plan's cloud of a step's ``role`` ('target' or 'reference') object at the step's start that the
     object is localised with: its static part, so that a drawer opened more or less than in the demo
-    does not shift its cabinet (the whole start cloud when the static part is too small to register)."""
+    does not shift its cabinet (the whole start cloud when the static part is too small to register
+    alone, :data:`STATIC_REGISTER_SHARE`)."""
+    whole = step.arrays[f"{role}_cloud_start"]
     static = step.arrays.get(f"{role}_static_start")
-    return static if static is not None and len(static) >= MIN_POINTS else step.arrays[f"{role}_cloud_start"]
+    if static is None or len(static) < max(MIN_POINTS, STATIC_REGISTER_SHARE * len(whole)):
+        return whole
+    return static
+
+
+def hinged_parts(step: PlanStep, role: str) -> tuple[np.ndarray, np.ndarray]:
+    """The plan's cloud of a step's ``role`` object at the step's start split into the points that never
+    moved in the demo and the rest (a laptop's base and its lid), world frame, m."""
+    whole = step.arrays[f"{role}_cloud_start"].astype(np.float64)
+    static = step.arrays.get(f"{role}_static_start")
+    if static is None or len(static) == 0:
+        return np.zeros((0, 3)), whole
+    still = cKDTree(static.astype(np.float64)).query(whole, k=1)[0] < 1e-6
+    return whole[still], whole[~still]
 
 
 def _resample_poses(X: np.ndarray, at: np.ndarray) -> np.ndarray:
@@ -233,8 +276,10 @@ class OkamiExpert:
         # the demo, and (this project's addition, not the paper's) its mirror image for layouts on the other side
         self.plans = [plan, mirror_plan(plan)] if mirror else [plan]
         self._open_closures = [demo_open_closures(p) for p in self.plans]
+        self._hinges = [plan_hinges(p, o) for p, o in zip(self.plans, self._open_closures, strict=True)]
         self.env: SimEnv = env.unwrapped
         self.kin = ArmKinematics.from_mujoco(self.env.model)
+        self.distal_in_palm = {s: distal_in_palm(self.env.model, s) for s in SIDES}
         self.ik = ArmIK(self.kin)
         self.control_hz = float(self.env.control_freq_hz)
         speed_rad_s = gr1.ARM_MAX_SPEED_RAD_S if max_joint_speed_rad_s is None else max_joint_speed_rad_s
@@ -263,10 +308,17 @@ class OkamiExpert:
         self.localiser = self._localiser(self.plan)
         self.grasp_G: dict[str, np.ndarray] = {}
         self._deltas: dict[str, tuple[np.ndarray, np.ndarray | None]] = {}
+        self._turns: dict[str, float] = {}
+        """A hinged object's part's turn from the demo's (rad), as last localised."""
         self.log: list[dict[str, Any]] = []
 
     def _localiser(self, plan: Plan):
         return make_localiser(self.localisation, self.env, plan, self.segmenter)
+
+    @property
+    def hinges(self) -> dict[str, Hinge]:
+        """The current plan's hinged parts by object (:func:`plan_hinges`)."""
+        return self._hinges[0 if self.plan is self.plans[0] else 1]
 
     @property
     def open_closures(self) -> dict[str, np.ndarray]:
@@ -292,25 +344,27 @@ class OkamiExpert:
         later step anchored on an object that stands still until then (a push's end, beyond the reach:
         a cabinet on the left, demonstrated with the right hand). When neither reaches everything, the
         plan that gets further starts, and the episode ends at the step it cannot reach."""
-        tries: list[tuple[int, str, Plan, _StepRun | None, dict[str, tuple[np.ndarray, np.ndarray | None]]]] = []
+        Localised = tuple[dict[str, tuple[np.ndarray, np.ndarray | None]], dict[str, float]]
+        tries: list[tuple[int, str, Plan, _StepRun | None, Localised]] = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
             self._deltas.clear()
+            self._turns.clear()
             try:
                 run = self._begin(0)
             except _Unreachable as e:
-                tries.append((-1, str(e), plan, None, {}))
+                tries.append((-1, str(e), plan, None, ({}, {})))
                 continue
-            deltas = dict(self._deltas)
+            found = (dict(self._deltas), dict(self._turns))
             blocked = self._first_unreachable_later_step()
             if blocked is None:
                 return run
-            tries.append((blocked[0], blocked[1], plan, run, deltas))
-        _, _, plan, best, deltas = max(tries, key=lambda t: t[0])
+            tries.append((blocked[0], blocked[1], plan, run, found))
+        _, _, plan, best, (deltas, turns) = max(tries, key=lambda t: t[0])
         if best is None:
             self.plan, self.localiser = self.plans[0], self._localiser(self.plans[0])
             raise _Unreachable(" / mirrored: ".join(t[1] for t in tries))
-        self.plan, self.localiser, self._deltas = plan, self._localiser(plan), deltas
+        self.plan, self.localiser, self._deltas, self._turns = plan, self._localiser(plan), deltas, turns
         return best
 
     def _first_unreachable_later_step(self) -> tuple[int, str] | None:
@@ -326,31 +380,38 @@ class OkamiExpert:
             KP = step.arrays["hand_keypoints"].astype(np.float64)
             if _starts_closed(KP, sides[0], self.open_closures[sides[0]]):
                 break  # from here on the hand holds something: its ends follow the grasp, not known yet
-            name, _, cloud = self._anchor(step)
+            name, role, cloud = self._anchor(step)
             try:
-                T_delta = self._delta(name, cloud, reuse=True)
+                T_delta = self._delta(name, cloud, reuse=True, parts=hinged_parts(step, role))
             except (NotVisible, _GraspFailed):
                 return None
-            ends = {
-                s: T_delta @ self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"])[-1]
-                for s in sides
+            demo_ends = {
+                s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"]) for s in sides
             }
+            ends = {s: self._on_object(i, name, demo_ends[s], T_delta)[-1] for s in sides}
             miss = self._end_miss(ends, sides, (self.ik.q_ready, self.q_cmd))
             if miss > UNREACHABLE_M:
                 return i, f"step {i}: the {'/'.join(sides)} palm would miss its warped end pose by {miss:.3f} m"
         return None
 
-    def _demo_palm(self, kps: np.ndarray, side: str, grasped_cloud_m: np.ndarray | None = None) -> np.ndarray:
-        """(n, 4, 4) the demo hand's palm path in the robot palm's convention (ORION: at the fingers'
-        centroid). ``grasped_cloud_m``: the demo cloud of the object an open hand closes on at the end
-        (OKAMI): the robot's palm then goes where the Inspire holds that object
+    def _demo_palm(self, kps: np.ndarray, side: str, target_cloud_m: np.ndarray | None = None) -> np.ndarray:
+        """(n, 4, 4) the demo hand's palm path over a step in the robot palm's convention (ORION: at the
+        fingers' centroid). ``target_cloud_m``: the demo cloud of the step's target at its start (OKAMI).
+        A hand that closes on a part of an object too wide to wrap (it hooks an edge) puts the robot's
+        distal finger joints on the human's for the whole step
+        (:func:`~okami_expert.grasp.hook_palm_offset`); an open hand that closes on an object it wraps at
+        the end puts the palm where the Inspire holds that object
         (:func:`~okami_expert.grasp.grasp_palm_offset`)."""
         o = self.open_closures[side]
         if self.strategy.palm_at_finger_centroid:
             return _hand_poses(kps, side, robot_palm_offset(kps, side, o), centre=kps[:, 1:].mean(axis=1))
-        closes = _mean_closure(kps[0], side, o) <= HELD_CLOSURE < _mean_closure(kps[-1], side, o)
-        if grasped_cloud_m is not None and closes and len(grasped_cloud_m) >= MIN_POINTS:
-            return _hand_poses(kps, side, grasp_palm_offset(kps[-1], side, grasped_cloud_m, o))
+        if target_cloud_m is not None and len(target_cloud_m) >= MIN_POINTS:
+            closure = inspire_closures(kps, side, o)[:, :4].mean(axis=1)
+            k = int(np.argmax(closure))
+            if closure[k] > HELD_CLOSURE and not fits_in_hand(target_cloud_m):
+                return _hand_poses(kps, side, hook_palm_offset(kps[k], side, self.distal_in_palm[side], o))
+            if closure[0] <= HELD_CLOSURE < closure[-1]:
+                return _hand_poses(kps, side, grasp_palm_offset(kps[-1], side, target_cloud_m, o))
         return _hand_poses(kps, side, robot_palm_offset(kps, side, o))
 
     def _end_miss(self, ends: dict[str, np.ndarray], sides: tuple[str, ...], q_starts) -> float:
@@ -452,10 +513,29 @@ class OkamiExpert:
         return np.concatenate([self.q_cmd, self.hand_cmd]).astype(np.float32)
 
     # --- one step --------------------------------------------------------------------------------
-    def _delta(self, name: str, cloud: np.ndarray, reuse: bool = False) -> np.ndarray:
+    def _on_object(self, i: int, name: str, X: np.ndarray, T_delta: np.ndarray) -> np.ndarray:
+        """(n, 4, 4) step ``i``'s demo palm path ``X`` moved with its anchor object ``name`` as localised
+        (``T_Δ``). For an object with a hinged part the path is first turned about the demo's hinge by
+        the part's turn from the demo, less the share of the demo's own turn done by then: the hand meets
+        the part where it is and leaves it where the demo did (a lid closed onto its base)."""
+        if name not in self.hinges or name not in self._turns:
+            return T_delta @ X
+        h, turn = self.hinges[name], self._turns[name]
+        prog = h.step_progress(i, len(X))
+        return np.stack([T_delta @ h.rotation(turn * (1.0 - p)) @ x for p, x in zip(prog, X, strict=True)])
+
+    def _delta(
+        self,
+        name: str,
+        cloud: np.ndarray,
+        reuse: bool = False,
+        parts: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> np.ndarray:
         """``T_Δ`` of ``name``, localised now — or, with ``reuse``, the last one found for it, carried
         forward by the object's own motion since then (read from the simulator with ground truth; not
-        at all otherwise)."""
+        at all otherwise). An object with a hinged part (:attr:`hinges`) is registered from ``parts``
+        (its static and moving points, :func:`hinged_parts`) over the part's turn too, kept in
+        ``_turns``."""
         if reuse and name in self._deltas:
             T, pose_then = self._deltas[name]
             if pose_then is not None:
@@ -465,7 +545,10 @@ class OkamiExpert:
                     raise _GraspFailed(f"{name!r} tipped over by {tilt:.0f}° while being taken")
                 T = now @ np.linalg.inv(pose_then) @ T
             return T
-        T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
+        if name in self.hinges and parts is not None:
+            T, self._turns[name] = self.localiser.delta_hinged(name, parts[0], parts[1], self.hinges[name])
+        else:
+            T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
         self._deltas[name] = (T, self.env.object_pose(name) if self.localisation == "ground-truth" else None)
         return T
 
@@ -484,13 +567,14 @@ class OkamiExpert:
         closed_at_start = _starts_closed(KP, sides[0], self.open_closures[sides[0]])
         held = step.segment_type == "manipulation" and closed_at_start
         letting_go = step.segment_type == "release" and closed_at_start and bool(self.grasp_G)
-        carried = held and self.strategy.carries_in_hand
+        # a hinged part is not carried: the hand goes with the part, about its hinge
+        carried = held and self.strategy.carries_in_hand and step.target_object not in self.hinges
         if carried and not step.reference_object:
             anchor, warp, T_delta = step.target_object, "in-hand", None  # relative to where the hand holds it now
         elif letting_go:
             anchor, warp, T_delta = step.target_object, "in-hand", None  # the object is where the hand let it go
         else:
-            T_delta = self._delta(anchor, cloud)
+            T_delta = self._delta(anchor, cloud, parts=hinged_parts(step, warp))
         assert self.q_cmd is not None, "a step begins from the first act(), which sets q_cmd"
         q_now = self.q_cmd.copy()
         # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention
@@ -502,6 +586,17 @@ class OkamiExpert:
             for k in range(n):  # body retargeting: the posture the robot's arm takes along the step
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)
                 q_ret[k] = q
+        closures = np.concatenate(
+            [
+                inspire_closures(KP[:, skeleton.HANDS.index("right")], "right", self.open_closures["right"]),
+                inspire_closures(KP[:, skeleton.HANDS.index("left")], "left", self.open_closures["left"]),
+            ],
+            axis=1,
+        )
+        # a hand that closes mid-step (a hook) is where the demo's was relative to the object from then on
+        k_close = closing_sample(palm, closures, sides)
+        settle = SETTLE_FRACTION if k_close >= n - 1 else max(SETTLE_FRACTION, 1.0 - k_close / (n - 1))
+        hinged = T_delta is not None and anchor in self.hinges
         self.kin.forward(q_now)
         warped = {}  # side → (n, 4, 4) warped palm path at the demo's frames
         for s in sides:
@@ -516,11 +611,16 @@ class OkamiExpert:
                 palm[s] = H @ self.grasp_G[s]
             if self.strategy.keeps_robot_palm_orientation:
                 palm[s][:, :3, :3] = S[:3, :3]
+            alpha = warp_weights(len(palm[s]), settle_fraction=settle)
+            if hinged:  # the whole path moves with the object and its part (it is swung about the hinge)
+                assert T_delta is not None
+                on = self._on_object(i, anchor, palm[s], T_delta)
+                warped[s] = warp_trajectory(on, S, np.eye(4), alpha=alpha, T_world_end=on[-1])
+                continue
             if T_delta is None:  # in-hand: the demo's motion from here on, relative to where the hand is
                 end = S @ np.linalg.inv(palm[s][0]) @ palm[s][-1]
             else:  # the demo's end pose, moved with the anchor object
                 end = T_delta @ palm[s][-1]
-            alpha = warp_weights(len(palm[s]), settle_fraction=SETTLE_FRACTION)
             warped[s] = warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end)
         # reachability of the step's end, from the retargeted posture and from where the arm is
         miss = self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now))
@@ -540,13 +640,6 @@ class OkamiExpert:
         warped = {s: _resample_poses(warped[s], at) for s in sides}
         if letting_go:
             self.grasp_G.clear()
-        closures = np.concatenate(
-            [
-                inspire_closures(KP[:, skeleton.HANDS.index("right")], "right", self.open_closures["right"]),
-                inspire_closures(KP[:, skeleton.HANDS.index("left")], "left", self.open_closures["left"]),
-            ],
-            axis=1,
-        )
         return _StepRun(i, sides, warped, _resample(q_ret, at), _resample(closures, at), anchor, warp)
 
 

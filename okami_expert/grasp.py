@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from okami_expert.hand_retarget import hand_frame, inspire_closures
+from okami_expert.hand_retarget import FINGERS_INSPIRE_ORDER, K, hand_frame, inspire_closures
+from okami_expert.kinematics import CLOSURE_GRID
 from okami_expert.registration import vertical_axis
 
 HUMAN_TO_ROBOT_PALM_M = np.array([-0.019, 0.002, 0.0])
@@ -69,3 +70,45 @@ def grasp_palm_offset(
     off = HUMAN_TO_ROBOT_PALM_M.copy()
     off[0] = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, R[:, 0]) - INSPIRE_GRASP_ALONG_M
     return off * float(np.mean(inspire_closures(kp, side, open_closures)[:4]))
+
+
+HAND_WRAP_SPAN_M: float = 0.15
+"""The widest an object may be across (horizontally) for a hand to wrap it whole: the Inspire's curled
+fingers enclose ≈ 10 cm. A hand closing on anything wider (a laptop's lid, a cabinet, a bag's handle)
+holds a part of it (:func:`hook_palm_offset`)."""
+
+
+def fits_in_hand(cloud_m: np.ndarray) -> bool:
+    """Whether an object, from its (N, 3) world cloud (m), is narrow enough to be wrapped whole
+    (:data:`HAND_WRAP_SPAN_M`): its horizontal extent along its widest direction (5th–95th percentile,
+    so a stray point does not count)."""
+    xy = np.asarray(cloud_m, dtype=np.float64)[:, :2]
+    xy = xy - xy.mean(axis=0)
+    _, _, Vt = np.linalg.svd(xy, full_matrices=False)
+    s = xy @ Vt[0]
+    lo, hi = np.percentile(s, [5, 95])
+    return bool(hi - lo <= HAND_WRAP_SPAN_M)
+
+
+def bearing_point(kp: np.ndarray) -> np.ndarray:
+    """(…, 3) where a hooked hand bears on an edge, from (…, 21, 3) keypoints: the centroid of the four
+    fingers' distal joints."""
+    return np.asarray(kp)[..., [K[f"{f}_3"] for f in FINGERS_INSPIRE_ORDER], :].mean(axis=-2)
+
+
+def hook_palm_offset(
+    kp: np.ndarray, side: str, distal_in_palm_m: np.ndarray, open_closures: np.ndarray | None = None
+) -> np.ndarray:
+    """(3,) the hand-frame offset from the human's palm centre to the robot's for a hand curled round a
+    part of an object too wide to wrap (an edge it hooks, a handle): the robot's distal finger joints, at
+    the hand's closure, land on the human's, which bear on the edge. (The wrap offset,
+    :data:`HUMAN_TO_ROBOT_PALM_M`, is a bottle's and puts the Inspire's longer fingers short of an edge.)
+    ``kp``: (21, 3) keypoints of the ``side`` hand; ``distal_in_palm_m`` (len(CLOSURE_GRID), 3): the
+    Inspire's distal-joint centroid in its palm frame per closure
+    (:func:`~okami_expert.kinematics.distal_in_palm`); ``open_closures`` as in :func:`robot_palm_offset`."""
+    kp = np.asarray(kp, dtype=np.float64)
+    R, c = hand_frame(kp, side)
+    human = R.T @ (bearing_point(kp) - c)
+    closure = float(np.mean(inspire_closures(kp, side, open_closures)[:4]))
+    robot = np.array([np.interp(closure, CLOSURE_GRID, distal_in_palm_m[:, k]) for k in range(3)])
+    return human - robot

@@ -29,6 +29,9 @@ from okami_envs.geometry import hand_frame, palm_normal, quat_to_mat
 
 ARM_JOINTS: tuple[str, ...] = tuple(gr1.RIGHT_ARM_JOINTS) + tuple(gr1.LEFT_ARM_JOINTS)
 FINGER_BASE_SITES = ("index_proximal", "middle_proximal", "ring_proximal", "pinky_proximal")
+FINGER_DISTAL_SITES = ("index_distal", "middle_distal", "ring_distal", "pinky_distal")
+CLOSURE_GRID: np.ndarray = np.linspace(0.0, 1.0, 11)
+"""The finger closures (0 open … 1 closed, the action's scale) :func:`distal_in_palm` tabulates."""
 
 
 def _se3(R: np.ndarray, p: np.ndarray) -> pin.SE3:
@@ -147,3 +150,30 @@ class ArmKinematics:
     @property
     def upper(self) -> np.ndarray:
         return self.model.upperPositionLimit.copy()
+
+
+def distal_in_palm(m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_GRID) -> np.ndarray:
+    """(len(closures), 3) the centroid of the ``side`` Inspire hand's four distal finger sites (its distal
+    finger joints) in the ``{side}_palm`` frame (m), with the four fingers at each closure (0 open … 1
+    closed, mapped onto the finger actuators' ranges as the action is) and the thumb open: where a curled
+    hand's fingers bear on an edge they hook over."""
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    kin = ArmKinematics.from_mujoco(m, d)
+    T = kin.fk(kin.q_from_qpos(d.qpos), f"{side}_palm")
+    drives = [
+        a
+        for a in range(m.nu)
+        if m.actuator(a).name.startswith(f"gripper0_{side}_") and "thumb" not in m.actuator(a).name
+    ]
+    if len(drives) != 8:
+        raise ValueError(f"expected 8 {side} finger actuators (4 fingers × 2), found {len(drives)}")
+    adr = np.array([m.jnt_qposadr[m.actuator_trnid[a, 0]] for a in drives])
+    lo, hi = m.actuator_ctrlrange[drives, 0], m.actuator_ctrlrange[drives, 1]
+    sites = [m.site(f"gripper0_{side}_site_{side[0]}_{n}").id for n in FINGER_DISTAL_SITES]
+    out = np.empty((len(closures), 3))
+    for i, c in enumerate(np.asarray(closures, dtype=np.float64)):
+        d.qpos[adr] = lo + c * (hi - lo)
+        mujoco.mj_kinematics(m, d)
+        out[i] = T[:3, :3].T @ (d.site_xpos[sites].mean(axis=0) - T[:3, 3])
+    return out

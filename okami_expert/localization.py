@@ -22,6 +22,7 @@ import mujoco
 import numpy as np
 
 from okami_expert.appearance import Appearance
+from okami_expert.articulation import Hinge, register_hinged
 from okami_expert.plan import Plan, PlanError
 from okami_expert.point_clouds import backproject, clean_cloud
 from okami_expert.registration import register
@@ -110,6 +111,20 @@ class GroundTruthLocaliser:
         self.last_fitness[name] = fit
         return T
 
+    def delta_hinged(
+        self, name: str, static_m: np.ndarray, moving_m: np.ndarray, hinge: Hinge
+    ) -> tuple[np.ndarray, float]:
+        """``T_Δ`` of an object with a hinged part, and the part's turn from the demo's (rad, about ``hinge``):
+        :func:`~okami_expert.articulation.register_hinged` of the plan's static and moving parts."""
+        if len(static_m) + len(moving_m) < MIN_POINTS:
+            raise NotVisible(f"the plan's cloud of {name!r} has {len(static_m) + len(moving_m)} points")
+        now = self.rendered_cloud(name)
+        if len(now) < MIN_POINTS:
+            raise NotVisible(f"{name!r} is hidden from the demo's viewpoint ({len(now)} points)")
+        T, turn, fit = register_hinged(static_m, moving_m, now, hinge)
+        self.last_fitness[name] = fit
+        return T, turn
+
 
 class _HeadCameraLocaliser:
     """The head camera's cloud of an object registered to the plan's cloud of it; subclasses say where
@@ -144,6 +159,28 @@ class _HeadCameraLocaliser:
         self.last_fitness[name] = fit
         self._last[name] = T
         return T
+
+    def delta_hinged(
+        self, name: str, static_m: np.ndarray, moving_m: np.ndarray, hinge: Hinge
+    ) -> tuple[np.ndarray, float]:
+        """As :meth:`delta`, for an object with a hinged part: also the part's turn from the demo's (rad,
+        about ``hinge``; :func:`~okami_expert.articulation.register_hinged`)."""
+        test = self.observed_cloud(name)
+        if len(test) < MIN_POINTS:
+            raise NotVisible(f"{name!r} is not visible to the head camera ({len(test)} points)")
+        if len(static_m) + len(moving_m) < MIN_POINTS:
+            raise NotVisible(f"the plan's cloud of {name!r} has {len(static_m) + len(moving_m)} points")
+        prev = self._last.get(name)
+        T, turn, fit = register_hinged(
+            static_m,
+            moving_m,
+            test,
+            hinge,
+            around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])),
+        )
+        self.last_fitness[name] = fit
+        self._last[name] = T
+        return T, turn
 
 
 class OracleMaskLocaliser(_HeadCameraLocaliser):

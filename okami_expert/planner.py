@@ -53,6 +53,10 @@ REST_OVER_NOISE: float = 1.5
 SCENE_LABELS: tuple[str, ...] = ("background", "table", "person", "human", "robot", "floor", "wall")
 """Instance names that are never task objects."""
 PERSON_LABELS: tuple[str, ...] = ("person", "human")
+STATIC_MIN_SHARE: float = 0.1
+"""A step's object keeps its static part in the plan (``*_static_start``) when at least this share of
+its points never moved: a cabinet's drawer is 17% of it, a laptop's base 18% of the laptop with its lid
+open; a carried bottle keeps ≤ 5% (points hidden until it left)."""
 
 
 class MasksMissing(ValueError):
@@ -321,8 +325,10 @@ class Planner:
             "target_cloud_end": clouds.get(target, s.end).astype(np.float32),
             "reference_cloud_start": (clouds.get(ref, s.start) if ref else none).astype(np.float32),
             "reference_cloud_end": (clouds.get(ref, s.end) if ref else none).astype(np.float32),
-            "target_static_start": clouds.static_part(target, s.start).astype(np.float32),
-            "reference_static_start": (clouds.static_part(ref, s.start) if ref else none).astype(np.float32),
+            "target_static_start": clouds.static_part(target, s.start, min_share=STATIC_MIN_SHARE).astype(np.float32),
+            "reference_static_start": (
+                clouds.static_part(ref, s.start, min_share=STATIC_MIN_SHARE) if ref else none
+            ).astype(np.float32),
             "joints_T_world": motion.joints[s.start : s.end + 1].astype(np.float32),
             "hand_keypoints": motion.keypoints[s.start : s.end + 1].astype(np.float32),
         }

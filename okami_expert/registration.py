@@ -39,14 +39,14 @@ def _pick(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.
     return T, score
 
 
-def _yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:
+def yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:
     """Yaw hypotheses: the full circle, or ``n_yaw`` around a previous estimate."""
     if around is None:
         return np.linspace(0.0, 2 * np.pi, n_yaw, endpoint=False)
     return around + np.linspace(-window_rad, window_rad, 5)
 
 
-def _icp_yaw(
+def icp_yaw(
     source_m: np.ndarray,
     target_m: np.ndarray,
     T0: np.ndarray,
@@ -83,7 +83,7 @@ def _fit_translation(
     tree: cKDTree | None = None,
 ) -> tuple[np.ndarray, float]:
     """The translation for rotation ``R`` that brings ``source`` onto ``target`` (nearest neighbours within
-    2 × ``max_corr_m``, three rounds from ``t0``): (4, 4) and the score of :func:`_icp_yaw`."""
+    2 × ``max_corr_m``, three rounds from ``t0``): (4, 4) and the score of :func:`icp_yaw`."""
     tree = cKDTree(target_m) if tree is None else tree
     moved = source_m @ R.T
     t = np.asarray(t0, dtype=np.float64).copy()
@@ -121,11 +121,11 @@ def register_yaw(
     if mutual is None:
         mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
     cands: list[tuple[float, np.ndarray]] = []
-    for th in _yaw_inits(n_yaw, around_yaw):
+    for th in yaw_inits(n_yaw, around_yaw):
         T0 = np.eye(4)
         T0[:3, :3] = yaw_matrix(th)
         T0[:3, 3] = ct - yaw_matrix(th) @ cs
-        T, score = _icp_yaw(source_m, target_m, T0, max_corr_m, iters, tree)
+        T, score = icp_yaw(source_m, target_m, T0, max_corr_m, iters, tree)
         if mutual is not None:
             T, score = mutual.refine(T, max_corr_m=max_corr_m)
         cands.append((score, T))
@@ -202,7 +202,7 @@ class _MutualView:
             seen_s, seen_t = self.seen(T)
             if seen_s.sum() < self.min_points or seen_t.sum() < self.min_points:
                 return T, -1.0
-            T, _ = _icp_yaw(self.src[seen_s], self.tgt[seen_t], T, max_corr_m, 30)
+            T, _ = icp_yaw(self.src[seen_s], self.tgt[seen_t], T, max_corr_m, 30)
         seen_s, seen_t = self.seen(T)
         if seen_s.sum() < self.min_points or seen_t.sum() < self.min_points:
             return T, -1.0

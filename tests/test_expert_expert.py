@@ -119,3 +119,36 @@ def test_fingers_close_where_the_demo_closed_them_when_the_hand_then_moves_close
     palm, closures = _step_profile(15, 0.12)
     closures[:, 6:10], closures[:, :4] = closures[:, :4].copy(), 0.0
     assert closing_sample({"left": palm["right"]}, closures, ("left",)) == 15
+
+
+def test_the_laptops_lid_is_found_hinged_where_it_is(plans, performed):
+    """The plan's hand hooks the lid and swings it shut: the hinge fitted to its bearing point's arc lies
+    on the laptop's true hinge axis; nothing in the salt and drawer demos is hinged."""
+    from okami_expert.expert import demo_open_closures, plan_hinges
+
+    plan = plans("laptop")
+    hinges = plan_hinges(plan, demo_open_closures(plan))
+    assert list(hinges) == ["laptop"]
+    h = hinges["laptop"]
+    scene = performed("laptop", 1, 0).scene
+    pivot, axis = scene.task.hinge(scene.data)
+    d = h.pivot_m - pivot
+    assert np.linalg.norm(d - (d @ axis) * axis) < 0.03, d
+    assert np.degrees(np.arccos(abs(h.axis @ axis))) < 5.0
+    assert 80.0 < np.degrees(h.sweep_rad) < 125.0
+    for task in ("salt", "drawer"):
+        p = plans(task)
+        assert plan_hinges(p, demo_open_closures(p)) == {}
+
+
+@pytest.mark.slow
+def test_okami_closes_the_laptop_from_the_lids_found_turn(plans):
+    """Ground truth, a layout whose lid starts 5° further open than the demo's: OKAMI hooks it and swings it
+    shut."""
+    import okami_envs
+
+    env = okami_envs.make_env("laptop", obs_type="state")
+    expert = OkamiExpert(plans("laptop"), env, localisation="ground-truth")
+    e = _episode(env, expert, seed=5003)
+    env.close()
+    assert e.outcome is Outcome.SUCCESS, (e.final_info["lid_angle_deg"], e.reason)

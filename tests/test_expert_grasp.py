@@ -75,3 +75,31 @@ def test_palm_offsets_calibrated_to_the_demos_open_hand():
     grasp = robot_palm_offset(np.stack([relaxed, power]), "right", demo_open)
     assert np.linalg.norm(grasp) > 0.5 * np.linalg.norm(raw), (grasp, raw)
     assert np.mean(inspire_closures(power, "right", demo_open)[:4]) > 0.5
+
+
+def test_a_hooked_hand_puts_the_inspires_distal_joints_on_the_persons(drawer_env):
+    """The wrap offset (a bottle's) leaves a hooking Inspire's curled fingers short of the edge the
+    person's fingers hook; the hook offset lands its distal joints on the person's."""
+    from okami_expert.grasp import bearing_point, hook_palm_offset, robot_palm_offset
+    from okami_expert.kinematics import CLOSURE_GRID, distal_in_palm
+
+    table = distal_in_palm(drawer_env.unwrapped.model, "right")
+    for height_m in (1.58, 1.90):
+        kp = _power_grasp_keypoints(height_m, "hook")
+        R, c = hand_frame(kp, "right")
+        closure = float(np.mean(inspire_closures(kp, "right")[:4]))
+        robot_distal = np.array([np.interp(closure, CLOSURE_GRID, table[:, k]) for k in range(3)])
+
+        human = bearing_point(kp)
+        hook = c + R @ (hook_palm_offset(kp, "right", table) + robot_distal)
+        wrap = c + R @ (robot_palm_offset(kp, "right") + robot_distal)
+        assert np.linalg.norm(hook - human) < 1e-9
+        assert np.linalg.norm(wrap - human) > 0.015
+
+
+def test_what_fits_in_the_hand():
+    from okami_expert.grasp import fits_in_hand
+
+    bottle = _cylinder_side(np.array([0.1, -0.2]), 0.025, (1.0, 1.12), np.array([-0.5, 0.0]))
+    lid = np.array([[x, y, 1.1] for x in np.linspace(-0.2, -0.19, 3) for y in np.linspace(-0.15, 0.15, 31)])
+    assert fits_in_hand(bottle) and not fits_in_hand(lid)

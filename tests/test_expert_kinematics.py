@@ -49,3 +49,32 @@ def test_fk_matches_mujoco(drawer_env):
             np.testing.assert_allclose(palm[:3, 0], f, atol=1e-6)
             assert np.linalg.norm(palm[:3, 3] - wrist) < 0.1
     assert worst_p < 1e-6 and worst_R < 1e-6, (worst_p, worst_R)
+
+
+def test_distal_joints_per_closure_follow_the_fingers(drawer_env):
+    """The table of the Inspire's distal-joint centroid in its palm frame: straight fingers put it along
+    the fingers, closing draws it back and curls it towards the palm's side; and at any arm pose, the palm frame and the
+    table give where MuJoCo puts the distal sites."""
+    from okami_expert.kinematics import CLOSURE_GRID, FINGER_DISTAL_SITES, distal_in_palm
+
+    m = drawer_env.unwrapped.model
+    for side in ("right", "left"):
+        table = distal_in_palm(m, side)
+        assert table.shape == (len(CLOSURE_GRID), 3)
+        assert table[0, 0] > 0.04 and abs(table[0, 1]) < 0.01
+        assert np.all(np.diff(table[:, 0]) < 0) and np.all(np.diff(table[:9, 1]) > 0) and table[-1, 1] > 0.025
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    kin = ArmKinematics.from_mujoco(m, d)
+    table = distal_in_palm(m, "right")
+    q = np.random.default_rng(1).uniform(kin.lower, kin.upper)
+    d.qpos[kin.qpos_adr] = q
+    drives = [
+        a for a in range(m.nu) if m.actuator(a).name.startswith("gripper0_right_") and "thumb" not in m.actuator(a).name
+    ]
+    for a in drives:
+        d.qpos[m.jnt_qposadr[m.actuator_trnid[a, 0]]] = 0.6 * m.actuator_ctrlrange[a, 1]
+    mujoco.mj_kinematics(m, d)
+    T = kin.fk(q, "right_palm")
+    got = np.mean([d.site(f"gripper0_right_site_r_{n}").xpos for n in FINGER_DISTAL_SITES], axis=0)
+    np.testing.assert_allclose(got, T[:3, :3] @ table[6] + T[:3, 3], atol=1e-6)

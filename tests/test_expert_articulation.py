@@ -1,0 +1,75 @@
+"""Hinged parts: the hinge from a held hand's arc, and registering an object over its part's turn."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from okami_envs.geometry import rotation_about, yaw_matrix
+from okami_expert.articulation import Hinge, fit_circle, fit_hinge, register_hinged
+
+PIVOT_M = np.array([-0.15, 0.05, 1.02])
+AXIS = np.array([0.0, 1.0, 0.0])
+
+
+def _arc(start_deg: float, end_deg: float, n: int, radius_m: float = 0.2, noise_m: float = 0.0) -> np.ndarray:
+    """(n, 3) points on a circle about the y axis through ``PIVOT_M`` (x–z plane), optionally jittered."""
+    a = np.deg2rad(np.linspace(start_deg, end_deg, n))
+    p = PIVOT_M + radius_m * np.stack([np.cos(a), np.zeros(n), np.sin(a)], axis=1)
+    return p + np.random.default_rng(0).normal(0.0, noise_m, p.shape)
+
+
+def test_fit_circle_recovers_an_exact_arc():
+    centre, normal, radius, rms = fit_circle(_arc(10.0, 80.0, 30))
+    np.testing.assert_allclose(centre, PIVOT_M, atol=1e-9)
+    np.testing.assert_allclose(abs(normal @ AXIS), 1.0, atol=1e-9)
+    assert abs(radius - 0.2) < 1e-9 and rms < 1e-9
+
+
+def test_a_held_arc_is_a_hinge_and_a_straight_pull_is_not():
+    pts = np.vstack([_arc(100.0, 100.0, 10), _arc(100.0, -3.0, 60, noise_m=0.003), _arc(-3.0, -3.0, 10)])
+    held = np.r_[np.zeros(10, bool), np.ones(60, bool), np.zeros(10, bool)]
+    h = fit_hinge(pts, step=1, held=held)
+    assert h is not None and h.step == 1
+    d = h.pivot_m - PIVOT_M
+    assert np.linalg.norm(d - (d @ h.axis) * h.axis) < 0.01  # the pivot lies on the true axis
+    assert np.degrees(np.arccos(abs(h.axis @ AXIS))) < 3.0
+    assert abs(np.degrees(h.sweep_rad) - 103.0) < 4.0
+    # the sweep is positive about the signed axis; progress is 0 until the hand holds, 1 at the end
+    M = h.rotation(h.sweep_rad)
+    np.testing.assert_allclose(M[:3, :3] @ (pts[10] - h.pivot_m) + h.pivot_m, pts[69], atol=0.02)
+    assert np.all(h.progress[:10] == 0.0) and np.all(np.diff(h.progress) >= 0.0) and h.progress[-1] == 1.0
+    np.testing.assert_array_equal(h.step_progress(0, 5), 0.0)
+    np.testing.assert_array_equal(h.step_progress(2, 5), 1.0)
+    line = PIVOT_M + np.linspace(0.0, 0.2, 40)[:, None] * np.array([1.0, 0.0, 0.0])
+    assert fit_hinge(line, 0, np.ones(40, bool)) is None  # a drawer's pull
+    assert fit_hinge(_arc(40.0, 50.0, 40), 0, np.ones(40, bool)) is None  # too small a turn
+    assert fit_hinge(pts, 0, np.zeros(len(pts), bool)) is None  # never held
+
+
+def _laptop(lid_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """A laptop-like cloud (base slab's top and front, lid plate at ``lid_deg`` from closed, hinge at
+    ``PIVOT_M`` along y): (static, moving) points, 1 cm spacing."""
+    u, v = np.meshgrid(np.arange(0.0, 0.18, 0.01), np.arange(-0.14, 0.14, 0.01))
+    top = np.stack([PIVOT_M[0] + u.ravel(), PIVOT_M[1] + v.ravel(), np.full(u.size, PIVOT_M[2])], axis=1)
+    h, w = np.meshgrid(np.arange(-0.02, 0.0, 0.005), np.arange(-0.14, 0.14, 0.01))
+    front = np.stack([np.full(h.size, PIVOT_M[0] + 0.18), PIVOT_M[1] + w.ravel(), PIVOT_M[2] + h.ravel()], axis=1)
+    lid_closed = top + np.array([0.0, 0.0, 0.01])
+    R = rotation_about(-AXIS, np.deg2rad(lid_deg))  # opening turns the lid up about the hinge
+    lid = (lid_closed - PIVOT_M) @ R.T + PIVOT_M
+    return np.vstack([top[u.ravel() > 0.1], front]), lid
+
+
+def test_register_hinged_finds_the_pose_and_the_lids_turn():
+    static, moving = _laptop(100.0)
+    hinge = Hinge(PIVOT_M, AXIS, np.deg2rad(100.0), 1, np.linspace(0.0, 1.0, 5))  # closing turns +
+    T_true = np.eye(4)
+    T_true[:3, :3] = yaw_matrix(np.deg2rad(15.0))
+    T_true[:3, 3] = [0.08, -0.05, 0.0]
+    T_true[:3, 3] += PIVOT_M - T_true[:3, :3] @ PIVOT_M
+    s_test, m_test = _laptop(110.0)  # opened 10° further: turned by -10° about the closing axis
+    test = np.vstack([s_test, m_test]) @ T_true[:3, :3].T + T_true[:3, 3]
+    T, turn, fit = register_hinged(static, moving, test, hinge)
+    assert abs(np.degrees(turn) + 10.0) <= 2.5, np.degrees(turn)
+    corner = PIVOT_M + np.array([0.18, 0.14, 0.0])
+    assert np.linalg.norm(T[:3, :3] @ corner + T[:3, 3] - (T_true[:3, :3] @ corner + T_true[:3, 3])) < 0.015
+    assert fit > 0.9
