@@ -146,6 +146,11 @@ def demo_open_closures(plan: Plan) -> dict[str, np.ndarray]:
     return {side: open_hand_closures(kps[:, skeleton.HANDS.index(side)], side) for side in skeleton.HANDS}
 
 
+REFIT_SHARE: float = 0.85
+"""A hinged object registered again at a later step keeps its earlier pose and turn when the new fit
+scores under this share of the earlier one: the hand that is about to take the part now hides it (under
+vision a laptop's re-fit fell from 0.99 to 0.67 and put the closing pose 23 cm off)."""
+
 STATIC_REGISTER_SHARE: float = 0.5
 """An object is registered by its static part alone when that is at least this share of its cloud (a
 cabinet without its drawer); a smaller static part (a laptop's base under its open lid) would slide
@@ -308,8 +313,8 @@ class OkamiExpert:
         self.localiser = self._localiser(self.plan)
         self.grasp_G: dict[str, np.ndarray] = {}
         self._deltas: dict[str, tuple[np.ndarray, np.ndarray | None]] = {}
-        self._turns: dict[str, float] = {}
-        """A hinged object's part's turn from the demo's (rad), as last localised."""
+        self._turns: dict[str, tuple[float, float]] = {}
+        """A hinged object's part's turn from the demo's (rad) and the fit it was found with, as last localised."""
         self.log: list[dict[str, Any]] = []
 
     def _localiser(self, plan: Plan):
@@ -344,7 +349,7 @@ class OkamiExpert:
         later step anchored on an object that stands still until then (a push's end, beyond the reach:
         a cabinet on the left, demonstrated with the right hand). When neither reaches everything, the
         plan that gets further starts, and the episode ends at the step it cannot reach."""
-        Localised = tuple[dict[str, tuple[np.ndarray, np.ndarray | None]], dict[str, float]]
+        Localised = tuple[dict[str, tuple[np.ndarray, np.ndarray | None]], dict[str, tuple[float, float]]]
         tries: list[tuple[int, str, Plan, _StepRun | None, Localised]] = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
@@ -520,7 +525,7 @@ class OkamiExpert:
         the part where it is and leaves it where the demo did (a lid closed onto its base)."""
         if name not in self.hinges or name not in self._turns:
             return T_delta @ X
-        h, turn = self.hinges[name], self._turns[name]
+        h, turn = self.hinges[name], self._turns[name][0]
         prog = h.step_progress(i, len(X))
         return np.stack([T_delta @ h.rotation(turn * (1.0 - p)) @ x for p, x in zip(prog, X, strict=True)])
 
@@ -535,7 +540,7 @@ class OkamiExpert:
         forward by the object's own motion since then (read from the simulator with ground truth; not
         at all otherwise). An object with a hinged part (:attr:`hinges`) is registered from ``parts``
         (its static and moving points, :func:`hinged_parts`) over the part's turn too, kept in
-        ``_turns``."""
+        ``_turns``; registered again later, a fit under ``REFIT_SHARE`` of its last one is not taken."""
         if reuse and name in self._deltas:
             T, pose_then = self._deltas[name]
             if pose_then is not None:
@@ -546,7 +551,11 @@ class OkamiExpert:
                 T = now @ np.linalg.inv(pose_then) @ T
             return T
         if name in self.hinges and parts is not None:
-            T, self._turns[name] = self.localiser.delta_hinged(name, parts[0], parts[1], self.hinges[name])
+            T, turn = self.localiser.delta_hinged(name, parts[0], parts[1], self.hinges[name])
+            fit = float(self.localiser.last_fitness.get(name, 1.0))
+            if name in self._turns and name in self._deltas and fit < REFIT_SHARE * self._turns[name][1]:
+                return self._deltas[name][0]  # a worse view (the hand now hides the part) keeps the last fit
+            self._turns[name] = (turn, fit)
         else:
             T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
         self._deltas[name] = (T, self.env.object_pose(name) if self.localisation == "ground-truth" else None)
@@ -622,8 +631,10 @@ class OkamiExpert:
             else:  # the demo's end pose, moved with the anchor object
                 end = T_delta @ palm[s][-1]
             warped[s] = warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end)
-        # reachability of the step's end, from the retargeted posture and from where the arm is
-        miss = self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now))
+        # reachability of the step's end, from the retargeted posture, from where the arm is and from the
+        # ready posture (the start the plan's choice checked it from: a step it found reachable is not
+        # refused for an IK local minimum from the other two)
+        miss = self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now, self.ik.q_ready))
         if miss > UNREACHABLE_M:
             raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {miss:.3f} m")
         # the human's timing, slowed where the arm following the warped path would outrun its joint speed
