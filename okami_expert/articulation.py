@@ -38,14 +38,13 @@ FINE_CORR_M: float = 0.02
 class Hinge:
     """A hinge a demo's hand turned a part about: ``pivot_m`` (3,) a point on its axis and ``axis`` (3,)
     its unit direction, in the demo's world frame, the axis signed so that the demo's turn is positive;
-    ``sweep_rad`` that turn; ``step`` the plan step that made it; ``progress`` (the step's frames,) the
-    share of the turn done by each of its frames (0 until the hand takes hold, 1 at the end)."""
+    ``sweep_rad`` that turn; ``progress``: for each plan step the hold spans, (its frames,) the share of
+    the turn done by each frame (0 until the hand takes hold, 1 at the end)."""
 
     pivot_m: np.ndarray
     axis: np.ndarray
     sweep_rad: float
-    step: int
-    progress: np.ndarray
+    progress: dict[int, np.ndarray]
 
     def rotation(self, angle_rad: float) -> np.ndarray:
         """(4, 4) the part's motion (world) when turned by ``angle_rad`` about the hinge."""
@@ -56,12 +55,10 @@ class Hinge:
 
     def step_progress(self, i: int, n_frames: int) -> np.ndarray:
         """(n_frames,) the share of the demo's turn done at each frame of plan step ``i``: 0 before the
-        swinging step, its own profile during it, 1 after."""
-        if i < self.step:
-            return np.zeros(n_frames)
-        if i > self.step:
-            return np.ones(n_frames)
-        return np.asarray(self.progress, dtype=np.float64)
+        hold, its own profile during it, 1 after."""
+        if i in self.progress:
+            return np.asarray(self.progress[i], dtype=np.float64)
+        return np.zeros(n_frames) if i < min(self.progress) else np.ones(n_frames)
 
 
 def fit_circle(points_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, float]:
@@ -82,10 +79,11 @@ def fit_circle(points_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, float, flo
     return centre, n, r, float(np.sqrt(np.mean(d_plane**2 + d_ring**2)))
 
 
-def fit_hinge(points_m: np.ndarray, step: int, held: np.ndarray) -> Hinge | None:
-    """The hinge a part turned about, from the (n, 3) path of the point where a hand bears on it over a
-    plan step's frames and the (n,) mask of frames the hand holds it; None when the held path is not an
-    arc of a hinged swing (:data:`MIN_SWEEP_RAD`, :data:`MAX_HINGE_RADIUS_M`, :data:`MAX_ARC_RESIDUAL_M`)."""
+def fit_hinge(points_m: np.ndarray, held: np.ndarray, steps: list[tuple[int, int]]) -> Hinge | None:
+    """The hinge a part turned about, from the (n, 3) path of the point where a hand bears on it over
+    consecutive plan steps — ``steps``: (step index, its frame count), in order, n frames in all — and
+    the (n,) mask of frames the hand holds it; None when the held path is not an arc of a hinged swing
+    (:data:`MIN_SWEEP_RAD`, :data:`MAX_HINGE_RADIUS_M`, :data:`MAX_ARC_RESIDUAL_M`)."""
     held = np.asarray(held, dtype=bool)
     P = np.asarray(points_m, dtype=np.float64)[held]
     if len(P) < 5:
@@ -107,7 +105,9 @@ def fit_hinge(points_m: np.ndarray, step: int, held: np.ndarray) -> Hinge | None
     first = int(np.argmax(held))
     progress[held] = np.clip((ang - ang[0]) / sweep, 0.0, 1.0)
     progress[first:] = np.maximum.accumulate(progress[first:])  # a part a hand has turned stays turned
-    return Hinge(pivot_m=centre, axis=n, sweep_rad=sweep, step=step, progress=progress)
+    cuts = np.cumsum([0] + [k for _, k in steps])
+    by_step = {i: progress[a:b] for (i, _), a, b in zip(steps, cuts[:-1], cuts[1:], strict=True)}
+    return Hinge(pivot_m=centre, axis=n, sweep_rad=sweep, progress=by_step)
 
 
 def _turned(static_m: np.ndarray, moving_m: np.ndarray, hinge: Hinge, angle_rad: float) -> np.ndarray:

@@ -158,19 +158,31 @@ over the parts that moved."""
 
 
 def plan_hinges(plan: Plan, open_closures: dict[str, np.ndarray]) -> dict[str, Hinge]:
-    """The hinged parts the plan's hands turn, by object: for the first step in which a hand holds
+    """The hinged parts the plan's hands turn, by object: from the first step in which a hand holds
     (closure above ``HELD_CLOSURE``) a part of a target too wide to wrap
-    (:func:`~okami_expert.grasp.fits_in_hand`), the hinge its bearing point's path is an arc about
-    (:func:`~okami_expert.articulation.fit_hinge`). ``open_closures``: per side, as :func:`demo_open_closures`."""
+    (:func:`~okami_expert.grasp.fits_in_hand`), over the following steps on the same target that the hand
+    starts still holding (the planner may cut a swing in two), the hinge its bearing point's path is an
+    arc about (:func:`~okami_expert.articulation.fit_hinge`). ``open_closures``: per side, as
+    :func:`demo_open_closures`."""
     out: dict[str, Hinge] = {}
-    for i, step in enumerate(plan.steps):
+    steps = plan.steps
+    for i, step in enumerate(steps):
         name, cloud = step.target_object, step.arrays["target_cloud_start"]
         if name in out or len(cloud) < MIN_POINTS or fits_in_hand(cloud):
             continue
         for s in SIDES if step.moving_arm == "both" else (step.moving_arm,):
-            kps = step.arrays["hand_keypoints"][:, skeleton.HANDS.index(s)].astype(np.float64)
-            held = inspire_closures(kps, s, open_closures[s])[:, :4].mean(axis=1) > HELD_CLOSURE
-            hinge = fit_hinge(bearing_point(kps), i, held)
+            j = skeleton.HANDS.index(s)
+            span: list[tuple[int, int]] = []
+            pts, held = [], []
+            for k in range(i, len(steps)):
+                kps = steps[k].arrays["hand_keypoints"][:, j].astype(np.float64)
+                h = inspire_closures(kps, s, open_closures[s])[:, :4].mean(axis=1) > HELD_CLOSURE
+                if k > i and (steps[k].target_object != name or not h[0]):
+                    break
+                span.append((k, len(kps)))
+                pts.append(bearing_point(kps))
+                held.append(h)
+            hinge = fit_hinge(np.concatenate(pts), np.concatenate(held), span)
             if hinge is not None:
                 out[name] = hinge
                 break
@@ -313,8 +325,9 @@ class OkamiExpert:
         self.localiser = self._localiser(self.plan)
         self.grasp_G: dict[str, np.ndarray] = {}
         self._deltas: dict[str, tuple[np.ndarray, np.ndarray | None]] = {}
-        self._turns: dict[str, tuple[float, float]] = {}
-        """A hinged object's part's turn from the demo's (rad) and the fit it was found with, as last localised."""
+        self._turns: dict[str, tuple[float, float, float]] = {}
+        """A hinged object's part's turn from the demo's (rad), the fit it was found with and the share of
+        the demo's turn done at the step it was found in, as last localised."""
         self.log: list[dict[str, Any]] = []
 
     def _localiser(self, plan: Plan):
@@ -349,7 +362,7 @@ class OkamiExpert:
         later step anchored on an object that stands still until then (a push's end, beyond the reach:
         a cabinet on the left, demonstrated with the right hand). When neither reaches everything, the
         plan that gets further starts, and the episode ends at the step it cannot reach."""
-        Localised = tuple[dict[str, tuple[np.ndarray, np.ndarray | None]], dict[str, tuple[float, float]]]
+        Localised = tuple[dict[str, tuple[np.ndarray, np.ndarray | None]], dict[str, tuple[float, float, float]]]
         tries: list[tuple[int, str, Plan, _StepRun | None, Localised]] = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
@@ -387,7 +400,7 @@ class OkamiExpert:
                 break  # from here on the hand holds something: its ends follow the grasp, not known yet
             name, role, cloud = self._anchor(step)
             try:
-                T_delta = self._delta(name, cloud, reuse=True, parts=hinged_parts(step, role))
+                T_delta = self._delta(name, cloud, reuse=True, parts=hinged_parts(step, role), at_step=i)
             except (NotVisible, _GraspFailed):
                 return None
             demo_ends = {
@@ -521,13 +534,14 @@ class OkamiExpert:
     def _on_object(self, i: int, name: str, X: np.ndarray, T_delta: np.ndarray) -> np.ndarray:
         """(n, 4, 4) step ``i``'s demo palm path ``X`` moved with its anchor object ``name`` as localised
         (``T_Δ``). For an object with a hinged part the path is first turned about the demo's hinge by
-        the part's turn from the demo, less the share of the demo's own turn done by then: the hand meets
-        the part where it is and leaves it where the demo did (a lid closed onto its base)."""
+        the part's turn from the demo (found when the demo had done a share ``p0`` of its own turn), times
+        the share of the demo's turn still to come: the hand meets the part where it is and leaves it
+        where the demo did (a lid closed onto its base)."""
         if name not in self.hinges or name not in self._turns:
             return T_delta @ X
-        h, turn = self.hinges[name], self._turns[name][0]
-        prog = h.step_progress(i, len(X))
-        return np.stack([T_delta @ h.rotation(turn * (1.0 - p)) @ x for p, x in zip(prog, X, strict=True)])
+        h, (turn, _, p0) = self.hinges[name], self._turns[name]
+        left = np.clip((1.0 - h.step_progress(i, len(X))) / max(1.0 - p0, 1e-6), 0.0, 1.0)
+        return np.stack([T_delta @ h.rotation(turn * a) @ x for a, x in zip(left, X, strict=True)])
 
     def _delta(
         self,
@@ -535,12 +549,14 @@ class OkamiExpert:
         cloud: np.ndarray,
         reuse: bool = False,
         parts: tuple[np.ndarray, np.ndarray] | None = None,
+        at_step: int = 0,
     ) -> np.ndarray:
         """``T_Δ`` of ``name``, localised now — or, with ``reuse``, the last one found for it, carried
         forward by the object's own motion since then (read from the simulator with ground truth; not
         at all otherwise). An object with a hinged part (:attr:`hinges`) is registered from ``parts``
-        (its static and moving points, :func:`hinged_parts`) over the part's turn too, kept in
-        ``_turns``; registered again later, a fit under ``REFIT_SHARE`` of its last one is not taken."""
+        (its static and moving points at plan step ``at_step``'s start, :func:`hinged_parts`) over the
+        part's turn too, kept in ``_turns``; registered again later, a fit under ``REFIT_SHARE`` of its
+        last one, or none at all (the hand hides it), keeps the last one."""
         if reuse and name in self._deltas:
             T, pose_then = self._deltas[name]
             if pose_then is not None:
@@ -551,11 +567,17 @@ class OkamiExpert:
                 T = now @ np.linalg.inv(pose_then) @ T
             return T
         if name in self.hinges and parts is not None:
-            T, turn = self.localiser.delta_hinged(name, parts[0], parts[1], self.hinges[name])
+            seen_before = name in self._turns and name in self._deltas
+            try:
+                T, turn = self.localiser.delta_hinged(name, parts[0], parts[1], self.hinges[name])
+            except NotVisible:
+                if seen_before:
+                    return self._deltas[name][0]
+                raise
             fit = float(self.localiser.last_fitness.get(name, 1.0))
-            if name in self._turns and name in self._deltas and fit < REFIT_SHARE * self._turns[name][1]:
+            if seen_before and fit < REFIT_SHARE * self._turns[name][1]:
                 return self._deltas[name][0]  # a worse view (the hand now hides the part) keeps the last fit
-            self._turns[name] = (turn, fit)
+            self._turns[name] = (turn, fit, float(self.hinges[name].step_progress(at_step, 1)[0]))
         else:
             T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
         self._deltas[name] = (T, self.env.object_pose(name) if self.localisation == "ground-truth" else None)
@@ -583,7 +605,7 @@ class OkamiExpert:
         elif letting_go:
             anchor, warp, T_delta = step.target_object, "in-hand", None  # the object is where the hand let it go
         else:
-            T_delta = self._delta(anchor, cloud, parts=hinged_parts(step, warp))
+            T_delta = self._delta(anchor, cloud, parts=hinged_parts(step, warp), at_step=i)
         assert self.q_cmd is not None, "a step begins from the first act(), which sets q_cmd"
         q_now = self.q_cmd.copy()
         # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention

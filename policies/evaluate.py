@@ -131,7 +131,15 @@ def evaluate(
                     frames.append(env.render())
 
             e = rollout(env, policy, seed + ep, on_step=keep)
-            rows.append({"seed": e.seed, "success": e.success, "outcome": e.outcome.name.lower(), "steps": e.steps})
+            rows.append(
+                {
+                    "seed": e.seed,
+                    "success": e.success,
+                    "outcome": e.outcome.name.lower(),
+                    "steps": e.steps,
+                    "final": e.metrics(),
+                }
+            )
             if frames and video_dir is not None:
                 from okami_envs.video import write_mp4
 

@@ -28,8 +28,8 @@ def test_fit_circle_recovers_an_exact_arc():
 def test_a_held_arc_is_a_hinge_and_a_straight_pull_is_not():
     pts = np.vstack([_arc(100.0, 100.0, 10), _arc(100.0, -3.0, 60, noise_m=0.003), _arc(-3.0, -3.0, 10)])
     held = np.r_[np.zeros(10, bool), np.ones(60, bool), np.zeros(10, bool)]
-    h = fit_hinge(pts, step=1, held=held)
-    assert h is not None and h.step == 1
+    h = fit_hinge(pts, held, [(1, 30), (2, 50)])  # a hold the planner cut into two steps
+    assert h is not None and sorted(h.progress) == [1, 2]
     d = h.pivot_m - PIVOT_M
     assert np.linalg.norm(d - (d @ h.axis) * h.axis) < 0.01  # the pivot lies on the true axis
     assert np.degrees(np.arccos(abs(h.axis @ AXIS))) < 3.0
@@ -37,13 +37,15 @@ def test_a_held_arc_is_a_hinge_and_a_straight_pull_is_not():
     # the sweep is positive about the signed axis; progress is 0 until the hand holds, 1 at the end
     M = h.rotation(h.sweep_rad)
     np.testing.assert_allclose(M[:3, :3] @ (pts[10] - h.pivot_m) + h.pivot_m, pts[69], atol=0.02)
-    assert np.all(h.progress[:10] == 0.0) and np.all(np.diff(h.progress) >= 0.0) and h.progress[-1] == 1.0
+    prog = np.concatenate([h.progress[1], h.progress[2]])
+    assert len(h.progress[1]) == 30 and np.all(prog[:10] == 0.0) and np.all(np.diff(prog) >= 0.0)
+    assert prog[-1] == 1.0 and 0.0 < prog[29] < 1.0
     np.testing.assert_array_equal(h.step_progress(0, 5), 0.0)
-    np.testing.assert_array_equal(h.step_progress(2, 5), 1.0)
+    np.testing.assert_array_equal(h.step_progress(3, 5), 1.0)
     line = PIVOT_M + np.linspace(0.0, 0.2, 40)[:, None] * np.array([1.0, 0.0, 0.0])
-    assert fit_hinge(line, 0, np.ones(40, bool)) is None  # a drawer's pull
-    assert fit_hinge(_arc(40.0, 50.0, 40), 0, np.ones(40, bool)) is None  # too small a turn
-    assert fit_hinge(pts, 0, np.zeros(len(pts), bool)) is None  # never held
+    assert fit_hinge(line, np.ones(40, bool), [(0, 40)]) is None  # a drawer's pull
+    assert fit_hinge(_arc(40.0, 50.0, 40), np.ones(40, bool), [(0, 40)]) is None  # too small a turn
+    assert fit_hinge(pts, np.zeros(len(pts), bool), [(0, len(pts))]) is None  # never held
 
 
 def _laptop(lid_deg: float) -> tuple[np.ndarray, np.ndarray]:
@@ -61,7 +63,7 @@ def _laptop(lid_deg: float) -> tuple[np.ndarray, np.ndarray]:
 
 def test_register_hinged_finds_the_pose_and_the_lids_turn():
     static, moving = _laptop(100.0)
-    hinge = Hinge(PIVOT_M, AXIS, np.deg2rad(100.0), 1, np.linspace(0.0, 1.0, 5))  # closing turns +
+    hinge = Hinge(PIVOT_M, AXIS, np.deg2rad(100.0), {1: np.linspace(0.0, 1.0, 5)})  # closing turns +
     T_true = np.eye(4)
     T_true[:3, :3] = yaw_matrix(np.deg2rad(15.0))
     T_true[:3, 3] = [0.08, -0.05, 0.0]

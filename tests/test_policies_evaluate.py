@@ -24,6 +24,7 @@ def test_one_episode_on_a_held_out_layout(trained_tiny, tmp_path, capsys):
     assert doc["policy_type"] == "act_dinov2" and len(doc["episodes"]) == 1
     assert doc["episodes"][0]["seed"] == 2, "the first seed after the training dataset's (0-1)"
     assert doc["episodes"][0]["outcome"] in ("success", "time_limit")
+    assert "drawer_open_m" in doc["episodes"][0]["final"], "each episode keeps the task's final metrics"
     assert "95% CI" in capsys.readouterr().out
 
 
