@@ -400,7 +400,8 @@ class OkamiExpert:
                 break  # from here on the hand holds something: its ends follow the grasp, not known yet
             name, role, cloud = self._anchor(step)
             try:
-                T_delta = self._delta(name, cloud, reuse=True, parts=hinged_parts(step, role), at_step=i)
+                parts = hinged_parts(step, role) if name in self.hinges else None
+                T_delta = self._delta(name, cloud, reuse=True, parts=parts, at_step=i)
             except (NotVisible, _GraspFailed):
                 return None
             demo_ends = {
@@ -605,7 +606,8 @@ class OkamiExpert:
         elif letting_go:
             anchor, warp, T_delta = step.target_object, "in-hand", None  # the object is where the hand let it go
         else:
-            T_delta = self._delta(anchor, cloud, parts=hinged_parts(step, warp), at_step=i)
+            parts = hinged_parts(step, warp) if anchor in self.hinges else None
+            T_delta = self._delta(anchor, cloud, parts=parts, at_step=i)
         assert self.q_cmd is not None, "a step begins from the first act(), which sets q_cmd"
         q_now = self.q_cmd.copy()
         # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention

@@ -98,12 +98,18 @@ class GroundTruthLocaliser:
         )  # MuJoCo pixels are square: fx = fy, as in the demo
         return clean_cloud(pts, voxel_m=0.004)
 
-    def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
-        if len(demo_cloud_m) < MIN_POINTS:
-            raise NotVisible(f"the plan's cloud of {name!r} has {len(demo_cloud_m)} points")
+    def _now(self, name: str, n_plan_points: int) -> np.ndarray:
+        """The object's cloud now (:meth:`rendered_cloud`); NotVisible when it, or the plan's cloud of
+        ``n_plan_points``, is too small to register."""
+        if n_plan_points < MIN_POINTS:
+            raise NotVisible(f"the plan's cloud of {name!r} has {n_plan_points} points")
         now = self.rendered_cloud(name)
         if len(now) < MIN_POINTS:
             raise NotVisible(f"{name!r} is hidden from the demo's viewpoint ({len(now)} points)")
+        return now
+
+    def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
+        now = self._now(name, len(demo_cloud_m))
         # one viewpoint for both clouds: every surface is seen by both, so hypotheses are scored on whole
         # clouds (scored on mutually seen surfaces, a cabinet turned 90° hides half of itself and fits
         # the rest better than the true pose fits a view that includes a drawer opened differently)
@@ -116,11 +122,7 @@ class GroundTruthLocaliser:
     ) -> tuple[np.ndarray, float]:
         """``T_Δ`` of an object with a hinged part, and the part's turn from the demo's (rad, about ``hinge``):
         :func:`~okami_expert.articulation.register_hinged` of the plan's static and moving parts."""
-        if len(static_m) + len(moving_m) < MIN_POINTS:
-            raise NotVisible(f"the plan's cloud of {name!r} has {len(static_m) + len(moving_m)} points")
-        now = self.rendered_cloud(name)
-        if len(now) < MIN_POINTS:
-            raise NotVisible(f"{name!r} is hidden from the demo's viewpoint ({len(now)} points)")
+        now = self._now(name, len(static_m) + len(moving_m))
         T, turn, fit = register_hinged(static_m, moving_m, now, hinge)
         self.last_fitness[name] = fit
         return T, turn
@@ -142,17 +144,27 @@ class _HeadCameraLocaliser:
     def observed_cloud(self, name: str) -> np.ndarray:
         raise NotImplementedError
 
-    def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
+    def _now(self, name: str, n_plan_points: int) -> np.ndarray:
+        """The object's head-camera cloud now (:meth:`observed_cloud`); NotVisible when it, or the plan's
+        cloud of ``n_plan_points``, is too small to register."""
         test = self.observed_cloud(name)
         if len(test) < MIN_POINTS:
             raise NotVisible(f"{name!r} is not visible to the head camera ({len(test)} points)")
-        if len(demo_cloud_m) < MIN_POINTS:
-            raise NotVisible(f"the plan's cloud of {name!r} has {len(demo_cloud_m)} points")
+        if n_plan_points < MIN_POINTS:
+            raise NotVisible(f"the plan's cloud of {name!r} has {n_plan_points} points")
+        return test
+
+    def _last_yaw(self, name: str) -> float | None:
+        """The yaw (rad) of ``name``'s last ``T_Δ``, to search near; None before the first."""
         prev = self._last.get(name)
+        return None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0]))
+
+    def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
+        test = self._now(name, len(demo_cloud_m))
         T, fit, _ = register(
             demo_cloud_m,
             test,
-            around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])),
+            around_yaw=self._last_yaw(name),
             source_eye_m=self.demo_eye_m,
             target_eye_m=self.env.camera_params().T_world_camera[:3, 3],
         )
@@ -165,19 +177,8 @@ class _HeadCameraLocaliser:
     ) -> tuple[np.ndarray, float]:
         """As :meth:`delta`, for an object with a hinged part: also the part's turn from the demo's (rad,
         about ``hinge``; :func:`~okami_expert.articulation.register_hinged`)."""
-        test = self.observed_cloud(name)
-        if len(test) < MIN_POINTS:
-            raise NotVisible(f"{name!r} is not visible to the head camera ({len(test)} points)")
-        if len(static_m) + len(moving_m) < MIN_POINTS:
-            raise NotVisible(f"the plan's cloud of {name!r} has {len(static_m) + len(moving_m)} points")
-        prev = self._last.get(name)
-        T, turn, fit = register_hinged(
-            static_m,
-            moving_m,
-            test,
-            hinge,
-            around_yaw=None if prev is None else float(np.arctan2(prev[1, 0], prev[0, 0])),
-        )
+        test = self._now(name, len(static_m) + len(moving_m))
+        T, turn, fit = register_hinged(static_m, moving_m, test, hinge, around_yaw=self._last_yaw(name))
         self.last_fitness[name] = fit
         self._last[name] = T
         return T, turn
