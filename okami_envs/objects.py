@@ -19,6 +19,7 @@ BOX = mujoco.mjtGeom.mjGEOM_BOX
 CYL = mujoco.mjtGeom.mjGEOM_CYLINDER
 SPHERE = mujoco.mjtGeom.mjGEOM_SPHERE
 CAPSULE = mujoco.mjtGeom.mjGEOM_CAPSULE
+ELLIPSOID = mujoco.mjtGeom.mjGEOM_ELLIPSOID
 
 Rgba = tuple[float, float, float, float]
 
@@ -333,6 +334,99 @@ def add_laptop(
     return body
 
 
+@dataclass(frozen=True)
+class ToySize:
+    length_m: float = 0.13  # nose to tail
+    mass_kg: float = 0.06
+
+
+PLUSH = {"friction": [1.5, 0.02, 0.001], "condim": 4}
+"""Contact of a plush toy: grippy (friction 1.5 with torsional friction, as the bottle's shell). MuJoCo's
+default contact softness: a softer toy (a 30 ms time constant, a 4 mm impedance ramp) let the Inspire's
+light thumb links go unstable when they pressed it on the table."""
+
+
+def add_plush_toy(spec: mujoco.MjSpec, name: str, size: ToySize, rgba: Rgba, accent_rgba: Rgba) -> mujoco.MjsBody:
+    """A plush puppy lying on its belly, on a free joint: a compound of ellipsoids, capsules and spheres
+    (body, head, snout, floppy ears, four stubby legs, tail); its nose points along local +x. All proportions
+    are fractions of ``size.length_m``: it is 0.46 of it across (legs) and 0.5 of it high (ears)."""
+    s = size.length_m
+    body = spec.worldbody.add_body(name=name)
+    body.add_freejoint(name=f"{name}_joint")
+
+    def geom(part: str, gtype: mujoco.mjtGeom, gsize: list[float], colour: Rgba, **kw) -> None:
+        body.add_geom(name=f"{name}_{part}", type=gtype, size=[v * s for v in gsize], rgba=list(colour), **PLUSH, **kw)
+
+    geom("body", ELLIPSOID, [0.34, 0.22, 0.2], rgba, pos=[0, 0, 0.21 * s])
+    geom("head", SPHERE, [0.19, 0, 0], rgba, pos=[0.38 * s, 0, 0.3 * s])
+    geom("snout", ELLIPSOID, [0.09, 0.1, 0.075], accent_rgba, pos=[0.56 * s, 0, 0.26 * s])
+    geom("tail", SPHERE, [0.07, 0, 0], accent_rgba, pos=[-0.36 * s, 0, 0.28 * s])
+    for k, side in ((1, "left"), (-1, "right")):
+        geom(f"{side}_ear", ELLIPSOID, [0.06, 0.05, 0.13], accent_rgba, pos=[0.36 * s, k * 0.17 * s, 0.3 * s])
+        for end, x in (("front", 0.2), ("back", -0.2)):
+            geom(
+                f"{side}_{end}_leg",
+                CAPSULE,
+                [0.08, 0, 0],
+                rgba,
+                fromto=[x * s, k * 0.1 * s, 0.08 * s, (x + 0.12) * s, k * 0.15 * s, 0.08 * s],
+            )
+    _set_mass(body, size.mass_kg)
+    return body
+
+
+@dataclass(frozen=True)
+class BasketSize:
+    depth_m: float = 0.18  # along its x (towards the robot when placed facing it)
+    width_m: float = 0.26  # along its y
+    height_m: float = 0.08
+    wall_m: float = 0.008
+
+
+def add_basket(
+    spec: mujoco.MjSpec, name: str, size: BasketSize, rgba: Rgba, rim_rgba: Rgba, mass_kg: float = 0.5
+) -> mujoco.MjsBody:
+    """An open rectangular basket on a free joint: a floor, four walls and a rim band along their tops."""
+    d, w, h, t = size.depth_m / 2, size.width_m / 2, size.height_m, size.wall_m
+    body = spec.worldbody.add_body(name=name)
+    body.add_freejoint(name=f"{name}_joint")
+    body.add_geom(name=f"{name}_floor", type=BOX, size=[d, w, t / 2], pos=[0, 0, t / 2], rgba=list(rgba))
+    for s, side in ((1, "front"), (-1, "back")):
+        body.add_geom(
+            name=f"{name}_{side}", type=BOX, size=[t / 2, w, h / 2], pos=[s * (d - t / 2), 0, h / 2], rgba=list(rgba)
+        )
+        body.add_geom(
+            name=f"{name}_{side}_rim",
+            type=BOX,
+            size=[t / 2 + 0.002, w, 0.008],
+            pos=[s * (d - t / 2), 0, h - 0.008],
+            rgba=list(rim_rgba),
+            contype=0,
+            conaffinity=0,
+            density=0.0,
+        )
+    for s, side in ((1, "left"), (-1, "right")):
+        body.add_geom(
+            name=f"{name}_{side}",
+            type=BOX,
+            size=[d - t, t / 2, h / 2],
+            pos=[0, s * (w - t / 2), h / 2],
+            rgba=list(rgba),
+        )
+        body.add_geom(
+            name=f"{name}_{side}_rim",
+            type=BOX,
+            size=[d - t, t / 2 + 0.002, 0.008],
+            pos=[0, s * (w - t / 2), h - 0.008],
+            rgba=list(rim_rgba),
+            contype=0,
+            conaffinity=0,
+            density=0.0,
+        )
+    _set_mass(body, mass_kg)
+    return body
+
+
 def add_distractor(spec: mujoco.MjSpec, name: str, kind: str, half_extent_m: np.ndarray, rgba: Rgba) -> mujoco.MjsBody:
     """A clutter object on a free joint: ``kind`` in {'box', 'cylinder', 'sphere'}. ``half_extent_m`` is
     (hx, hy, hz); cylinders use hx as radius, spheres hx as radius."""
@@ -359,5 +453,13 @@ def _set_mass(body: mujoco.MjsBody, mass_kg: float) -> None:
             vol += 8 * g.size[0] * g.size[1] * g.size[2]
         elif g.type == CYL:
             vol += np.pi * g.size[0] ** 2 * 2 * g.size[1]
+        elif g.type == SPHERE:
+            vol += 4 / 3 * np.pi * g.size[0] ** 3
+        elif g.type == ELLIPSOID:
+            vol += 4 / 3 * np.pi * g.size[0] * g.size[1] * g.size[2]
+        elif g.type == CAPSULE:  # a half length from ``fromto`` where given (NaN-led when not)
+            ends = np.asarray(g.fromto, dtype=float)
+            half = 0.5 * np.linalg.norm(ends[3:] - ends[:3]) if np.all(np.isfinite(ends)) else g.size[1]
+            vol += np.pi * g.size[0] ** 2 * 2 * half + 4 / 3 * np.pi * g.size[0] ** 3
     for g in geoms:
         g.density = mass_kg / vol

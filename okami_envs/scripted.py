@@ -299,6 +299,44 @@ class SaltScript(WaypointScript):
         ]
 
 
+TOP_GRASP_AT_FN_M: tuple[float, float] = (0.145, 0.045)
+"""Where a lying toy's body axis sits in the hand for the power grasp from above: 14.5 cm along the fingers
+from the wrist (under the proximal finger joints, so the fingers curl round its far side and the opposed
+thumb meets its near side instead of landing on top), 4.5 cm out of the palm plane."""
+
+
+def toy_script(env, lift_m: float = 0.14) -> WaypointScript:
+    """Put the toy in the basket: from above, palm down, fingers across the toy's body (forward and inward),
+    a power grasp round its middle; lift it ``lift_m``, carry it over the basket's drop point,
+    open the hand there and take it up. The hand on the toy's side does it."""
+    from okami_envs.tasks.toy import across_toy
+
+    m, d = env.model, env.data
+    pts = env.task.interaction_points(m, d)
+    grasp, drop = pts["toy/grasp"], pts["basket/drop"]
+    side = env.task.interaction_sides(pts)["toy/grasp"]
+    hand = HandFrame(env, side)
+    fingers = across_toy(d.xmat[m.body("toy").id].reshape(3, 3), side)
+    up = np.array([0.0, 0.0, 1.0])
+    T = lambda p: hand.targets(p, fingers, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
+    lift = grasp + lift_m * up
+    carry = drop + np.array([0.0, 0.0, max(lift[2] - drop[2], 0.0)])
+    return WaypointScript(
+        side,
+        [
+            Segment(T(grasp + 0.12 * up), 30, POWER_PRESHAPE),
+            Segment(T(grasp + 0.03 * up), 15, POWER_PRESHAPE),
+            Segment(T(grasp), 15, POWER_PRESHAPE),
+            Segment(T(grasp), 25, POWER_GRASP),
+            Segment(T(lift), 25, POWER_GRASP),
+            Segment(T(carry), 30, POWER_GRASP),
+            Segment(T(drop), 20, POWER_GRASP),
+            Segment(T(drop), 15, POWER_PRESHAPE),
+            Segment(T(drop + 0.08 * up), 20, OPEN),
+        ],
+    )
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
@@ -312,6 +350,7 @@ class ScriptedPolicy:
         "drawer": drawer_script,
         "salt": SaltScript,
         "laptop": laptop_script,
+        "toy": toy_script,
     }
 
     def __init__(self, env) -> None:

@@ -34,6 +34,11 @@ def laptop_env():
 
 
 @pytest.fixture(scope="session")
+def toy_env():
+    yield from _env("toy", "state")
+
+
+@pytest.fixture(scope="session")
 def salt_rgbd():
     """RGB-D + segmentation observations at the default 224×224: for camera tests."""
     yield from _env("salt", "rgbd")
@@ -50,13 +55,18 @@ def laptop_rgbd():
 
 
 @pytest.fixture(scope="session")
-def envs(salt_env, drawer_env, laptop_env):
-    return {"salt": salt_env, "drawer": drawer_env, "laptop": laptop_env}
+def toy_rgbd():
+    yield from _env("toy", "rgbd")
 
 
 @pytest.fixture(scope="session")
-def rgbd_envs(salt_rgbd, drawer_rgbd, laptop_rgbd):
-    return {"salt": salt_rgbd, "drawer": drawer_rgbd, "laptop": laptop_rgbd}
+def envs(salt_env, drawer_env, laptop_env, toy_env):
+    return {"salt": salt_env, "drawer": drawer_env, "laptop": laptop_env, "toy": toy_env}
+
+
+@pytest.fixture(scope="session")
+def rgbd_envs(salt_rgbd, drawer_rgbd, laptop_rgbd, toy_rgbd):
+    return {"salt": salt_rgbd, "drawer": drawer_rgbd, "laptop": laptop_rgbd, "toy": toy_rgbd}
 
 
 @pytest.fixture(scope="session")

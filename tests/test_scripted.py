@@ -71,3 +71,20 @@ def test_scripted_pour_over_many_layouts():
     results = [_pour(env, seed)[1].success for seed in range(10)]
     env.close()
     assert sum(results) >= 6, results
+
+
+@pytest.mark.parametrize("seed", [0, 7])
+def test_a_grasp_from_above_puts_the_toy_in_the_basket(toy_env, seed):
+    env = toy_env
+    heights = []
+    e = rollout(env, ScriptedPolicy(env), seed, on_step=lambda t, obs, a, info: heights.append(info["toy_height_m"]))
+    assert max(heights) > 0.1, "the hand must hold the toy well off the table"
+    assert e.outcome is Outcome.SUCCESS and e.final_info["toy_in_basket_share"] > 0.5
+
+
+@pytest.mark.slow
+def test_scripted_toy_over_many_layouts():
+    env = okami_envs.make_env("toy", obs_type="state")
+    results = [rollout(env, ScriptedPolicy(env), seed).success for seed in range(100, 120)]
+    env.close()
+    assert sum(results) >= 14, results

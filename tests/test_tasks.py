@@ -10,6 +10,7 @@ from okami_envs import robot as gr1
 from okami_envs.tasks import drawer as drawer_task
 from okami_envs.tasks import laptop as laptop_task
 from okami_envs.tasks import salt as salt_task
+from okami_envs.tasks import toy as toy_task
 
 
 def test_drawer_success_both_ways(drawer_env):
@@ -141,3 +142,57 @@ def test_laptop_hook_point_swings_with_the_lid(laptop_env):
     front = env.data.xmat[env.model.body("laptop").id].reshape(3, 3)[:, 0]
     assert (pts["laptop/hook_closed"] - centre) @ front > env.task.params.size.depth_m - 0.03, "near the front edge"
     assert pts["laptop/hook"][2] > pts["laptop/hook_closed"][2] + 0.12
+
+
+def _put_toy(env, offset_m, yaw_rad=0.3, settle=25):
+    """Put the toy at ``offset_m`` from the basket's origin (world axes) and let it settle."""
+    from okami_envs import layout
+
+    layout.set_body_pose(env.model, env.data, "toy", env.object_pose("basket")[:3, 3] + offset_m, yaw_rad)
+    mujoco.mj_forward(env.model, env.data)
+    for _ in range(settle):
+        env.step(gr1.READY_ACTION)
+    return env._info()
+
+
+def test_toy_success_both_ways(toy_env):
+    env = toy_env
+    _, info = env.reset(seed=0)
+    assert not info["is_success"] and info["toy_in_basket_share"] == 0.0 and info["toy_height_m"] < 0.005
+    info = _put_toy(env, np.array([0.0, 0.0, 0.02]))  # dropped in the middle: rests on the floor, inside
+    assert info["is_success"] and info["toy_in_basket_share"] > 0.95
+    env.reset(seed=0)
+    b = env.task.params.basket
+    info = _put_toy(env, np.array([0.0, 0.0, b.height_m + 0.02]), settle=0)  # hanging just above the rim: out
+    assert not info["is_success"] and info["toy_in_basket_share"] == 0.0
+    env.reset(seed=0)
+    info = _put_toy(env, np.array([0.0, b.width_m / 2 + 0.08, 0.0]))  # on the table beside it
+    assert not info["is_success"] and info["toy_in_basket_share"] == 0.0
+
+
+def test_toy_sample_points_fill_the_toy_and_only_the_toy(toy_env):
+    """The scored points lie inside the toy's geoms, spread over its whole length (nose to tail), none
+    outside its bounding box."""
+    env = toy_env
+    env.reset(seed=3)
+    pts = env.task.toy_points(env.data)
+    assert pts.shape == (toy_task.N_SAMPLE_POINTS, 3)
+    R = env.object_pose("toy")[:3, :3]
+    local = (pts - env.object_pose("toy")[:3, 3]) @ R
+    length = env.task.params.toy.length_m
+    assert local[:, 0].min() < -0.3 * length and local[:, 0].max() > 0.5 * length  # tail to snout
+    assert local[:, 2].min() >= -0.002 and local[:, 2].max() < 0.55 * length
+    assert np.abs(local[:, 1]).max() < 0.25 * length
+
+
+@pytest.mark.parametrize(("side", "y_sign"), [("right", 1.0), ("left", -1.0)])
+def test_fingers_go_across_the_toy_forward_and_inward(side, y_sign):
+    """Across the toy's body, the way that points forward and towards the midline; square across it when
+    that is within the allowed skew, else turned by at most the skew."""
+    R_along_x = np.eye(3)  # the toy's nose along world +x: across is ±y
+    f = toy_task.across_toy(R_along_x, side)
+    skew = toy_task.MAX_SKEW_RAD  # square across is 90° from forward: turned by the skew towards 45°
+    np.testing.assert_allclose(f, [np.sin(skew), y_sign * np.cos(skew), 0.0], atol=1e-9)
+    yaw = np.deg2rad(-45.0) * y_sign  # nose forward-outward: square across it is 45° inward
+    Rz = np.array([[np.cos(yaw), -np.sin(yaw), 0], [np.sin(yaw), np.cos(yaw), 0], [0, 0, 1]])
+    np.testing.assert_allclose(toy_task.across_toy(Rz, side), [np.sqrt(0.5), y_sign * np.sqrt(0.5), 0.0], atol=1e-9)
