@@ -387,15 +387,25 @@ class Planner:
         return near >= max(1, int(np.ceil(self.cfg.in_hand_share * len(frames))))
 
     def _end_relation(self, target, start, end, clouds, obj_names) -> str | None:
-        """The object the target is related to (contact or over) at ``end`` and was not at ``start``: the
-        closest such."""
+        """The object the target is related to (contact, over or inside) at ``end`` and was not at ``start``:
+        the closest such. An object that has not moved since frame 0 (less than ``moved_of_part`` of its
+        points, as for movers) is seen there too: the fuller of that view and the frame's own stands for it
+        (an arm reaching over a basket hides half of it)."""
         best, best_gap = None, np.inf
         for n in obj_names:
             if n == target:
                 continue
-            r_end = relation(clouds.get(target, end), clouds.get(n, end))
+
+            def ref_at(t: int, n: str = n) -> np.ndarray:
+                now = clouds.get(n, t)
+                if not clouds.moved_share(n, 0, t, self.cfg.moved_m) < self.cfg.moved_of_part:  # NaN: unseen
+                    return now
+                first = clouds.get(n, 0)
+                return first if len(first) > len(now) else now
+
+            r_end = relation(clouds.get(target, end), ref_at(end))
             if r_end.related and r_end.gap_m < best_gap:
-                r_start = relation(clouds.get(target, start), clouds.get(n, start))
+                r_start = relation(clouds.get(target, start), ref_at(start))
                 if not (r_start.contact and r_end.contact):  # a support it stood on all along is no reference
                     best, best_gap = n, r_end.gap_m
         return best
