@@ -49,6 +49,7 @@ from okami_expert.kinematics import ArmKinematics, distal_in_palm
 from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
 from okami_expert.plan import Plan, PlanStep, mirror_plan
+from okami_expert.registration import least_turn_along_axes, long_axis, vertical_axis
 from okami_expert.retarget import human_arm_targets
 from okami_expert.scene_segmentation import ObjectSegmenter
 from okami_expert.sim_env import SimEnv
@@ -66,6 +67,12 @@ MOVE_CLOSED_M: float = 0.05
 """Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
 MAX_GRASP_TILT_DEG: float = 30.0
+MIDDLE_SHARE: float = 0.25
+"""A hand closes on an elongated object across its middle when its palm, projected on the object's long
+axis, lies within this share of the object's length of its centre (:meth:`OkamiExpert._middle_grasp`)."""
+MIDDLE_GRASP_SKEW_RAD: float = np.deg2rad(35.0)
+"""How far from the demo's angle to an elongated object's long axis a hand wrapping its middle may hold
+it: the scripted toy grasp takes a 6 cm body at up to 35° from square."""
 """With ground-truth localisation, an object the hand was to take that tipped further than this ends the episode."""
 HELD_CLOSURE: float = 0.5
 """A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
@@ -584,6 +591,45 @@ class OkamiExpert:
         self._deltas[name] = (T, self.env.object_pose(name) if self.localisation == "ground-truth" else None)
         return T
 
+    def _middle_grasp(
+        self,
+        step: PlanStep,
+        anchor: str,
+        cloud: np.ndarray,
+        palm: dict[str, np.ndarray],
+        sides: tuple[str, ...],
+        KP: np.ndarray,
+        T_delta: np.ndarray | None,
+    ) -> np.ndarray | None:
+        """``T_Δ`` for a reach whose hand closes across the middle of an elongated object it wraps (a toy
+        lying on its belly, a bar): the centroids matched and the hand turned the least that keeps it within
+        ``MIDDLE_GRASP_SKEW_RAD`` of the demo's angle to the object's long axis, either way round
+        (:func:`~okami_expert.registration.least_turn_along_axes`): a half-turn leaves that grasp the same
+        while a small partial cloud's registration may flip the object end for end, and the least turn
+        keeps the palm's orientation in the arm's reach. Any other step's ``T_Δ`` as it is."""
+        now = getattr(self.localiser, "last_cloud", {}).get(anchor)
+        if step.segment_type != "reach" or T_delta is None or anchor in self.hinges or now is None:
+            return T_delta
+        s = sides[0]
+        if _mean_closure(KP[-1, skeleton.HANDS.index(s)], s, self.open_closures[s]) <= HELD_CLOSURE:
+            return T_delta
+        demo = np.asarray(cloud, dtype=np.float64)
+        # a bottle's side seen from one camera is an elongated arc, but it has no long axis to turn by
+        wrapped_bar = len(demo) > 0 and fits_in_hand(demo) and vertical_axis(demo) is None
+        axis = long_axis(demo) if wrapped_bar else None
+        if axis is None:
+            return T_delta
+        yaw, length = axis
+        along = float((palm[s][-1][:2, 3] - demo[:, :2].mean(axis=0)) @ np.array([np.cos(yaw), np.sin(yaw)]))
+        if abs(along) > MIDDLE_SHARE * length:
+            return T_delta
+        turned = least_turn_along_axes(demo, now, MIDDLE_GRASP_SKEW_RAD)
+        if turned is None:
+            return T_delta
+        T = turned[0]
+        self._deltas[anchor] = (T, self._deltas[anchor][1])
+        return T
+
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:
         """The object the step's warp follows, which warp, and the plan's cloud of it to localise with."""
         if step.segment_type == "manipulation" and step.reference_object:
@@ -626,6 +672,7 @@ class OkamiExpert:
             ],
             axis=1,
         )
+        T_delta = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta)
         # a hand that closes mid-step (a hook) is where the demo's was relative to the object from then on
         k_close = closing_sample(palm, closures, sides)
         settle = SETTLE_FRACTION if k_close >= n - 1 else max(SETTLE_FRACTION, 1.0 - k_close / (n - 1))

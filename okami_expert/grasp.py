@@ -36,10 +36,23 @@ def robot_palm_offset(kp: np.ndarray, side: str, open_closures: np.ndarray | Non
 
 
 INSPIRE_GRASP_ALONG_M: float = 0.012
-"""Where the Inspire hand holds a wrapped object firmly: its centre (a bottle's axis) this far along the
-fingers from the robot's palm centre (m): between where the palm offset ``HUMAN_TO_ROBOT_PALM_M``
-put the bottle for demonstrators 1 and 2, whose grasps both hold; demonstrator 3's big hand put it
-1–2 cm nearer the wrist, where the fingertips met it first and tipped it."""
+"""Where the Inspire hand, palm facing sideways, holds a wrapped object firmly: its centre (a standing
+bottle's axis) this far along the fingers from the robot's palm centre (m): between where the palm offset
+``HUMAN_TO_ROBOT_PALM_M`` put the bottle for demonstrators 1 and 2, whose grasps both hold; demonstrator
+3's big hand put it 1–2 cm nearer the wrist, where the fingertips met it first and tipped it."""
+INSPIRE_TOP_GRASP_ALONG_M: float = 0.06
+"""The same for the palm facing down onto an object lying on its support (a toy on its belly): under the
+proximal finger joints, so that the fingers curl round its far side and the opposed thumb meets its near
+side; nearer the palm the thumb lands on top of it and the closing fingers push it away (the scripted toy
+grasp: 18/20 layouts with the body's middle 6.1 cm along the fingers from the palm centre, none at 0.6 cm)."""
+
+
+def grasp_along_m(palm_normal: np.ndarray) -> float:
+    """Where along the fingers (m from the palm centre) the Inspire holds a wrapped object, for a palm
+    normal (world, unit): ``INSPIRE_GRASP_ALONG_M`` facing sideways, ``INSPIRE_TOP_GRASP_ALONG_M`` facing
+    down (normal's z ≤ -0.9), blended linearly from z = -0.5."""
+    w = float(np.clip((-float(palm_normal[2]) - 0.5) / 0.4, 0.0, 1.0))
+    return (1.0 - w) * INSPIRE_GRASP_ALONG_M + w * INSPIRE_TOP_GRASP_ALONG_M
 
 
 def object_centre_along(cloud_m: np.ndarray, origin_m: np.ndarray, axis: np.ndarray) -> float:
@@ -61,14 +74,22 @@ def grasp_palm_offset(
     kp: np.ndarray, side: str, object_cloud_m: np.ndarray, open_closures: np.ndarray | None = None
 ) -> np.ndarray:
     """(3,) the hand-frame offset from the human's palm centre to the robot's for a hand that closes on
-    an object: along the fingers, so that the object's centre (from its demo cloud, world frame, m)
-    lands ``INSPIRE_GRASP_ALONG_M`` along the robot's fingers, wherever the person held it (a big hand
+    an object: along the fingers' horizontal direction, so that the object's centre (from its demo cloud,
+    world frame, m) lands where the Inspire holds it (:func:`grasp_along_m`) along the robot's fingers,
+    wherever the person held it (a big hand
     holds a bottle near its heel, a small one near the finger bases); out of the palm and sideways,
     ``HUMAN_TO_ROBOT_PALM_M``; all scaled by the hand's closure, as in :func:`robot_palm_offset`.
     ``kp``: (21, 3) keypoints of the ``side`` hand at the grasp; ``open_closures`` as there."""
     R, c = hand_frame(np.asarray(kp, dtype=np.float64), side)
     off = HUMAN_TO_ROBOT_PALM_M.copy()
-    off[0] = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, R[:, 0]) - INSPIRE_GRASP_ALONG_M
+    # the slide along the fingers goes along their horizontal direction: the object rests on a horizontal
+    # support, and sliding a palm-down hand along fingers pitched up by 10° pushed it 1.5 cm into the object
+    f = R[:, 0].copy()
+    f[2] = 0.0
+    f = f / np.linalg.norm(f) if np.linalg.norm(f) > 1e-6 else R[:, 0]
+    slide_m = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, f) - grasp_along_m(R[:, 1])
+    off[0] = 0.0
+    off = off + R.T @ (slide_m * f)
     return off * float(np.mean(inspire_closures(kp, side, open_closures)[:4]))
 
 

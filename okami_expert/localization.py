@@ -66,6 +66,8 @@ class GroundTruthLocaliser:
         self.size = (int(demo_size_px[0]), int(demo_size_px[1]))
         self.camera = camera
         self.last_fitness: dict[str, float] = {}
+        self.last_cloud: dict[str, np.ndarray] = {}
+        """Each object's cloud (world, m) its last ``T_Δ`` was registered to."""
 
     def rendered_cloud(self, name: str) -> np.ndarray:
         """The object's cloud as the demo camera would see it now (the robot not drawn)."""
@@ -115,6 +117,7 @@ class GroundTruthLocaliser:
         # the rest better than the true pose fits a view that includes a drawer opened differently)
         T, fit, _ = register(demo_cloud_m, now)
         self.last_fitness[name] = fit
+        self.last_cloud[name] = now
         return T
 
     def delta_hinged(
@@ -139,6 +142,8 @@ class _HeadCameraLocaliser:
             None if demo_T_world_camera is None else np.asarray(demo_T_world_camera, dtype=np.float64)[:3, 3]
         )
         self.last_fitness: dict[str, float] = {}
+        self.last_cloud: dict[str, np.ndarray] = {}
+        """Each object's cloud (world, m) its last ``T_Δ`` was registered to."""
         self._last: dict[str, np.ndarray] = {}
 
     def observed_cloud(self, name: str) -> np.ndarray:
@@ -169,6 +174,7 @@ class _HeadCameraLocaliser:
             target_eye_m=self.env.camera_params().T_world_camera[:3, 3],
         )
         self.last_fitness[name] = fit
+        self.last_cloud[name] = test
         self._last[name] = T
         return T
 

@@ -54,8 +54,10 @@ def icp_yaw(
     iters: int,
     tree: cKDTree | None = None,
 ) -> tuple[np.ndarray, float]:
-    """Point-to-point ICP (open3d) from ``T0``, projected to translation + yaw; the result (4, 4) and its
-    score (share of source points within ``max_corr_m`` minus their normalised mean distance)."""
+    """Point-to-point ICP (open3d) from ``T0``, projected to translation + yaw about the source's centroid
+    (which stays where ICP put it: projected about the world origin, a degree of tilt ICP picked up on a
+    small cloud a metre away threw the translation off by decimetres); the result (4, 4) and its score
+    (share of source points within ``max_corr_m`` minus their normalised mean distance)."""
     src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source_m))
     tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target_m))
     tree = cKDTree(target_m) if tree is None else tree
@@ -63,15 +65,10 @@ def icp_yaw(
     res = o3d.pipelines.registration.registration_icp(
         src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit
     )
-    R = np.asarray(res.transformation)[:3, :3]
-    return _fit_translation(
-        source_m,
-        target_m,
-        yaw_matrix(np.arctan2(R[1, 0], R[0, 0])),
-        np.asarray(res.transformation)[:3, 3],
-        max_corr_m,
-        tree,
-    )
+    T_icp = np.asarray(res.transformation)
+    R_yaw = yaw_matrix(np.arctan2(T_icp[1, 0], T_icp[0, 0]))
+    c = np.asarray(source_m).mean(axis=0)
+    return _fit_translation(source_m, target_m, R_yaw, T_icp[:3, :3] @ c + T_icp[:3, 3] - R_yaw @ c, max_corr_m, tree)
 
 
 def _fit_translation(
@@ -350,3 +347,44 @@ def register(
     T[:2, 3] = a_tgt - a_src
     T[2, 3] = np.percentile(target_m[:, 2], 95) - np.percentile(source_m[:, 2], 95)
     return T, _fitness(source_m, T, tree), True
+
+
+ELONGATED_RATIO: float = 1.5
+"""A cloud is elongated when the spread (standard deviation) of its horizontal footprint along its long
+axis is at least this many times that across it (a lying toy seen whole or from a side: 1.8–2.2)."""
+
+
+def long_axis(cloud_m: np.ndarray) -> tuple[float, float] | None:
+    """The yaw (rad, modulo π) of an elongated cloud's long horizontal axis, and the cloud's length along
+    it (m, 5th–95th percentile); None when the footprint is not elongated (:data:`ELONGATED_RATIO`) or
+    the cloud has fewer than ``MIN_SIDE_POINTS`` points."""
+    xy = np.asarray(cloud_m, dtype=np.float64)[:, :2]
+    if len(xy) < MIN_SIDE_POINTS:
+        return None
+    xy = xy - xy.mean(axis=0)
+    _, sv, Vt = np.linalg.svd(xy, full_matrices=False)
+    if sv[0] < ELONGATED_RATIO * sv[1]:
+        return None
+    lo, hi = np.percentile(xy @ Vt[0], [5, 95])
+    return float(np.arctan2(Vt[0, 1], Vt[0, 0])), float(hi - lo)
+
+
+def least_turn_along_axes(
+    source_m: np.ndarray, target_m: np.ndarray, max_skew_rad: float = 0.0, max_corr_m: float = 0.02
+) -> tuple[np.ndarray, float] | None:
+    """An elongated ``source`` cloud onto an elongated ``target``: (4, 4) the translation + yaw taking
+    source's centroid onto target's, turned the least that leaves their long axes (:func:`long_axis`)
+    within ``max_skew_rad`` of aligned, either way round; and the full turn that would align them (rad,
+    |·| ≤ 90°). None when either cloud is not elongated. For a part held across its middle a half-turn
+    changes nothing (while a small cloud's registration may flip it end for end), and a hand wrapping it
+    holds it at a skew too."""
+    a_s, a_t = long_axis(source_m), long_axis(target_m)
+    if a_s is None or a_t is None:
+        return None
+    full = float(np.angle(np.exp(2j * (a_t[0] - a_s[0]))) / 2)  # modulo π, in (-π/2, π/2]
+    yaw = float(np.clip(0.0, full - max_skew_rad, full + max_skew_rad))
+    R = yaw_matrix(yaw)
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = np.asarray(target_m).mean(axis=0) - R @ np.asarray(source_m).mean(axis=0)
+    return T, full

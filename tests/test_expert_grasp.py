@@ -10,7 +10,14 @@ from okami_envs.human.demonstrator import REST_HAND, REST_WRIST_M
 from okami_envs.human.okami_release import hand_keypoints_from_joints
 from okami_envs.human.pose import HumanPoser
 from okami_envs.tasks import TASKS
-from okami_expert.grasp import INSPIRE_GRASP_ALONG_M, grasp_palm_offset, object_centre_along
+from okami_expert.grasp import (
+    HUMAN_TO_ROBOT_PALM_M,
+    INSPIRE_GRASP_ALONG_M,
+    INSPIRE_TOP_GRASP_ALONG_M,
+    grasp_along_m,
+    grasp_palm_offset,
+    object_centre_along,
+)
 from okami_expert.hand_retarget import hand_frame, inspire_closures
 
 
@@ -103,3 +110,41 @@ def test_what_fits_in_the_hand():
     bottle = _cylinder_side(np.array([0.1, -0.2]), 0.025, (1.0, 1.12), np.array([-0.5, 0.0]))
     lid = np.array([[x, y, 1.1] for x in np.linspace(-0.2, -0.19, 3) for y in np.linspace(-0.15, 0.15, 31)])
     assert fits_in_hand(bottle) and not fits_in_hand(lid)
+
+
+def test_a_palm_down_grasp_holds_the_object_under_the_finger_bases():
+    """Palm facing sideways: ``INSPIRE_GRASP_ALONG_M``; facing down: ``INSPIRE_TOP_GRASP_ALONG_M``; blended
+    between."""
+    assert grasp_along_m(np.array([0.0, 1.0, 0.0])) == INSPIRE_GRASP_ALONG_M
+    assert grasp_along_m(np.array([0.0, 0.0, -1.0])) == INSPIRE_TOP_GRASP_ALONG_M
+    mid = grasp_along_m(np.array([0.0, np.sqrt(1 - 0.7**2), -0.7]))
+    assert INSPIRE_GRASP_ALONG_M < mid < INSPIRE_TOP_GRASP_ALONG_M
+
+
+def test_a_grasp_slides_the_palm_level_along_pitched_fingers():
+    """A palm-down hand whose fingers pitch up 15°: the palm slides along the fingers' horizontal direction
+    to put the object where the Inspire holds it, keeping its height above the object."""
+    kp = _power_grasp_keypoints(1.75)
+    R0, c0 = hand_frame(kp, "right")
+    # turn the hand palm down (normal −z), fingers forward and pitched up 15°
+    pitch = np.deg2rad(15.0)
+    f = np.array([np.cos(pitch), 0.0, np.sin(pitch)])
+    n = np.array([np.sin(pitch), 0.0, -np.cos(pitch)])
+    R_target = np.stack([f, n, np.cross(f, n)], axis=1)
+    c = np.array([0.0, 0.0, 1.1])
+    kp_down = (kp - c0) @ (R_target @ R0.T).T + c
+    R, c1 = hand_frame(kp_down, "right")
+    lying = _box_cloud(c1 + np.array([0.03, 0.0, -0.045]), np.array([0.025, 0.06, 0.02]))
+    closure = float(np.mean(inspire_closures(kp_down, "right")[:4]))
+    shift = R @ grasp_palm_offset(kp_down, "right", lying)
+    assert abs(shift[2] - closure * (R @ np.array([0.0, HUMAN_TO_ROBOT_PALM_M[1], 0.0]))[2]) < 1e-9, "level slide"
+    robot_palm = c1 + shift
+    along = lying[:, 0].mean() - robot_palm[0]  # the object's middle ahead of the robot's palm, horizontally
+    np.testing.assert_allclose(
+        along, closure * grasp_along_m(n) + (1 - closure) * (lying[:, 0].mean() - c1[0]), atol=0.004
+    )
+
+
+def _box_cloud(centre: np.ndarray, half: np.ndarray, n: int = 600) -> np.ndarray:
+    rng = np.random.default_rng(0)
+    return centre + rng.uniform(-1, 1, (n, 3)) * half
