@@ -123,10 +123,26 @@ def evaluate(
     try:
         for ep in tqdm(range(episodes), desc=f"eval {task}", unit="episode", disable=not show_progress or None):
             frames: list[np.ndarray] = []
+            travel = {"right": 0.0, "left": 0.0}
+            last: list[np.ndarray] = []
 
             def keep(
-                t: int, obs: Any, action: np.ndarray, info: dict[str, Any], ep: int = ep, frames: list = frames
+                t: int,
+                obs: Any,
+                action: np.ndarray,
+                info: dict[str, Any],
+                ep: int = ep,
+                frames: list = frames,
+                travel: dict[str, float] = travel,
+                last: list[np.ndarray] = last,
             ) -> None:
+                if last:  # which arm the policy works with: its commanded joint path per arm
+                    step = np.abs(np.asarray(action, dtype=np.float64) - last[0])
+                    travel["right"] += float(step[:7].sum())
+                    travel["left"] += float(step[7:14].sum())
+                    last[0] = np.asarray(action, dtype=np.float64)
+                else:
+                    last.append(np.asarray(action, dtype=np.float64))
                 if video_dir is not None and ep < video_episodes and t % 2 == 0:
                     frames.append(env.render())
 
@@ -138,6 +154,7 @@ def evaluate(
                     "outcome": e.outcome.name.lower(),
                     "steps": e.steps,
                     "final": e.metrics(),
+                    "arm_travel_rad": {k: round(v, 3) for k, v in travel.items()},
                 }
             )
             if frames and video_dir is not None:

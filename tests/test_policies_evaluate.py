@@ -25,6 +25,8 @@ def test_one_episode_on_a_held_out_layout(trained_tiny, tmp_path, capsys):
     assert doc["episodes"][0]["seed"] == 2, "the first seed after the training dataset's (0-1)"
     assert doc["episodes"][0]["outcome"] in ("success", "time_limit")
     assert "drawer_open_m" in doc["episodes"][0]["final"], "each episode keeps the task's final metrics"
+    travel = doc["episodes"][0]["arm_travel_rad"]  # which arm the policy worked with
+    assert set(travel) == {"right", "left"} and min(travel.values()) >= 0.0 and max(travel.values()) > 0.0
     assert "95% CI" in capsys.readouterr().out
 
 
