@@ -135,3 +135,31 @@ def test_laptop_demo_hooks_the_lid_and_swings_it_shut(performed):
 @pytest.mark.parametrize("preset, seed", [(2, 0), (3, 0), (1, 1), (3, 3)])  # (2, 1) fails: see the README
 def test_laptop_demo_other_presets_and_layouts(performed, preset, seed):
     _check_laptop_demo(*_record(performed, "laptop", preset, seed))
+
+
+def _check_toy_demo(scene, script, demo, gt):
+    share = scene.task.in_basket_share(scene.data)
+    assert scene.task.success(scene.model, scene.data), f"only {share:.0%} of the toy in the basket"
+    steps = gt["steps"]
+    assert [s["segment"] for s in steps] == ["reach", "reach", "reach", "manipulation", "manipulation", "release"]
+    assert all(s["target"] == "toy" for s in steps) and [s["reference"] for s in steps[3:5]] == ["basket"] * 2
+    side = script[0].side
+    wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
+    for g, s in zip(script, steps, strict=True):
+        np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
+    # the toy stays (within 1 cm) where it lay until the hand closes on it, rises with it; the basket stays
+    toy, basket = gt["traj_toy"], gt["traj_basket"]
+    grasped = steps[2]["end_frame"]
+    assert np.abs(toy[:grasped] - toy[0]).max() < 0.01 and toy[:, 2].max() - toy[0, 2] > 0.1  # the palm nudges it
+    assert np.abs(basket - basket[0]).max() < 0.005
+    _person_in_frame_throughout(demo)
+
+
+def test_toy_demo_picks_the_toy_up_and_drops_it_in_the_basket(performed):
+    _check_toy_demo(*_record(performed, "toy", 1, seed=0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset, seed", [(2, 1), (3, 2)])
+def test_toy_demo_other_presets_and_layouts(performed, preset, seed):
+    _check_toy_demo(*_record(performed, "toy", preset, seed))
