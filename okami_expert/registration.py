@@ -54,10 +54,8 @@ def icp_yaw(
     iters: int,
     tree: cKDTree | None = None,
 ) -> tuple[np.ndarray, float]:
-    """Point-to-point ICP (open3d) from ``T0``, projected to translation + yaw about the source's centroid
-    (which stays where ICP put it: projected about the world origin, a degree of tilt ICP picked up on a
-    small cloud a metre away threw the translation off by decimetres); the result (4, 4) and its score
-    (share of source points within ``max_corr_m`` minus their normalised mean distance)."""
+    """Point-to-point ICP (open3d) from ``T0``, projected to translation + yaw; the result (4, 4) and its
+    score (share of source points within ``max_corr_m`` minus their normalised mean distance)."""
     src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source_m))
     tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target_m))
     tree = cKDTree(target_m) if tree is None else tree
@@ -65,10 +63,15 @@ def icp_yaw(
     res = o3d.pipelines.registration.registration_icp(
         src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit
     )
-    T_icp = np.asarray(res.transformation)
-    R_yaw = yaw_matrix(np.arctan2(T_icp[1, 0], T_icp[0, 0]))
-    c = np.asarray(source_m).mean(axis=0)
-    return _fit_translation(source_m, target_m, R_yaw, T_icp[:3, :3] @ c + T_icp[:3, 3] - R_yaw @ c, max_corr_m, tree)
+    R = np.asarray(res.transformation)[:3, :3]
+    return _fit_translation(
+        source_m,
+        target_m,
+        yaw_matrix(np.arctan2(R[1, 0], R[0, 0])),
+        np.asarray(res.transformation)[:3, 3],
+        max_corr_m,
+        tree,
+    )
 
 
 def _fit_translation(

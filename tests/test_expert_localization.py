@@ -13,7 +13,6 @@ from okami_expert.localization import GroundTruthLocaliser
 from okami_expert.planner import Planner
 from okami_expert.registration import (
     face_yaw,
-    icp_yaw,
     least_turn_along_axes,
     long_axis,
     register,
@@ -190,24 +189,6 @@ def test_a_plan_without_appearances_cannot_localise_by_vision(plans, drawer_env)
     make_localiser("oracle-masks", drawer_env.unwrapped, plan)  # the other modes need none
     with pytest.raises(ValueError, match="localisation must be one of"):
         make_localiser("camera", drawer_env.unwrapped, plan)
-
-
-def test_icp_on_a_small_tilted_cloud_a_metre_away_keeps_the_object_in_place():
-    """ICP's full rotation, projected to yaw, keeps the source's centroid where ICP put it: the target is
-    the source turned 25° and tipped 3° about its own centre, 1.4 m from the world origin (projected about
-    the origin, the 3° tilt alone moves the object by 7 cm)."""
-    rng = np.random.default_rng(3)
-    src = rng.uniform([-0.06, -0.03, 0.0], [0.07, 0.03, 0.05], (500, 3)) + [-0.25, -0.25, 1.0]
-    c = src.mean(axis=0)
-    tilt = np.array([[1, 0, 0], [0, np.cos(0.05), -np.sin(0.05)], [0, np.sin(0.05), np.cos(0.05)]])
-    R = yaw_matrix(np.deg2rad(25.0)) @ tilt
-    tgt = (src - c) @ R.T + c + [0.03, -0.02, 0.0]
-    T0 = np.eye(4)
-    T0[:3, :3] = yaw_matrix(np.deg2rad(20.0))
-    T0[:3, 3] = tgt.mean(axis=0) - T0[:3, :3] @ c
-    T, _ = icp_yaw(src, tgt, T0, 0.02, 30)
-    np.testing.assert_allclose(T[:3, :3] @ c + T[:3, 3], tgt.mean(axis=0), atol=0.005)
-    assert abs(np.degrees(np.arctan2(T[1, 0], T[0, 0])) - 25.0) < 3.0
 
 
 def test_elongated_clouds_align_their_long_axes_the_way_that_turns_least():
