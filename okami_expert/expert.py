@@ -67,13 +67,13 @@ MOVE_CLOSED_M: float = 0.05
 """Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
 MAX_GRASP_TILT_DEG: float = 30.0
+"""With ground-truth localisation, an object the hand was to take that tipped further than this ends the episode."""
 MIDDLE_SHARE: float = 0.25
 """A hand closes on an elongated object across its middle when its palm, projected on the object's long
 axis, lies within this share of the object's length of its centre (:meth:`OkamiExpert._middle_grasp`)."""
 MIDDLE_GRASP_SKEW_RAD: float = np.deg2rad(35.0)
 """How far from the demo's angle to an elongated object's long axis a hand wrapping its middle may hold
 it: the scripted toy grasp takes a 6 cm body at up to 35° from square."""
-"""With ground-truth localisation, an object the hand was to take that tipped further than this ends the episode."""
 HELD_CLOSURE: float = 0.5
 """A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
 IK_TOL_M: float = 0.001
