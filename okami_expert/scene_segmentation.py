@@ -150,20 +150,24 @@ def trim_mask(
     mask: np.ndarray, depth_m: np.ndarray, K: np.ndarray, T_world_camera: np.ndarray, plane: TablePlane
 ) -> np.ndarray:
     """The part of an object's (H, W) mask that is the object: above the table, and its depth-connected
-    pieces within :data:`PIECE_GAP_M` of the largest. A segmenter's mask that spills past the object's
-    edge (Cutie's, a dilated one) takes table pixels and the background seen past the edge; the table is
-    cut by height and the background by its distance (an open drawer's front, a piece of its own, stays)."""
+    pieces within :data:`PIECE_GAP_M` of the largest, or of a piece kept so (a basket's far wall, joined to
+    its front by a side wall). A segmenter's mask that spills past the object's edge (Cutie's, a dilated
+    one) takes table pixels and the background seen past the edge; the table is cut by height and the
+    background by its distance (an open drawer's front, a piece of its own, stays)."""
     out = np.zeros_like(mask, dtype=bool)
     v, u, pts, _, labels = _pieces_above_table(
         mask & (depth_m > 0) & np.isfinite(depth_m), depth_m, K, T_world_camera, plane
     )
     if len(v) == 0:
         return out
-    core = int(np.argmax(np.bincount(labels)))
-    tree = cKDTree(pts[labels == core])
     keep = np.zeros(int(labels.max()) + 1, bool)
-    for lab in range(len(keep)):
-        keep[lab] = lab == core or _gap_m(tree, pts[labels == lab]) < PIECE_GAP_M
+    keep[int(np.argmax(np.bincount(labels)))] = True
+    grown = True
+    while grown:
+        tree = cKDTree(pts[keep[labels]])
+        near = np.array([not k and _gap_m(tree, pts[labels == lab]) < PIECE_GAP_M for lab, k in enumerate(keep)])
+        keep |= near
+        grown = bool(near.any())
     sel = keep[labels]
     out[v[sel], u[sel]] = True
     return out

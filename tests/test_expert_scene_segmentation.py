@@ -97,3 +97,26 @@ def test_a_spilling_mask_is_trimmed_to_its_object():
     spilled[10:15, 80:85] = True
     trimmed = trim_mask(spilled, depth, K, T, TablePlane(np.array([0.0, 0.0, 1.0]), -1.0))
     np.testing.assert_array_equal(trimmed, obj)
+
+
+def test_a_piece_joined_to_the_object_through_another_piece_is_kept():
+    """A basket seen from the front: its front wall is the largest piece, its far inner wall is 8 cm
+    behind it and 4 cm from a small side-wall piece that touches the front wall. The far wall is kept
+    (it is the object, reached through the side wall); a blob as far from every piece is not."""
+    from okami_expert.scene_segmentation import TablePlane, trim_mask
+
+    K = np.array([[200.0, 0, 49.5], [0, 200.0, 49.5], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])  # looking straight down from 2 m: depth = 2 − z
+    T[2, 3] = 2.0
+    depth = np.full((100, 100), 1.0)  # the table top, z = 1
+    depth[40:70, 40:48] = 0.90  # the front wall's top, 10 cm high: the largest piece
+    depth[40:44, 48:66] = 0.935  # a side wall's top, 3.5 cm lower: a depth jump, touching the front wall
+    depth[40:70, 66:70] = 0.97  # the far wall's top, 3.5 cm lower again and 9 cm from the front wall
+    depth[5:9, 5:9] = 0.97  # a blob 17 cm from everything
+    obj = np.zeros((100, 100), bool)
+    obj[40:70, 40:48] = obj[40:44, 48:66] = obj[40:70, 66:70] = True
+    mask = obj.copy()
+    mask[5:9, 5:9] = True
+    trimmed = trim_mask(mask, depth, K, T, TablePlane(np.array([0.0, 0.0, 1.0]), -1.0))
+    np.testing.assert_array_equal(trimmed, obj)
