@@ -101,3 +101,24 @@ def inspire_closures(kp: np.ndarray, side: str, open_closures: np.ndarray | None
         )
     )
     return np.stack(out, axis=-1)
+
+
+THUMB_WRAP_BEND_MAX: float = 0.5
+"""The furthest the Inspire thumb bends while its fingers wrap (:func:`opposed_thumb`): the power grasp's
+bend (:data:`THUMB_FLEX_CLOSED_RAD`)."""
+
+
+def opposed_thumb(closures: np.ndarray) -> np.ndarray:
+    """(…, 6) Inspire closures with the thumb opposing the fingers as they wrap: its rotation at least
+    2·m − 0.5 (m: the four fingers' mean closure, so fully opposed from m = 0.75) and, once the fingers
+    close past a quarter, its bend at most :data:`THUMB_WRAP_BEND_MAX`. The thumb's rotation is read
+    from its metacarpal's short rise out of the palm plane, which a reconstruction's finger noise and a
+    demo's own open-hand scale shrink (a person's grasp of a lying toy read 0.6 with the fingers at
+    0.9): an Inspire thumb that bends before it has swung round curls under the palm and squeezes a
+    light object out of the grasp instead of holding it against the fingers."""
+    c = np.array(closures, dtype=np.float64, copy=True)
+    m = c[..., :4].mean(axis=-1)
+    want_rot = np.clip(2.0 * m - 0.5, 0.0, 1.0)
+    c[..., 4] = np.where(want_rot > 0.0, np.minimum(c[..., 4], THUMB_WRAP_BEND_MAX), c[..., 4])
+    c[..., 5] = np.maximum(c[..., 5], want_rot)
+    return c

@@ -66,3 +66,25 @@ def test_closures_calibrated_to_a_demos_half_closed_open_hand(shapes):
     holding = open_hand_closures(np.stack([shapes["power"][i]] * 10), side)
     assert np.all(holding <= MAX_OPEN_CLOSURE)
     assert inspire_closures(shapes["power"][i], side, holding)[:4].mean() > 0.5, "still holding"
+
+
+def test_the_thumb_opposes_as_the_fingers_wrap():
+    """Fingers closing on a lying toy with the thumb read short of opposition (rotation 0.6, bend 0.9): the
+    thumb swings fully round and bends only halfway; an open hand and a fist's own opposed thumb are kept."""
+    from okami_expert.hand_retarget import THUMB_WRAP_BEND_MAX, opposed_thumb
+
+    c = np.array(
+        [
+            [0.9, 0.9, 0.9, 0.9, 0.9, 0.6],  # wrapping, thumb under-read
+            [0.0, 0.0, 0.0, 0.0, 0.3, 0.1],  # open: untouched
+            [0.5, 0.5, 0.5, 0.5, 0.2, 0.1],  # half closed: rotation at least 0.5
+            [1.0, 1.0, 1.0, 1.0, 0.4, 1.0],  # already opposed
+        ]
+    )
+    out = opposed_thumb(c)
+    np.testing.assert_allclose(out[:, :4], c[:, :4])  # the fingers are the person's
+    np.testing.assert_allclose(out[0, 4:], [THUMB_WRAP_BEND_MAX, 1.0])
+    np.testing.assert_allclose(out[1], c[1])
+    np.testing.assert_allclose(out[2, 4:], [0.2, 0.5])
+    np.testing.assert_allclose(out[3], c[3])
+    np.testing.assert_allclose(c[0, 4:], [0.9, 0.6])  # the input is not modified
