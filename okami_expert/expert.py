@@ -43,13 +43,20 @@ from okami_envs.robot import SIDES
 from okami_envs.rollout import Status
 from okami_expert.arm_ik import ArmIK, ArmTargets
 from okami_expert.articulation import Hinge, fit_hinge
-from okami_expert.grasp import bearing_point, fits_in_hand, grasp_palm_offset, hook_palm_offset, robot_palm_offset
-from okami_expert.hand_retarget import hand_frame, inspire_closures, open_hand_closures
+from okami_expert.grasp import (
+    bearing_point,
+    fits_in_hand,
+    grasp_along_m,
+    grasp_palm_offset,
+    hook_palm_offset,
+    robot_palm_offset,
+)
+from okami_expert.hand_retarget import hand_frame, inspire_closures, open_hand_closures, opposed_thumb
 from okami_expert.kinematics import ArmKinematics, distal_in_palm
 from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
 from okami_expert.plan import Plan, PlanStep, mirror_plan
-from okami_expert.registration import least_turn_along_axes, long_axis, vertical_axis
+from okami_expert.registration import footprint_centre, least_turn_across, long_axis, vertical_axis
 from okami_expert.retarget import human_arm_targets
 from okami_expert.scene_segmentation import ObjectSegmenter
 from okami_expert.sim_env import SimEnv
@@ -61,19 +68,22 @@ CLOSE_WHEN_WITHIN_M: float = 0.008
 """The fingers close only while the palm is this close to the step's final pose; at the step's end the
 robot waits (up to ``MAX_WAIT_STEPS``) for its palm to arrive and its fingers to close."""
 MAX_WAIT_STEPS: int = 40
+STALLED_STEPS: int = 5
+STALLED_M: float = 0.001
+"""A palm waiting at a step's end that came no closer than this (metres) over ``STALLED_STEPS`` control
+steps is as close as it gets — held off by what it touches (a soft toy, the table under it) — and its
+fingers close there rather than never."""
 MAX_CLOSE_PER_STEP: float = 0.04
-MOVE_CLOSED_M: float = 0.05
-"""A step whose hand closes and then travels this far (palm path, metres) closes where the demo did."""
 """Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
+MOVE_CLOSED_M: float = 0.05
+"""A step whose hand closes and then travels this far (palm path, metres) closes where the demo did."""
 MAX_GRASP_TILT_DEG: float = 30.0
 """With ground-truth localisation, an object the hand was to take that tipped further than this ends the episode."""
-MIDDLE_SHARE: float = 0.25
-"""A hand closes on an elongated object across its middle when its palm, projected on the object's long
-axis, lies within this share of the object's length of its centre (:meth:`OkamiExpert._middle_grasp`)."""
-MIDDLE_GRASP_SKEW_RAD: float = np.deg2rad(35.0)
-"""How far from the demo's angle to an elongated object's long axis a hand wrapping its middle may hold
-it: the scripted toy grasp takes a 6 cm body at up to 35° from square."""
+MIDDLE_SHARE: float = 0.4
+"""A hand closes on an elongated object across its middle when the point it holds things at
+(:func:`~okami_expert.grasp.grasp_along_m`), projected on the object's long axis, lies within this share
+of the object's length of its centre (:meth:`OkamiExpert._middle_grasp`)."""
 HELD_CLOSURE: float = 0.5
 """A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
 IK_TOL_M: float = 0.001
@@ -99,6 +109,8 @@ class _StepRun:
     close_k: int = -1
     """The sample at which the fingers may close: the step's last, or where a hand closes mid-step and
     then moves closed (:func:`closing_sample`)."""
+    nearest_m: list[float] = field(default_factory=list)
+    """While waiting at the step's end: the palm's distance to the closing pose, step by step."""
 
     def __post_init__(self) -> None:
         if self.close_k < 0:
@@ -526,13 +538,16 @@ class OkamiExpert:
         last = r.k == len(r.q_posture) - 1
         if last:
             want = np.maximum(want, r.closures[-1])
-        if r.k <= r.close_k and to_close > CLOSE_WHEN_WITHIN_M:
+        if last:
+            r.nearest_m.append(to_close)
+        stalled = len(r.nearest_m) > STALLED_STEPS and r.nearest_m[-STALLED_STEPS - 1] - to_close < STALLED_M
+        if r.k <= r.close_k and to_close > CLOSE_WHEN_WITHIN_M and not stalled:
             want = np.minimum(want, np.maximum(self.hand_cmd, r.closures[0]))
         self.hand_cmd = self.hand_cmd + np.clip(
             want - self.hand_cmd, -1.0, MAX_CLOSE_PER_STEP
         )  # wrap gently; open at once
         behind = bool(np.any(r.closures[-1] - self.hand_cmd > 0.02))
-        if last and r.waited < MAX_WAIT_STEPS and (behind or to_end > CLOSE_WHEN_WITHIN_M):
+        if last and r.waited < MAX_WAIT_STEPS and (behind or (to_end > CLOSE_WHEN_WITHIN_M and not stalled)):
             r.waited += 1
         else:
             r.k += 1
@@ -602,11 +617,12 @@ class OkamiExpert:
         T_delta: np.ndarray | None,
     ) -> np.ndarray | None:
         """``T_Δ`` for a reach whose hand closes across the middle of an elongated object it wraps (a toy
-        lying on its belly, a bar): the centroids matched and the hand turned the least that keeps it within
-        ``MIDDLE_GRASP_SKEW_RAD`` of the demo's angle to the object's long axis, either way round
-        (:func:`~okami_expert.registration.least_turn_along_axes`): a half-turn leaves that grasp the same
-        while a small partial cloud's registration may flip the object end for end, and the least turn
-        keeps the palm's orientation in the arm's reach. Any other step's ``T_Δ`` as it is."""
+        lying on its belly, a bar): the hand turned the least that puts its fingers across the object's
+        long axis as seen now (:func:`~okami_expert.registration.least_turn_across`: the Inspire's stiff
+        fingers hold such an object only across it, and a small partial cloud's registration may flip it
+        end for end, which changes nothing for that grasp), then slid so that the middle of the object's
+        footprint as seen now lies where the hand holds things (:func:`~okami_expert.grasp.grasp_along_m`).
+        Any other step's ``T_Δ`` as it is."""
         now = getattr(self.localiser, "last_cloud", {}).get(anchor)
         if step.segment_type != "reach" or T_delta is None or anchor in self.hinges or now is None:
             return T_delta
@@ -620,13 +636,23 @@ class OkamiExpert:
         if axis is None:
             return T_delta
         yaw, length = axis
-        along = float((palm[s][-1][:2, 3] - demo[:, :2].mean(axis=0)) @ np.array([np.cos(yaw), np.sin(yaw)]))
+        P = palm[s][-1]
+        f_demo = np.array([P[0, 0], P[1, 0]]) / max(float(np.hypot(P[0, 0], P[1, 0])), 1e-9)
+        held_at = P[:2, 3] + grasp_along_m(P[:3, 1]) * f_demo  # where along the fingers the hand holds things
+        along = float((held_at - demo[:, :2].mean(axis=0)) @ np.array([np.cos(yaw), np.sin(yaw)]))
         if abs(along) > MIDDLE_SHARE * length:
             return T_delta
-        turned = least_turn_along_axes(demo, now, MIDDLE_GRASP_SKEW_RAD)
-        if turned is None:
+        fingers = P[:3, 0]
+        turned = least_turn_across(demo, now, float(np.arctan2(fingers[1], fingers[0])))
+        axis_now = long_axis(now)
+        if turned is None or axis_now is None:
             return T_delta
         T = turned[0]
+        # where the hand holds it, from the robot's own view of it now: the demo camera saw one flank, so
+        # the demo cloud's middle (and the person's palm over it) lean towards that camera
+        E = T @ P
+        f = np.array([E[0, 0], E[1, 0]]) / max(float(np.hypot(E[0, 0], E[1, 0])), 1e-9)
+        T[:2, 3] += footprint_centre(now, axis_now[0])[:2] - grasp_along_m(E[:3, 1]) * f - E[:2, 3]
         self._deltas[anchor] = (T, self._deltas[anchor][1])
         return T
 
@@ -667,11 +693,15 @@ class OkamiExpert:
                 q_ret[k] = q
         closures = np.concatenate(
             [
-                inspire_closures(KP[:, skeleton.HANDS.index("right")], "right", self.open_closures["right"]),
-                inspire_closures(KP[:, skeleton.HANDS.index("left")], "left", self.open_closures["left"]),
+                opposed_thumb(inspire_closures(KP[:, skeleton.HANDS.index(s)], s, self.open_closures[s]))
+                for s in ("right", "left")
             ],
             axis=1,
         )
+        if carried:  # a held object stays held: the fingers never open past the grip they took it with
+            for s in sides:
+                j = slice(0, 6) if s == "right" else slice(6, 12)
+                closures[:, j] = np.maximum(closures[:, j], self.hand_cmd[j])
         T_delta = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta)
         # a hand that closes mid-step (a hook) is where the demo's was relative to the object from then on
         k_close = closing_sample(palm, closures, sides)

@@ -40,11 +40,12 @@ INSPIRE_GRASP_ALONG_M: float = 0.012
 bottle's axis) this far along the fingers from the robot's palm centre (m): between where the palm offset
 ``HUMAN_TO_ROBOT_PALM_M`` put the bottle for demonstrators 1 and 2, whose grasps both hold; demonstrator
 3's big hand put it 1–2 cm nearer the wrist, where the fingertips met it first and tipped it."""
-INSPIRE_TOP_GRASP_ALONG_M: float = 0.06
+INSPIRE_TOP_GRASP_ALONG_M: float = 0.08
 """The same for the palm facing down onto an object lying on its support (a toy on its belly): under the
 proximal finger joints, so that the fingers curl round its far side and the opposed thumb meets its near
 side; nearer the palm the thumb lands on top of it and the closing fingers push it away (the scripted toy
-grasp: 18/20 layouts with the body's middle 6.1 cm along the fingers from the palm centre, none at 0.6 cm)."""
+grasp closes with the body's middle 6.5–7.5 cm along the robot palm frame's finger axis, whose fingers
+pitch up ≈ 15°: 8 cm horizontally)."""
 
 
 def grasp_along_m(palm_normal: np.ndarray) -> float:

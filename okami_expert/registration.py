@@ -372,22 +372,35 @@ def long_axis(cloud_m: np.ndarray) -> tuple[float, float] | None:
     return float(np.arctan2(Vt[0, 1], Vt[0, 0])), float(hi - lo)
 
 
-def least_turn_along_axes(
-    source_m: np.ndarray, target_m: np.ndarray, max_skew_rad: float = 0.0, max_corr_m: float = 0.02
+def least_turn_across(
+    source_m: np.ndarray, target_m: np.ndarray, fingers_yaw_rad: float
 ) -> tuple[np.ndarray, float] | None:
-    """An elongated ``source`` cloud onto an elongated ``target``: (4, 4) the translation + yaw taking
-    source's centroid onto target's, turned the least that leaves their long axes (:func:`long_axis`)
-    within ``max_skew_rad`` of aligned, either way round; and the full turn that would align them (rad,
-    |·| ≤ 90°). None when either cloud is not elongated. For a part held across its middle a half-turn
-    changes nothing (while a small cloud's registration may flip it end for end), and a hand wrapping it
-    holds it at a skew too."""
+    """For a hand that wraps an elongated object across its middle: (4, 4) the translation + yaw taking
+    the ``source`` cloud's footprint middle (:func:`footprint_centre`) onto the ``target``'s, turned the
+    least that brings fingers
+    pointing at ``fingers_yaw_rad`` (world, horizontal) across the target's long axis (:func:`long_axis`),
+    and that turn (rad, |·| ≤ 90°). None when either cloud is not elongated. A power grasp's fingers
+    curl round a bar's axis, so the hand goes across it wherever the person's hand pointed (a
+    reconstructed wrist is 8° off, a person's compliant fingers hold at 45° too); the least turn keeps
+    the palm's orientation in the arm's reach; and a half-turn of the object changes nothing."""
     a_s, a_t = long_axis(source_m), long_axis(target_m)
     if a_s is None or a_t is None:
         return None
-    full = float(np.angle(np.exp(2j * (a_t[0] - a_s[0]))) / 2)  # modulo π, in (-π/2, π/2]
-    yaw = float(np.clip(0.0, full - max_skew_rad, full + max_skew_rad))
-    R = yaw_matrix(yaw)
+    turn = float(np.angle(np.exp(2j * (a_t[0] + np.pi / 2 - fingers_yaw_rad))) / 2)  # modulo π, in (-π/2, π/2]
+    R = yaw_matrix(turn)
     T = np.eye(4)
     T[:3, :3] = R
-    T[:3, 3] = np.asarray(target_m).mean(axis=0) - R @ np.asarray(source_m).mean(axis=0)
-    return T, full
+    T[:3, 3] = footprint_centre(target_m, a_t[0]) - R @ footprint_centre(source_m, a_s[0])
+    return T, turn
+
+
+def footprint_centre(cloud_m: np.ndarray, axis_yaw_rad: float) -> np.ndarray:
+    """(3,) the middle of a cloud's horizontal footprint along and across the axis at ``axis_yaw_rad``
+    (5th–95th percentile each), at the cloud's mean height: a partial view's centroid leans towards the
+    side the camera sees, its extent's middle less (a convex object's extremes across the view are on
+    its silhouette)."""
+    P = np.asarray(cloud_m, dtype=np.float64)
+    u = np.array([np.cos(axis_yaw_rad), np.sin(axis_yaw_rad)])
+    v = np.array([-u[1], u[0]])
+    mid = [0.5 * float(np.sum(np.percentile(P[:, :2] @ w, [5, 95]))) for w in (u, v)]
+    return np.array([*(mid[0] * u + mid[1] * v), float(P[:, 2].mean())])

@@ -152,3 +152,17 @@ def test_okami_closes_the_laptop_from_the_lids_found_turn(plans):
     e = _episode(env, expert, seed=5003)
     env.close()
     assert e.outcome is Outcome.SUCCESS, (e.final_info["lid_angle_deg"], e.reason)
+
+
+@pytest.mark.slow
+def test_okami_puts_the_toy_in_the_basket_with_vision(plans):
+    """Vision, the noise-0 toy demo: OKAMI takes the lying toy across its middle from its head camera's
+    view of it, keeps hold of it while carrying it (the person's fingers loosen in the track), and drops it
+    in the basket."""
+    import okami_envs
+
+    env = okami_envs.make_env("toy", obs_type="state")
+    expert = OkamiExpert(plans("toy"), env, localisation="vision")
+    e = _episode(env, expert, seed=5000)
+    env.close()
+    assert e.outcome is Outcome.SUCCESS, (e.final_info["toy_in_basket_share"], e.reason)

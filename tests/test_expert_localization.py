@@ -13,7 +13,8 @@ from okami_expert.localization import GroundTruthLocaliser
 from okami_expert.planner import Planner
 from okami_expert.registration import (
     face_yaw,
-    least_turn_along_axes,
+    footprint_centre,
+    least_turn_across,
     long_axis,
     register,
     register_yaw,
@@ -191,20 +192,33 @@ def test_a_plan_without_appearances_cannot_localise_by_vision(plans, drawer_env)
         make_localiser("camera", drawer_env.unwrapped, plan)
 
 
-def test_elongated_clouds_align_their_long_axes_the_way_that_turns_least():
-    """A bar turned 160°: its long axis says 160° or −20°; the least turn is −20°, and with a 35° skew
-    allowed no turn at all. A round blob has no long axis."""
+def test_a_hand_wrapping_a_bar_turns_the_least_that_puts_its_fingers_across_it():
+    """A bar along x turned 160° and moved: fingers pointing along y (across it in the demo) need no turn
+    (a half-turn of the bar changes nothing for them), fingers at 50° need −40°, and the bar's footprint
+    middle goes onto the turned bar's. A round blob has no long axis."""
     rng = np.random.default_rng(4)
     bar = rng.uniform([-0.07, -0.025, 0.0], [0.07, 0.025, 0.05], (600, 3)) + [-0.25, -0.2, 1.0]
     c = bar.mean(axis=0)
     turned = (bar - c) @ yaw_matrix(np.deg2rad(160.0)).T + c + [0.02, 0.04, 0.0]
     yaw_axis, length = long_axis(bar)
     assert abs(np.sin(yaw_axis)) < 0.05 and 0.11 < length < 0.14
-    T, full = least_turn_along_axes(bar, turned)
-    assert abs(np.degrees(full) + 20.0) < 2.0
-    assert abs(np.degrees(np.arctan2(T[1, 0], T[0, 0])) + 20.0) < 2.0
-    np.testing.assert_allclose(T[:3, :3] @ c + T[:3, 3], turned.mean(axis=0), atol=1e-9)
-    T_skew, _ = least_turn_along_axes(bar, turned, max_skew_rad=np.deg2rad(35.0))
-    np.testing.assert_allclose(T_skew[:3, :3], np.eye(3), atol=1e-9)
+    T, turn = least_turn_across(bar, turned, np.deg2rad(90.0))
+    assert abs(np.degrees(turn) + 20.0) < 3.0  # the bar's axis is at −20° (mod 180°): fingers to 70°
+    _, turn50 = least_turn_across(bar, turned, np.deg2rad(50.0))
+    assert abs(np.degrees(turn50) - 20.0) < 3.0  # 50° + 20° = 70°, across the axis
+    mid = footprint_centre(bar, yaw_axis)
+    np.testing.assert_allclose(mid[:2], [-0.25, -0.2], atol=0.005)
+    np.testing.assert_allclose(T[:3, :3] @ mid + T[:3, 3], footprint_centre(turned, long_axis(turned)[0]), atol=1e-9)
     blob = rng.uniform([-0.03, -0.03, 0.0], [0.03, 0.03, 0.05], (400, 3))
-    assert long_axis(blob) is None and least_turn_along_axes(blob, turned) is None
+    assert long_axis(blob) is None and least_turn_across(bar, blob, 0.0) is None
+
+
+def test_footprint_centre_of_a_one_sided_view_is_its_extents_middle_not_its_centroid():
+    """A 5 cm wide box's top seen whole plus its near side face seen three times as densely: the centroid
+    leans 1.9 cm towards the near side, the footprint's middle under 7 mm."""
+    rng = np.random.default_rng(7)
+    top = np.c_[rng.uniform(-0.06, 0.06, 300), rng.uniform(-0.025, 0.025, 300), np.full(300, 0.05)]
+    side = np.c_[rng.uniform(-0.06, 0.06, 900), np.full(900, -0.025), rng.uniform(0.0, 0.05, 900)]
+    cloud = np.vstack([top, side]) + [0.3, -0.1, 1.0]
+    assert abs(cloud.mean(axis=0)[1] + 0.1) > 0.015
+    np.testing.assert_allclose(footprint_centre(cloud, 0.0)[:2], [0.3, -0.1], atol=0.007)
