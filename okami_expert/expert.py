@@ -692,12 +692,12 @@ class OkamiExpert:
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)
                 q_ret[k] = q
         closures = np.concatenate(
-            [
-                opposed_thumb(inspire_closures(KP[:, skeleton.HANDS.index(s)], s, self.open_closures[s]))
-                for s in ("right", "left")
-            ],
+            [inspire_closures(KP[:, skeleton.HANDS.index(s)], s, self.open_closures[s]) for s in ("right", "left")],
             axis=1,
         )
+        target_cloud = step.arrays["target_cloud_start"]
+        if len(target_cloud) and fits_in_hand(target_cloud):  # a hand that wraps it whole opposes its thumb
+            closures = np.concatenate([opposed_thumb(closures[:, :6]), opposed_thumb(closures[:, 6:])], axis=1)
         if carried:  # a held object stays held: the fingers never open past the grip they took it with
             for s in sides:
                 j = slice(0, 6) if s == "right" else slice(6, 12)
