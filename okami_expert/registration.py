@@ -377,12 +377,12 @@ def least_turn_across(
 ) -> tuple[np.ndarray, float] | None:
     """For a hand that wraps an elongated object across its middle: (4, 4) the translation + yaw taking
     the ``source`` cloud's footprint middle (:func:`footprint_centre`) onto the ``target``'s, turned the
-    least that brings fingers
-    pointing at ``fingers_yaw_rad`` (world, horizontal) across the target's long axis (:func:`long_axis`),
-    and that turn (rad, |·| ≤ 90°). None when either cloud is not elongated. A power grasp's fingers
-    curl round a bar's axis, so the hand goes across it wherever the person's hand pointed (a
-    reconstructed wrist is 8° off, a person's compliant fingers hold at 45° too); the least turn keeps
-    the palm's orientation in the arm's reach; and a half-turn of the object changes nothing."""
+    least that brings fingers pointing at ``fingers_yaw_rad`` (world, horizontal) across the target's long
+    axis (:func:`long_axis`), and that turn (rad, |·| ≤ 90°). None when either cloud is not elongated.
+    A power grasp's fingers curl round a bar's axis, so the hand goes across it wherever the person's
+    hand pointed (a reconstructed wrist is 8° off, a person's compliant fingers hold at 45° too); the
+    least turn keeps the palm's orientation in the arm's reach; and a half-turn of the object changes
+    nothing."""
     a_s, a_t = long_axis(source_m), long_axis(target_m)
     if a_s is None or a_t is None:
         return None
