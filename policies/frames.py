@@ -18,11 +18,14 @@ import json
 import logging
 import shutil
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from datagen.lerobot_format import ACTION_KEY, IMAGE_KEY, ROBOT_TYPE, STATE_KEY
+
+if TYPE_CHECKING:
+    import torch
 
 MARKER: str = "okami/frames.json"
 """Written last in a finished copy: the source it was decoded from and the image side."""
@@ -39,6 +42,17 @@ def resize_like_backbone(rgb_u8: np.ndarray, side_px: int) -> np.ndarray:
     img = torch.from_numpy(np.ascontiguousarray(rgb_u8)).permute(2, 0, 1)[None].float() / 255.0
     img = F.interpolate(img, size=(side_px, side_px), mode="bilinear", antialias=True)
     return (img[0].permute(1, 2, 0).clamp(0, 1) * 255.0).round().to(torch.uint8).numpy()
+
+
+def _resize_batch(rgb_u8: torch.Tensor, side_px: int) -> np.ndarray:
+    """``(N, 3, H, W)`` uint8 tensor → ``(N, side, side, 3)`` uint8 array, resized as :func:`resize_like_backbone`."""
+    import torch
+    import torch.nn.functional as F
+
+    img = rgb_u8.float() / 255.0
+    if tuple(img.shape[-2:]) != (side_px, side_px):
+        img = F.interpolate(img, size=(side_px, side_px), mode="bilinear", antialias=True)
+    return (img.permute(0, 2, 3, 1).clamp(0, 1) * 255.0).round().to(torch.uint8).numpy()
 
 
 def _source_id(src: Path) -> dict[str, Any]:
@@ -103,28 +117,39 @@ def decoded_copy(src: Path, dst: Path, side_px: int, show_progress: bool = True)
         video_backend="pyav",
         rgb_encoder=RGBEncoderConfig(vcodec="h264", g=1, crf=18),
     )
+    from lerobot.datasets.video_utils import decode_video_frames
+
     bar = tqdm(
         total=len(source), desc=f"decoding {src.name} to {side_px}² frames", unit="frame", disable=not show_progress
     )
-    episode = None
-    for i in range(len(source)):
-        s = source[i]
-        ep = int(s["episode_index"])
-        if episode is not None and ep != episode:
-            out.save_episode()
-        episode = ep
-        rgb = (s[IMAGE_KEY].permute(1, 2, 0).numpy() * 255.0).round().clip(0, 255).astype(np.uint8)
-        out.add_frame(
-            {
-                IMAGE_KEY: resize_like_backbone(rgb, side_px),
-                STATE_KEY: s[STATE_KEY].numpy(),
-                ACTION_KEY: s[ACTION_KEY].numpy(),
-                "task": s["task"],
-            }
+    tasks = list(source.meta.tasks.index)
+    for ep_idx in range(source.meta.total_episodes):
+        # One seek and one forward decode per episode (LeRobot's own decoder, so the pixels are those
+        # ``source[i]`` returns); per-frame random access re-decodes from the last keyframe every time.
+        ep = source.meta.episodes[ep_idx]
+        rows = source.hf_dataset.select(range(int(ep["dataset_from_index"]), int(ep["dataset_to_index"])))
+        timestamps = [float(t) for t in rows["timestamp"]]
+        shift_s = float(ep[f"videos/{IMAGE_KEY}/from_timestamp"])
+        rgb_u8 = decode_video_frames(
+            source.root / source.meta.get_video_file_path(ep_idx, IMAGE_KEY),
+            [shift_s + t for t in timestamps],
+            source.tolerance_s,
+            "pyav",
+            return_uint8=True,
         )
-        bar.update()
-    if episode is not None:
+        small_u8 = _resize_batch(rgb_u8, side_px)
+        states, actions, task_index = rows[STATE_KEY], rows[ACTION_KEY], rows["task_index"]
+        for j in range(len(timestamps)):
+            out.add_frame(
+                {
+                    IMAGE_KEY: small_u8[j],
+                    STATE_KEY: np.asarray(states[j], dtype=np.float32),
+                    ACTION_KEY: np.asarray(actions[j], dtype=np.float32),
+                    "task": tasks[int(task_index[j])],
+                }
+            )
         out.save_episode()
+        bar.update(len(timestamps))
     out.finalize()
     bar.close()
     (partial / "okami").mkdir(exist_ok=True)
