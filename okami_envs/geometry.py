@@ -49,6 +49,18 @@ def yaw_matrix(yaw_rad: float) -> np.ndarray:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
+def horizontal_unit(v: npt.ArrayLike, fallback: npt.ArrayLike | None = None) -> np.ndarray:
+    """(3,) the unit vector along ``v``'s horizontal part (world z dropped); ``fallback`` (or zeros) where
+    ``v`` is within 1e-6 of vertical. A hand slides and is laid out along where its fingers point over
+    the table, not into it."""
+    h = np.array(v, dtype=np.float64).reshape(3)
+    h[2] = 0.0
+    n = float(np.linalg.norm(h))
+    if n > 1e-6:
+        return h / n
+    return np.zeros(3) if fallback is None else np.asarray(fallback, dtype=np.float64).reshape(3)
+
+
 def yaw_quat(yaw_rad: float) -> np.ndarray:
     """Quaternion (w, x, y, z) of a rotation about world z."""
     return np.array([np.cos(yaw_rad / 2), 0.0, 0.0, np.sin(yaw_rad / 2)])

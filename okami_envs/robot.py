@@ -53,6 +53,8 @@ ACTION_DIM: int = len(ACTION_NAMES)
 ARM_SLICE = slice(0, 14)
 RIGHT_HAND_SLICE = slice(14, 20)
 LEFT_HAND_SLICE = slice(20, 26)
+HAND_CLOSURE_SLICES: dict[str, slice] = {"right": slice(0, 6), "left": slice(6, 12)}
+"""Each hand's six closures within the 12 hand entries of an action (``action[14:26]``: right, then left)."""
 
 READY_ARM_QPOS_RAD: np.ndarray = np.array(
     # right: shoulder pitch/roll/yaw, elbow, wrist yaw/roll/pitch

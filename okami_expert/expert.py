@@ -38,6 +38,7 @@ from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation, Slerp
 
 from okami_envs import robot as gr1
+from okami_envs.geometry import horizontal_unit
 from okami_envs.human import skeleton
 from okami_envs.robot import SIDES
 from okami_envs.rollout import Status
@@ -124,7 +125,7 @@ def closing_sample(palm: dict[str, np.ndarray], closures: np.ndarray, sides: tup
     grasp closes at the end of its reach)."""
     n = len(closures)
     for s in sides:
-        c = closures[:, slice(0, 4) if s == "right" else slice(6, 10)].mean(axis=1)
+        c = closures[:, gr1.HAND_CLOSURE_SLICES[s]][:, :4].mean(axis=1)  # the four fingers
         if c.max() - c[0] <= 0.3:
             continue
         k = int(np.argmax(c >= c.max() - 0.05))
@@ -637,7 +638,7 @@ class OkamiExpert:
             return T_delta
         yaw, length = axis
         P = palm[s][-1]
-        f_demo = np.array([P[0, 0], P[1, 0]]) / max(float(np.hypot(P[0, 0], P[1, 0])), 1e-9)
+        f_demo = horizontal_unit(P[:3, 0])[:2]
         held_at = P[:2, 3] + grasp_along_m(P[:3, 1]) * f_demo  # where along the fingers the hand holds things
         along = float((held_at - demo[:, :2].mean(axis=0)) @ np.array([np.cos(yaw), np.sin(yaw)]))
         if abs(along) > MIDDLE_SHARE * length:
@@ -651,7 +652,7 @@ class OkamiExpert:
         # where the hand holds it, from the robot's own view of it now: the demo camera saw one flank, so
         # the demo cloud's middle (and the person's palm over it) lean towards that camera
         E = T @ P
-        f = np.array([E[0, 0], E[1, 0]]) / max(float(np.hypot(E[0, 0], E[1, 0])), 1e-9)
+        f = horizontal_unit(E[:3, 0])[:2]
         T[:2, 3] += footprint_centre(now, axis_now[0])[:2] - grasp_along_m(E[:3, 1]) * f - E[:2, 3]
         self._deltas[anchor] = (T, self._deltas[anchor][1])
         return T
@@ -697,10 +698,10 @@ class OkamiExpert:
         )
         target_cloud = step.arrays["target_cloud_start"]
         if len(target_cloud) and fits_in_hand(target_cloud):  # a hand that wraps it whole opposes its thumb
-            closures = np.concatenate([opposed_thumb(closures[:, :6]), opposed_thumb(closures[:, 6:])], axis=1)
+            closures = np.concatenate([opposed_thumb(closures[:, gr1.HAND_CLOSURE_SLICES[s]]) for s in SIDES], axis=1)
         if carried:  # a held object stays held: the fingers never open past the grip they took it with
             for s in sides:
-                j = slice(0, 6) if s == "right" else slice(6, 12)
+                j = gr1.HAND_CLOSURE_SLICES[s]
                 closures[:, j] = np.maximum(closures[:, j], self.hand_cmd[j])
         T_delta = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta)
         # a hand that closes mid-step (a hook) is where the demo's was relative to the object from then on

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from okami_envs.geometry import horizontal_unit
 from okami_expert.hand_retarget import FINGERS_INSPIRE_ORDER, K, hand_frame, inspire_closures
 from okami_expert.kinematics import CLOSURE_GRID
 from okami_expert.registration import vertical_axis
@@ -85,9 +86,7 @@ def grasp_palm_offset(
     off = HUMAN_TO_ROBOT_PALM_M.copy()
     # the slide along the fingers goes along their horizontal direction: the object rests on a horizontal
     # support, and sliding a palm-down hand along fingers pitched up by 10° pushed it 1.5 cm into the object
-    f = R[:, 0].copy()
-    f[2] = 0.0
-    f = f / np.linalg.norm(f) if np.linalg.norm(f) > 1e-6 else R[:, 0]
+    f = horizontal_unit(R[:, 0], fallback=R[:, 0])
     slide_m = object_centre_along(np.asarray(object_cloud_m, dtype=np.float64), c, f) - grasp_along_m(R[:, 1])
     off[0] = 0.0
     off = off + R.T @ (slide_m * f)

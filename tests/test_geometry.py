@@ -1,11 +1,12 @@
-"""``okami_envs.geometry``: the hinge arc a hand follows when it swings a lid."""
+"""``okami_envs.geometry``: the hinge arc a hand follows when it swings a lid, and the horizontal direction
+of a hand's fingers."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from okami_envs.geometry import arc_between, rotation_about
+from okami_envs.geometry import arc_between, horizontal_unit, rotation_about
 
 
 def test_arc_about_a_hinge_keeps_its_radius_and_ends_where_asked():
@@ -27,3 +28,9 @@ def test_arc_through_the_axis_falls_back_to_a_line():
     pivot, axis = np.zeros(3), np.array([0.0, 0.0, 1.0])
     p = arc_between(np.zeros(3), np.array([0.1, 0.0, 0.0]), pivot, axis, 0.5)
     np.testing.assert_allclose(p, [0.05, 0.0, 0.0])
+
+
+def test_horizontal_unit_drops_the_vertical_and_falls_back_when_vertical():
+    np.testing.assert_allclose(horizontal_unit([3.0, 4.0, 10.0]), [0.6, 0.8, 0.0])
+    np.testing.assert_allclose(horizontal_unit([0.0, 0.0, -1.0]), np.zeros(3))
+    np.testing.assert_allclose(horizontal_unit([0.0, 0.0, -1.0], fallback=[0.0, 0.0, -1.0]), [0, 0, -1])
