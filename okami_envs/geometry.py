@@ -97,3 +97,21 @@ def hand_frame(fingers: npt.ArrayLike, normal: npt.ArrayLike) -> np.ndarray:
     n = n - f * np.sum(n * f, axis=-1, keepdims=True)
     n = n / np.linalg.norm(n, axis=-1, keepdims=True)
     return np.stack([f, n, np.cross(f, n)], axis=-1)
+
+
+ACROSS_MAX_SKEW_RAD: float = np.deg2rad(35.0)
+"""How far from square across an elongated object's body a hand taking it from above may point its fingers."""
+
+
+def across_body(R_world_obj: np.ndarray, side: str) -> np.ndarray:
+    """Where the ``side`` hand taking an elongated object (a toy, a snack bag: its long axis its local x)
+    from above points its fingers (world frame, horizontal): across its body (its local y), within
+    ``ACROSS_MAX_SKEW_RAD`` of square, as near as that allows to forward-and-inward (45° from world +x
+    towards the midline), where a palm-down hand reaches without twisting its wrist."""
+    y = R_world_obj[:, 1]
+    phi_y = float(np.arctan2(y[1], y[0]))
+    phi_natural = np.pi / 4 if side == "right" else -np.pi / 4
+    wrap = lambda a: (a + np.pi) % (2 * np.pi) - np.pi  # noqa: E731
+    phi = min((phi_y, phi_y + np.pi), key=lambda c: abs(wrap(phi_natural - c)))
+    phi += float(np.clip(wrap(phi_natural - phi), -ACROSS_MAX_SKEW_RAD, ACROSS_MAX_SKEW_RAD))
+    return np.array([np.cos(phi), np.sin(phi), 0.0])

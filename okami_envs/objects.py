@@ -427,6 +427,99 @@ def add_basket(
     return body
 
 
+@dataclass(frozen=True)
+class SnackBagSize:
+    length_m: float = 0.13  # seal to seal, along its x
+    width_m: float = 0.065  # along its y
+    thickness_m: float = 0.04  # filled with air: a pillow, not a slab
+    mass_kg: float = 0.05
+
+
+SNACK_FOIL = {"friction": [1.2, 0.02, 0.001], "condim": 4}
+"""Contact of a snack bag's foil: grippy enough for the Inspire's fingers to hold it across, with
+torsional friction so that it does not spin in the hand."""
+
+
+def add_snack_bag(spec: mujoco.MjSpec, name: str, size: SnackBagSize, rgba: Rgba, seal_rgba: Rgba) -> mujoco.MjsBody:
+    """A sealed snack bag lying flat, on a free joint: an air-filled pillow (an ellipsoid) with a crimped seal
+    across each end (thin boxes at half its thickness) and a label band round its middle (visual only)."""
+    L, W, H = size.length_m, size.width_m, size.thickness_m
+    body = spec.worldbody.add_body(name=name)
+    body.add_freejoint(name=f"{name}_joint")
+    body.add_geom(
+        name=f"{name}_pillow",
+        type=ELLIPSOID,
+        size=[0.42 * L, W / 2, H / 2],
+        pos=[0, 0, H / 2],
+        rgba=list(rgba),
+        **SNACK_FOIL,
+    )
+    for k, end in ((1, "front"), (-1, "back")):
+        body.add_geom(
+            name=f"{name}_{end}_seal",
+            type=BOX,
+            size=[0.04 * L, 0.45 * W, 0.002],
+            pos=[k * 0.46 * L, 0, H / 2],
+            rgba=list(seal_rgba),
+            **SNACK_FOIL,
+        )
+    body.add_geom(
+        name=f"{name}_label",
+        type=ELLIPSOID,
+        size=[0.12 * L, W / 2 + 0.001, H / 2 + 0.001],
+        pos=[0, 0, H / 2],
+        rgba=list(seal_rgba),
+        contype=0,
+        conaffinity=0,
+        density=0.0,
+    )
+    _set_mass(body, size.mass_kg)
+    return body
+
+
+@dataclass(frozen=True)
+class PlateSize:
+    radius_m: float = 0.105
+    height_m: float = 0.016  # table to the plate's top face
+    foot_radius_share: float = 0.6
+
+
+def add_plate(
+    spec: mujoco.MjSpec, name: str, size: PlateSize, rgba: Rgba, rim_rgba: Rgba, mass_kg: float = 0.35
+) -> mujoco.MjsBody:
+    """A flat plate on a free joint: a foot ring under a disc whose top face is ``size.height_m`` above the
+    table, and a coloured rim band round the disc's edge (visual only)."""
+    r, h = size.radius_m, size.height_m
+    foot_h = 0.4 * h
+    body = spec.worldbody.add_body(name=name)
+    body.add_freejoint(name=f"{name}_joint")
+    body.add_geom(
+        name=f"{name}_foot",
+        type=CYL,
+        size=[size.foot_radius_share * r, foot_h / 2, 0],
+        pos=[0, 0, foot_h / 2],
+        rgba=list(rgba),
+    )
+    body.add_geom(
+        name=f"{name}_disc", type=CYL, size=[r, (h - foot_h) / 2, 0], pos=[0, 0, (h + foot_h) / 2], rgba=list(rgba)
+    )
+    _ring(
+        body,
+        f"{name}_rim",
+        r + 0.001,
+        0.012,
+        h - 0.002,
+        h + 0.0005,
+        rim_rgba,
+        n_segments=24,
+        contype=0,
+        conaffinity=0,
+        density=0.0,
+    )
+    _set_mass(body, mass_kg)
+    return body
+
+
 def add_distractor(spec: mujoco.MjSpec, name: str, kind: str, half_extent_m: np.ndarray, rgba: Rgba) -> mujoco.MjsBody:
     """A clutter object on a free joint: ``kind`` in {'box', 'cylinder', 'sphere'}. ``half_extent_m`` is
     (hx, hy, hz); cylinders use hx as radius, spheres hx as radius."""

@@ -15,7 +15,7 @@ import numpy as np
 
 from okami_envs import ik
 from okami_envs import robot as gr1
-from okami_envs.geometry import hand_frame, min_jerk, palm_normal, rotation_about
+from okami_envs.geometry import across_body, hand_frame, min_jerk, palm_normal, rotation_about
 from okami_envs.rollout import Status
 
 KNUCKLE_TO_WRIST_M: float = 0.106
@@ -309,14 +309,12 @@ def toy_script(env, lift_m: float = 0.14) -> WaypointScript:
     """Put the toy in the basket: from above, palm down, fingers across the toy's body (forward and inward),
     a power grasp round its middle; lift it ``lift_m``, carry it over the basket's drop point,
     open the hand there and take it up. The hand on the toy's side does it."""
-    from okami_envs.tasks.toy import across_toy
-
     m, d = env.model, env.data
     pts = env.task.interaction_points(m, d)
     grasp, drop = pts["toy/grasp"], pts["basket/drop"]
     side = env.task.interaction_sides(pts)["toy/grasp"]
     hand = HandFrame(env, side)
-    fingers = across_toy(d.xmat[m.body("toy").id].reshape(3, 3), side)
+    fingers = across_body(d.xmat[m.body("toy").id].reshape(3, 3), side)
     up = np.array([0.0, 0.0, 1.0])
     T = lambda p: hand.targets(p, fingers, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
     lift = grasp + lift_m * up

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from okami_envs.geometry import arc_between, horizontal_unit, rotation_about
+from okami_envs.geometry import ACROSS_MAX_SKEW_RAD, across_body, arc_between, horizontal_unit, rotation_about
 
 
 def test_arc_about_a_hinge_keeps_its_radius_and_ends_where_asked():
@@ -34,3 +34,16 @@ def test_horizontal_unit_drops_the_vertical_and_falls_back_when_vertical():
     np.testing.assert_allclose(horizontal_unit([3.0, 4.0, 10.0]), [0.6, 0.8, 0.0])
     np.testing.assert_allclose(horizontal_unit([0.0, 0.0, -1.0]), np.zeros(3))
     np.testing.assert_allclose(horizontal_unit([0.0, 0.0, -1.0], fallback=[0.0, 0.0, -1.0]), [0, 0, -1])
+
+
+@pytest.mark.parametrize(("side", "y_sign"), [("right", 1.0), ("left", -1.0)])
+def test_fingers_go_across_the_body_forward_and_inward(side, y_sign):
+    """Across the object's body, the way that points forward and towards the midline; square across it when
+    that is within the allowed skew, else turned by at most the skew."""
+    R_along_x = np.eye(3)  # the object's nose along world +x: across is ±y
+    f = across_body(R_along_x, side)
+    skew = ACROSS_MAX_SKEW_RAD  # square across is 90° from forward: turned by the skew towards 45°
+    np.testing.assert_allclose(f, [np.sin(skew), y_sign * np.cos(skew), 0.0], atol=1e-9)
+    yaw = np.deg2rad(-45.0) * y_sign  # nose forward-outward: square across it is 45° inward
+    Rz = np.array([[np.cos(yaw), -np.sin(yaw), 0], [np.sin(yaw), np.cos(yaw), 0], [0, 0, 1]])
+    np.testing.assert_allclose(across_body(Rz, side), [np.sqrt(0.5), y_sign * np.sqrt(0.5), 0.0], atol=1e-9)

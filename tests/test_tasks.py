@@ -183,16 +183,3 @@ def test_toy_sample_points_fill_the_toy_and_only_the_toy(toy_env):
     assert local[:, 0].min() < -0.3 * length and local[:, 0].max() > 0.5 * length  # tail to snout
     assert local[:, 2].min() >= -0.002 and local[:, 2].max() < 0.55 * length
     assert np.abs(local[:, 1]).max() < 0.25 * length
-
-
-@pytest.mark.parametrize(("side", "y_sign"), [("right", 1.0), ("left", -1.0)])
-def test_fingers_go_across_the_toy_forward_and_inward(side, y_sign):
-    """Across the toy's body, the way that points forward and towards the midline; square across it when
-    that is within the allowed skew, else turned by at most the skew."""
-    R_along_x = np.eye(3)  # the toy's nose along world +x: across is ±y
-    f = toy_task.across_toy(R_along_x, side)
-    skew = toy_task.MAX_SKEW_RAD  # square across is 90° from forward: turned by the skew towards 45°
-    np.testing.assert_allclose(f, [np.sin(skew), y_sign * np.cos(skew), 0.0], atol=1e-9)
-    yaw = np.deg2rad(-45.0) * y_sign  # nose forward-outward: square across it is 45° inward
-    Rz = np.array([[np.cos(yaw), -np.sin(yaw), 0], [np.sin(yaw), np.cos(yaw), 0], [0, 0, 1]])
-    np.testing.assert_allclose(toy_task.across_toy(Rz, side), [np.sqrt(0.5), y_sign * np.sqrt(0.5), 0.0], atol=1e-9)

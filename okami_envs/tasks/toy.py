@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 
 from okami_envs import objects
-from okami_envs.geometry import hand_frame
+from okami_envs.geometry import across_body, hand_frame
 from okami_envs.robot import side_of
 from okami_envs.tasks.base import DemoSceneView, Placement, Task
 from okami_envs.tasks.subgoals import Subgoal
@@ -172,15 +172,16 @@ class ToyTask(Task):
 
     def human_demo_script(self, scene: DemoSceneView) -> list[Subgoal]:
         """The person takes the toy from above round the middle of its body with the hand on its side (palm
-        down, fingers across the body as :func:`across_toy` says), lifts it clear of the basket's rim, carries
-        it over the basket's near half (:meth:`interaction_points`), lets it fall and takes the open hand up."""
+        down, fingers across the body as :func:`~okami_envs.geometry.across_body` says), lifts it clear of
+        the basket's rim, carries it over the basket's near half (:meth:`interaction_points`), lets it fall
+        and takes the open hand up."""
         d = scene.data
         t, b = self.params.toy, self.params.basket
         pts = self.interaction_points(scene.model, d)
         c, drop = pts["toy/grasp"], pts["basket/drop"]
         side = side_of(c)
         up = np.array([0.0, 0.0, 1.0])
-        f = across_toy(d.xmat[self._toy].reshape(3, 3), side)
+        f = across_body(d.xmat[self._toy].reshape(3, 3), side)
         R = hand_frame(f, -up)
         g_local = np.array([0.075, 0.2 * t.length_m + 0.014, 0.0])  # the body's middle in the hand frame
         wrist_for = lambda point: point - R @ g_local  # noqa: E731
@@ -197,24 +198,6 @@ class ToyTask(Task):
             ),
             Subgoal("release", side, above + 0.08 * up, R, "open", 0.9, "release", "toy"),
         ]
-
-
-MAX_SKEW_RAD: float = np.deg2rad(35.0)
-"""How far from square across the toy's body a hand taking it from above may point its fingers."""
-
-
-def across_toy(R_world_toy: np.ndarray, side: str) -> np.ndarray:
-    """Where the ``side`` hand taking a toy from above points its fingers (world frame, horizontal): across
-    the toy's body (its local y), within ``MAX_SKEW_RAD`` of square, as near as that allows to
-    forward-and-inward (45° from world +x towards the midline), where a palm-down hand reaches without
-    twisting its wrist."""
-    y = R_world_toy[:, 1]
-    phi_y = float(np.arctan2(y[1], y[0]))
-    phi_natural = np.pi / 4 if side == "right" else -np.pi / 4
-    wrap = lambda a: (a + np.pi) % (2 * np.pi) - np.pi  # noqa: E731
-    phi = min((phi_y, phi_y + np.pi), key=lambda c: abs(wrap(phi_natural - c)))
-    phi += float(np.clip(wrap(phi_natural - phi), -MAX_SKEW_RAD, MAX_SKEW_RAD))
-    return np.array([np.cos(phi), np.sin(phi), 0.0])
 
 
 def toy_sample_points(model: mujoco.MjModel, body_id: int, n: int) -> np.ndarray:
