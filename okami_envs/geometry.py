@@ -103,15 +103,15 @@ ACROSS_MAX_SKEW_RAD: float = np.deg2rad(35.0)
 """How far from square across an elongated object's body a hand taking it from above may point its fingers."""
 
 
-def across_body(R_world_obj: np.ndarray, side: str) -> np.ndarray:
+def across_body(R_world_obj: np.ndarray, side: str, max_skew_rad: float = ACROSS_MAX_SKEW_RAD) -> np.ndarray:
     """Where the ``side`` hand taking an elongated object (a toy, a snack bag: its long axis its local x)
     from above points its fingers (world frame, horizontal): across its body (its local y), within
-    ``ACROSS_MAX_SKEW_RAD`` of square, as near as that allows to forward-and-inward (45° from world +x
+    ``max_skew_rad`` of square, as near as that allows to forward-and-inward (45° from world +x
     towards the midline), where a palm-down hand reaches without twisting its wrist."""
     y = R_world_obj[:, 1]
     phi_y = float(np.arctan2(y[1], y[0]))
     phi_natural = np.pi / 4 if side == "right" else -np.pi / 4
     wrap = lambda a: (a + np.pi) % (2 * np.pi) - np.pi  # noqa: E731
     phi = min((phi_y, phi_y + np.pi), key=lambda c: abs(wrap(phi_natural - c)))
-    phi += float(np.clip(wrap(phi_natural - phi), -ACROSS_MAX_SKEW_RAD, ACROSS_MAX_SKEW_RAD))
+    phi += float(np.clip(wrap(phi_natural - phi), -max_skew_rad, max_skew_rad))
     return np.array([np.cos(phi), np.sin(phi), 0.0])

@@ -430,12 +430,12 @@ def add_basket(
 @dataclass(frozen=True)
 class SnackBagSize:
     length_m: float = 0.13  # seal to seal, along its x
-    width_m: float = 0.065  # along its y
-    thickness_m: float = 0.04  # filled with air: a pillow, not a slab
-    mass_kg: float = 0.05
+    width_m: float = 0.056  # along its y
+    thickness_m: float = 0.045  # filled with air: a pillow, not a slab
+    mass_kg: float = 0.15
 
 
-SNACK_FOIL = {"friction": [1.2, 0.02, 0.001], "condim": 4}
+SNACK_FOIL = {"friction": [1.5, 0.02, 0.001], "condim": 4}
 """Contact of a snack bag's foil: grippy enough for the Inspire's fingers to hold it across, with
 torsional friction so that it does not spin in the hand."""
 

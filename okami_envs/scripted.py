@@ -335,6 +335,38 @@ def toy_script(env, lift_m: float = 0.14) -> WaypointScript:
     )
 
 
+def snacks_script(env, lift_m: float = 0.12) -> WaypointScript:
+    """Lay the snack bag on the plate: from above, palm down, fingers across the bag (forward and inward), a
+    power grasp round its middle; lift it ``lift_m``, carry it over the plate's middle, lower it until
+    its underside is just above the plate, open the hand and take it up. The hand on the bag's side does it."""
+    m, d = env.model, env.data
+    pts = env.task.interaction_points(m, d)
+    grasp, place = pts["snacks/grasp"], pts["plate/place"]
+    side = env.task.interaction_sides(pts)["snacks/grasp"]
+    hand = HandFrame(env, side)
+    from okami_envs.tasks.snacks import MAX_SKEW_RAD
+
+    fingers = across_body(d.xmat[m.body("snacks").id].reshape(3, 3), side, MAX_SKEW_RAD)
+    up = np.array([0.0, 0.0, 1.0])
+    T = lambda p: hand.targets(p, fingers, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
+    lift = grasp + lift_m * up
+    carry = place + np.array([0.0, 0.0, max(lift[2] - place[2], 0.05)])
+    return WaypointScript(
+        side,
+        [
+            Segment(T(grasp + 0.12 * up), 30, POWER_PRESHAPE),
+            Segment(T(grasp + 0.03 * up), 15, POWER_PRESHAPE),
+            Segment(T(grasp), 15, POWER_PRESHAPE),
+            Segment(T(grasp), 25, POWER_GRASP),
+            Segment(T(lift), 25, POWER_GRASP),
+            Segment(T(carry), 30, POWER_GRASP),
+            Segment(T(place), 25, POWER_GRASP),
+            Segment(T(place), 15, POWER_PRESHAPE),
+            Segment(T(place + 0.08 * up), 20, OPEN),
+        ],
+    )
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
@@ -349,6 +381,7 @@ class ScriptedPolicy:
         "salt": SaltScript,
         "laptop": laptop_script,
         "toy": toy_script,
+        "snacks": snacks_script,
     }
 
     def __init__(self, env) -> None:

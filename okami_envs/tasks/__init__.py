@@ -4,8 +4,15 @@ from okami_envs.tasks.base import Placement, Task
 from okami_envs.tasks.drawer import DrawerTask
 from okami_envs.tasks.laptop import LaptopTask
 from okami_envs.tasks.salt import SaltTask
+from okami_envs.tasks.snacks import SnacksTask
 from okami_envs.tasks.toy import ToyTask
 
-TASKS: dict[str, type[Task]] = {"salt": SaltTask, "drawer": DrawerTask, "laptop": LaptopTask, "toy": ToyTask}
+TASKS: dict[str, type[Task]] = {
+    "salt": SaltTask,
+    "drawer": DrawerTask,
+    "laptop": LaptopTask,
+    "toy": ToyTask,
+    "snacks": SnacksTask,
+}
 
-__all__ = ["TASKS", "DrawerTask", "LaptopTask", "Placement", "SaltTask", "Task", "ToyTask"]
+__all__ = ["TASKS", "DrawerTask", "LaptopTask", "Placement", "SaltTask", "SnacksTask", "Task", "ToyTask"]
