@@ -39,6 +39,11 @@ def toy_env():
 
 
 @pytest.fixture(scope="session")
+def snacks_env():
+    yield from _env("snacks", "state")
+
+
+@pytest.fixture(scope="session")
 def salt_rgbd():
     """RGB-D + segmentation observations at the default 224×224: for camera tests."""
     yield from _env("salt", "rgbd")
@@ -60,13 +65,18 @@ def toy_rgbd():
 
 
 @pytest.fixture(scope="session")
-def envs(salt_env, drawer_env, laptop_env, toy_env):
-    return {"salt": salt_env, "drawer": drawer_env, "laptop": laptop_env, "toy": toy_env}
+def snacks_rgbd():
+    yield from _env("snacks", "rgbd")
 
 
 @pytest.fixture(scope="session")
-def rgbd_envs(salt_rgbd, drawer_rgbd, laptop_rgbd, toy_rgbd):
-    return {"salt": salt_rgbd, "drawer": drawer_rgbd, "laptop": laptop_rgbd, "toy": toy_rgbd}
+def envs(salt_env, drawer_env, laptop_env, toy_env, snacks_env):
+    return {"salt": salt_env, "drawer": drawer_env, "laptop": laptop_env, "toy": toy_env, "snacks": snacks_env}
+
+
+@pytest.fixture(scope="session")
+def rgbd_envs(salt_rgbd, drawer_rgbd, laptop_rgbd, toy_rgbd, snacks_rgbd):
+    return {"salt": salt_rgbd, "drawer": drawer_rgbd, "laptop": laptop_rgbd, "toy": toy_rgbd, "snacks": snacks_rgbd}
 
 
 @pytest.fixture(scope="session")

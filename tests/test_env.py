@@ -15,7 +15,7 @@ from okami_envs import robot as gr1
 from okami_envs.env import OBS_TYPES
 from okami_envs.tasks import TASKS
 
-ENV_IDS = ("OkamiSalt-v0", "OkamiDrawer-v0", "OkamiLaptop-v0", "OkamiToy-v0")
+ENV_IDS = ("OkamiSalt-v0", "OkamiDrawer-v0", "OkamiLaptop-v0", "OkamiToy-v0", "OkamiSnacks-v0")
 
 
 @pytest.mark.parametrize("env_id", ENV_IDS)
@@ -70,7 +70,7 @@ def test_time_limit_truncates():
     env.close()
 
 
-@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy"])
+@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks"])
 def test_same_seed_same_first_obs_and_rollout(rgbd_envs, task):
     env = rgbd_envs[task]
     rng = np.random.default_rng(0)

@@ -163,3 +163,31 @@ def test_toy_demo_picks_the_toy_up_and_drops_it_in_the_basket(performed):
 @pytest.mark.parametrize("preset, seed", [(2, 1), (3, 2)])
 def test_toy_demo_other_presets_and_layouts(performed, preset, seed):
     _check_toy_demo(*_record(performed, "toy", preset, seed))
+
+
+def _check_snacks_demo(scene, script, demo, gt):
+    share = scene.task.on_plate_share(scene.data)
+    assert scene.task.success(scene.model, scene.data), f"only {share:.0%} of the bag over the plate"
+    steps = gt["steps"]
+    assert [s["segment"] for s in steps] == ["reach"] * 3 + ["manipulation"] * 3 + ["release"]
+    assert all(s["target"] == "snacks" for s in steps) and [s["reference"] for s in steps[3:6]] == ["plate"] * 3
+    side = script[0].side
+    wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
+    for g, s in zip(script, steps, strict=True):
+        np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
+    # the bag stays (within 1 cm) where it lay until the hand closes on it and rises with it; the plate stays
+    bag, plate = gt["traj_snacks"], gt["traj_plate"]
+    grasped = steps[2]["end_frame"]
+    assert np.abs(bag[:grasped] - bag[0]).max() < 0.01 and bag[:, 2].max() - bag[0, 2] > 0.08
+    assert np.abs(plate - plate[0]).max() < 0.005
+    _person_in_frame_throughout(demo)
+
+
+def test_snacks_demo_picks_the_bag_up_and_lays_it_on_the_plate(performed):
+    _check_snacks_demo(*_record(performed, "snacks", 1, seed=0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset, seed", [(2, 1), (3, 2)])
+def test_snacks_demo_other_presets_and_layouts(performed, preset, seed):
+    _check_snacks_demo(*_record(performed, "snacks", preset, seed))

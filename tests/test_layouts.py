@@ -13,7 +13,7 @@ N_LAYOUTS = 200
 MIN_PIXELS = 150  # at 224×224
 
 
-@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy"])
+@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks"])
 def test_200_layouts_visible_and_reachable(envs, task):
     env = envs[task]
     min_pixels = {n: np.inf for n in env.task.object_names}

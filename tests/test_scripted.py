@@ -88,3 +88,20 @@ def test_scripted_toy_over_many_layouts():
     results = [rollout(env, ScriptedPolicy(env), seed).success for seed in range(100, 120)]
     env.close()
     assert sum(results) >= 14, results
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_a_grasp_from_above_lays_the_snacks_on_the_plate(snacks_env, seed):
+    env = snacks_env
+    heights = []
+    e = rollout(env, ScriptedPolicy(env), seed, on_step=lambda t, obs, a, info: heights.append(info["snacks_height_m"]))
+    assert max(heights) > 0.08, "the hand must hold the bag well off the table"
+    assert e.outcome is Outcome.SUCCESS and e.final_info["snacks_on_plate_share"] > 0.5
+
+
+@pytest.mark.slow
+def test_scripted_snacks_over_many_layouts():
+    env = okami_envs.make_env("snacks", obs_type="state")
+    results = [rollout(env, ScriptedPolicy(env), seed).success for seed in range(100, 120)]
+    env.close()
+    assert sum(results) >= 11, results  # 13/20 measured: bags near the midline slip out as the hand closes

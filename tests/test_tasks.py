@@ -6,10 +6,12 @@ import mujoco
 import numpy as np
 import pytest
 
+from okami_envs import objects
 from okami_envs import robot as gr1
 from okami_envs.tasks import drawer as drawer_task
 from okami_envs.tasks import laptop as laptop_task
 from okami_envs.tasks import salt as salt_task
+from okami_envs.tasks import snacks as snacks_task
 from okami_envs.tasks import toy as toy_task
 
 
@@ -183,3 +185,42 @@ def test_toy_sample_points_fill_the_toy_and_only_the_toy(toy_env):
     assert local[:, 0].min() < -0.3 * length and local[:, 0].max() > 0.5 * length  # tail to snout
     assert local[:, 2].min() >= -0.002 and local[:, 2].max() < 0.55 * length
     assert np.abs(local[:, 1]).max() < 0.25 * length
+
+
+def _put_snacks(env, offset_m, yaw_rad=0.4, settle=25):
+    """Put the bag at ``offset_m`` from the plate's origin (world axes) and let it settle."""
+    from okami_envs import layout
+
+    layout.set_body_pose(env.model, env.data, "snacks", env.object_pose("plate")[:3, 3] + offset_m, yaw_rad)
+    mujoco.mj_forward(env.model, env.data)
+    for _ in range(settle):
+        env.step(gr1.READY_ACTION)
+    return env._info()
+
+
+def test_snacks_success_both_ways(snacks_env):
+    env = snacks_env
+    _, info = env.reset(seed=0)
+    assert not info["is_success"] and info["snacks_on_plate_share"] == 0.0 and abs(info["snacks_height_m"]) < 0.003
+    pl = env.task.params.plate
+    info = _put_snacks(env, np.array([0.02, -0.01, pl.height_m + 0.01]))  # laid on the plate, a little off centre
+    assert info["is_success"] and info["snacks_on_plate_share"] > 0.95 and info["snacks_resting_on_plate"]
+    assert info["snacks_height_m"] == pytest.approx(pl.height_m, abs=0.004)
+    env.reset(seed=0)
+    info = _put_snacks(env, np.array([0.0, 0.0, pl.height_m + 0.03]), settle=0)  # hanging above it: not resting
+    assert not info["is_success"] and info["snacks_on_plate_share"] > 0.95 and not info["snacks_resting_on_plate"]
+    env.reset(seed=0)
+    half = pl.radius_m + 0.42 * env.task.params.bag.length_m  # the bag's far end just past the plate's edge
+    info = _put_snacks(env, np.array([0.0, half, 0.0]), yaw_rad=np.pi / 2)  # on the table beside the plate
+    assert not info["is_success"] and info["snacks_on_plate_share"] < 0.05
+
+
+def test_snacks_footprint_fills_the_outline_evenly():
+    size = objects.SnackBagSize()
+    pts = snacks_task.footprint_points(size, snacks_task.N_FOOTPRINT_POINTS)
+    a, b = 0.42 * size.length_m, size.width_m / 2
+    inside = (pts[:, 0] / a) ** 2 + (pts[:, 1] / b) ** 2
+    assert pts.shape == (snacks_task.N_FOOTPRINT_POINTS, 3) and inside.max() < 1.0
+    assert np.mean(pts[:, 0] > 0) == pytest.approx(0.5, abs=0.05), "front half as full as the back half"
+    assert np.mean(inside < 0.5) == pytest.approx(0.5, abs=0.05), "even over the area, not bunched at the middle"
+    np.testing.assert_allclose(pts[:, 2], size.thickness_m / 2)
