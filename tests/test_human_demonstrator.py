@@ -169,8 +169,8 @@ def _check_snacks_demo(scene, script, demo, gt):
     share = scene.task.on_plate_share(scene.data)
     assert scene.task.success(scene.model, scene.data), f"only {share:.0%} of the bag over the plate"
     steps = gt["steps"]
-    assert [s["segment"] for s in steps] == ["reach"] * 3 + ["manipulation"] * 3 + ["release"]
-    assert all(s["target"] == "snacks" for s in steps) and [s["reference"] for s in steps[3:6]] == ["plate"] * 3
+    assert [s["segment"] for s in steps] == ["reach"] * 3 + ["manipulation"] * 2 + ["release"]
+    assert all(s["target"] == "snacks" for s in steps) and [s["reference"] for s in steps[3:5]] == ["plate"] * 2
     side = script[0].side
     wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
     for g, s in zip(script, steps, strict=True):

@@ -186,8 +186,7 @@ class SnacksTask(Task):
     def human_demo_script(self, scene: DemoSceneView) -> list[Subgoal]:
         """The person takes the bag from above round its middle with the hand on its side (palm down, fingers
         across it as :func:`~okami_envs.geometry.across_body` says), lifts it, carries it over the plate's
-        middle (:meth:`interaction_points`), lowers it until it almost touches, lets go and takes the open
-        hand up."""
+        middle (:meth:`interaction_points`) until it almost touches, lets go and takes the open hand up."""
         d = scene.data
         b, pl = self.params.bag, self.params.plate
         pts = self.interaction_points(scene.model, d)
@@ -205,14 +204,13 @@ class SnacksTask(Task):
             Subgoal("reach", side, grasp + 0.03 * up, R, "open", 0.5, "reach", "snacks", pause_s=0.1),
             Subgoal("grasp", side, grasp, R, "power", 0.7, "reach", "snacks", pause_s=0.2, attach="snacks"),
             Subgoal("transport", side, lift, R, "power", 0.8, "manipulation", "snacks", "plate"),
-            Subgoal("transport", side, above + 0.05 * up, R, "power", 1.0, "manipulation", "snacks", "plate"),
             Subgoal(
                 "transport",
                 side,
                 above,
                 R,
                 "power",
-                0.6,
+                1.2,
                 "manipulation",
                 "snacks",
                 "plate",
