@@ -305,66 +305,62 @@ from the wrist (under the proximal finger joints, so the fingers curl round its 
 thumb meets its near side instead of landing on top), 4.5 cm out of the palm plane."""
 
 
+def _from_above(
+    env,
+    side: str,
+    fingers: np.ndarray,
+    grasp: np.ndarray,
+    put: np.ndarray,
+    lift_m: float,
+    min_carry_above_m: float,
+    lower_steps: int,
+) -> WaypointScript:
+    """Take an object lying on the table from above (palm down, ``fingers`` horizontal, a power grasp round
+    ``grasp``), lift it ``lift_m``, carry it at least ``min_carry_above_m`` above ``put`` (world, m), lower
+    it there in ``lower_steps``, open the hand and take it up."""
+    hand = HandFrame(env, side)
+    up = np.array([0.0, 0.0, 1.0])
+    T = lambda p: hand.targets(p, fingers, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
+    lift = grasp + lift_m * up
+    carry = put + np.array([0.0, 0.0, max(lift[2] - put[2], min_carry_above_m)])
+    return WaypointScript(
+        side,
+        [
+            Segment(T(grasp + 0.12 * up), 30, POWER_PRESHAPE),
+            Segment(T(grasp + 0.03 * up), 15, POWER_PRESHAPE),
+            Segment(T(grasp), 15, POWER_PRESHAPE),
+            Segment(T(grasp), 25, POWER_GRASP),
+            Segment(T(lift), 25, POWER_GRASP),
+            Segment(T(carry), 30, POWER_GRASP),
+            Segment(T(put), lower_steps, POWER_GRASP),
+            Segment(T(put), 15, POWER_PRESHAPE),
+            Segment(T(put + 0.08 * up), 20, OPEN),
+        ],
+    )
+
+
 def toy_script(env, lift_m: float = 0.14) -> WaypointScript:
     """Put the toy in the basket: from above, palm down, fingers across the toy's body (forward and inward),
     a power grasp round its middle; lift it ``lift_m``, carry it over the basket's drop point,
     open the hand there and take it up. The hand on the toy's side does it."""
     m, d = env.model, env.data
     pts = env.task.interaction_points(m, d)
-    grasp, drop = pts["toy/grasp"], pts["basket/drop"]
     side = env.task.interaction_sides(pts)["toy/grasp"]
-    hand = HandFrame(env, side)
     fingers = across_body(d.xmat[m.body("toy").id].reshape(3, 3), side)
-    up = np.array([0.0, 0.0, 1.0])
-    T = lambda p: hand.targets(p, fingers, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
-    lift = grasp + lift_m * up
-    carry = drop + np.array([0.0, 0.0, max(lift[2] - drop[2], 0.0)])
-    return WaypointScript(
-        side,
-        [
-            Segment(T(grasp + 0.12 * up), 30, POWER_PRESHAPE),
-            Segment(T(grasp + 0.03 * up), 15, POWER_PRESHAPE),
-            Segment(T(grasp), 15, POWER_PRESHAPE),
-            Segment(T(grasp), 25, POWER_GRASP),
-            Segment(T(lift), 25, POWER_GRASP),
-            Segment(T(carry), 30, POWER_GRASP),
-            Segment(T(drop), 20, POWER_GRASP),
-            Segment(T(drop), 15, POWER_PRESHAPE),
-            Segment(T(drop + 0.08 * up), 20, OPEN),
-        ],
-    )
+    return _from_above(env, side, fingers, pts["toy/grasp"], pts["basket/drop"], lift_m, 0.0, 20)
 
 
 def snacks_script(env, lift_m: float = 0.12) -> WaypointScript:
     """Lay the snack bag on the plate: from above, palm down, fingers across the bag (forward and inward), a
     power grasp round its middle; lift it ``lift_m``, carry it over the plate's middle, lower it until
     its underside is just above the plate, open the hand and take it up. The hand on the bag's side does it."""
-    m, d = env.model, env.data
-    pts = env.task.interaction_points(m, d)
-    grasp, place = pts["snacks/grasp"], pts["plate/place"]
-    side = env.task.interaction_sides(pts)["snacks/grasp"]
-    hand = HandFrame(env, side)
     from okami_envs.tasks.snacks import MAX_SKEW_RAD
 
+    m, d = env.model, env.data
+    pts = env.task.interaction_points(m, d)
+    side = env.task.interaction_sides(pts)["snacks/grasp"]
     fingers = across_body(d.xmat[m.body("snacks").id].reshape(3, 3), side, MAX_SKEW_RAD)
-    up = np.array([0.0, 0.0, 1.0])
-    T = lambda p: hand.targets(p, fingers, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
-    lift = grasp + lift_m * up
-    carry = place + np.array([0.0, 0.0, max(lift[2] - place[2], 0.05)])
-    return WaypointScript(
-        side,
-        [
-            Segment(T(grasp + 0.12 * up), 30, POWER_PRESHAPE),
-            Segment(T(grasp + 0.03 * up), 15, POWER_PRESHAPE),
-            Segment(T(grasp), 15, POWER_PRESHAPE),
-            Segment(T(grasp), 25, POWER_GRASP),
-            Segment(T(lift), 25, POWER_GRASP),
-            Segment(T(carry), 30, POWER_GRASP),
-            Segment(T(place), 25, POWER_GRASP),
-            Segment(T(place), 15, POWER_PRESHAPE),
-            Segment(T(place + 0.08 * up), 20, OPEN),
-        ],
-    )
+    return _from_above(env, side, fingers, pts["snacks/grasp"], pts["plate/place"], lift_m, 0.05, 25)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
