@@ -434,6 +434,11 @@ class SnackBagSize:
     thickness_m: float = 0.045  # filled with air: a pillow, not a slab
     mass_kg: float = 0.15
 
+    @property
+    def pillow_half_length_m(self) -> float:
+        """The pillow's half length (its ellipsoid's semi-axis along x): the seals take the rest."""
+        return 0.42 * self.length_m
+
 
 SNACK_FOIL = {"friction": [1.5, 0.02, 0.001], "condim": 4}
 """Contact of a snack bag's foil: grippy enough for the Inspire's fingers to hold it across, with
@@ -449,7 +454,7 @@ def add_snack_bag(spec: mujoco.MjSpec, name: str, size: SnackBagSize, rgba: Rgba
     body.add_geom(
         name=f"{name}_pillow",
         type=ELLIPSOID,
-        size=[0.42 * L, W / 2, H / 2],
+        size=[size.pillow_half_length_m, W / 2, H / 2],
         pos=[0, 0, H / 2],
         rgba=list(rgba),
         **SNACK_FOIL,

@@ -146,15 +146,20 @@ def test_laptop_hook_point_swings_with_the_lid(laptop_env):
     assert pts["laptop/hook"][2] > pts["laptop/hook_closed"][2] + 0.12
 
 
-def _put_toy(env, offset_m, yaw_rad=0.3, settle=25):
-    """Put the toy at ``offset_m`` from the basket's origin (world axes) and let it settle."""
+def _put(env, name, on, offset_m, yaw_rad=0.3, settle=25):
+    """Put object ``name`` at ``offset_m`` from object ``on``'s origin (world axes) and let it settle."""
     from okami_envs import layout
 
-    layout.set_body_pose(env.model, env.data, "toy", env.object_pose("basket")[:3, 3] + offset_m, yaw_rad)
+    layout.set_body_pose(env.model, env.data, name, env.object_pose(on)[:3, 3] + offset_m, yaw_rad)
     mujoco.mj_forward(env.model, env.data)
     for _ in range(settle):
         env.step(gr1.READY_ACTION)
     return env._info()
+
+
+def _put_toy(env, offset_m, yaw_rad=0.3, settle=25):
+    """Put the toy at ``offset_m`` from the basket's origin (world axes) and let it settle."""
+    return _put(env, "toy", "basket", offset_m, yaw_rad, settle)
 
 
 def test_toy_success_both_ways(toy_env):
@@ -189,13 +194,7 @@ def test_toy_sample_points_fill_the_toy_and_only_the_toy(toy_env):
 
 def _put_snacks(env, offset_m, yaw_rad=0.4, settle=25):
     """Put the bag at ``offset_m`` from the plate's origin (world axes) and let it settle."""
-    from okami_envs import layout
-
-    layout.set_body_pose(env.model, env.data, "snacks", env.object_pose("plate")[:3, 3] + offset_m, yaw_rad)
-    mujoco.mj_forward(env.model, env.data)
-    for _ in range(settle):
-        env.step(gr1.READY_ACTION)
-    return env._info()
+    return _put(env, "snacks", "plate", offset_m, yaw_rad, settle)
 
 
 def test_snacks_success_both_ways(snacks_env):
@@ -210,7 +209,7 @@ def test_snacks_success_both_ways(snacks_env):
     info = _put_snacks(env, np.array([0.0, 0.0, pl.height_m + 0.03]), settle=0)  # hanging above it: not resting
     assert not info["is_success"] and info["snacks_on_plate_share"] > 0.95 and not info["snacks_resting_on_plate"]
     env.reset(seed=0)
-    half = pl.radius_m + 0.42 * env.task.params.bag.length_m  # the bag's far end just past the plate's edge
+    half = pl.radius_m + env.task.params.bag.pillow_half_length_m  # the bag's far end just past the plate's edge
     info = _put_snacks(env, np.array([0.0, half, 0.0]), yaw_rad=np.pi / 2)  # on the table beside the plate
     assert not info["is_success"] and info["snacks_on_plate_share"] < 0.05
 
@@ -218,7 +217,7 @@ def test_snacks_success_both_ways(snacks_env):
 def test_snacks_footprint_fills_the_outline_evenly():
     size = objects.SnackBagSize()
     pts = snacks_task.footprint_points(size, snacks_task.N_FOOTPRINT_POINTS)
-    a, b = 0.42 * size.length_m, size.width_m / 2
+    a, b = size.pillow_half_length_m, size.width_m / 2
     inside = (pts[:, 0] / a) ** 2 + (pts[:, 1] / b) ** 2
     assert pts.shape == (snacks_task.N_FOOTPRINT_POINTS, 3) and inside.max() < 1.0
     assert np.mean(pts[:, 0] > 0) == pytest.approx(0.5, abs=0.05), "front half as full as the back half"

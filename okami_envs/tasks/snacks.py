@@ -225,7 +225,7 @@ def footprint_points(size: objects.SnackBagSize, n: int) -> np.ndarray:
     """(n, 3) points spread evenly over the inside of a bag's outline (the ellipse of its pillow, its seals
     left out: flat foil), in its mid-plane, in the bag's frame (m): a sunflower spiral, so that every env
     scores the same points."""
-    a, b = 0.42 * size.length_m, size.width_m / 2
+    a, b = size.pillow_half_length_m, size.width_m / 2
     k = np.arange(n) + 0.5
     r = np.sqrt(k / n)
     phi = k * np.pi * (3.0 - np.sqrt(5.0))
