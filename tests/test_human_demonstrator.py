@@ -137,22 +137,29 @@ def test_laptop_demo_other_presets_and_layouts(performed, preset, seed):
     _check_laptop_demo(*_record(performed, "laptop", preset, seed))
 
 
-def _check_toy_demo(scene, script, demo, gt):
-    share = scene.task.in_basket_share(scene.data)
-    assert scene.task.success(scene.model, scene.data), f"only {share:.0%} of the toy in the basket"
+def _check_pick_and_put_demo(scene, script, demo, gt, obj: str, onto: str, rise_m: float, state: str):
+    """A one-hand pick-and-put demo (toy into basket, snacks onto plate) that succeeded: three reach
+    subgoals, two carrying ``obj`` onto ``onto``, one release; the wrist where each subgoal put it; ``obj``
+    still (within 1 cm: the palm nudges it) until the hand closes on it, then lifted more than ``rise_m``;
+    ``onto`` still."""
+    assert scene.task.success(scene.model, scene.data), state
     steps = gt["steps"]
     assert [s["segment"] for s in steps] == ["reach", "reach", "reach", "manipulation", "manipulation", "release"]
-    assert all(s["target"] == "toy" for s in steps) and [s["reference"] for s in steps[3:5]] == ["basket"] * 2
+    assert all(s["target"] == obj for s in steps) and [s["reference"] for s in steps[3:5]] == [onto] * 2
     side = script[0].side
     wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
     for g, s in zip(script, steps, strict=True):
         np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
-    # the toy stays (within 1 cm) where it lay until the hand closes on it, rises with it; the basket stays
-    toy, basket = gt["traj_toy"], gt["traj_basket"]
+    moved, support = gt[f"traj_{obj}"], gt[f"traj_{onto}"]
     grasped = steps[2]["end_frame"]
-    assert np.abs(toy[:grasped] - toy[0]).max() < 0.01 and toy[:, 2].max() - toy[0, 2] > 0.1  # the palm nudges it
-    assert np.abs(basket - basket[0]).max() < 0.005
+    assert np.abs(moved[:grasped] - moved[0]).max() < 0.01 and moved[:, 2].max() - moved[0, 2] > rise_m
+    assert np.abs(support - support[0]).max() < 0.005
     _person_in_frame_throughout(demo)
+
+
+def _check_toy_demo(scene, script, demo, gt):
+    state = f"only {scene.task.in_basket_share(scene.data):.0%} of the toy in the basket"
+    _check_pick_and_put_demo(scene, script, demo, gt, "toy", "basket", 0.1, state)
 
 
 def test_toy_demo_picks_the_toy_up_and_drops_it_in_the_basket(performed):
@@ -166,21 +173,8 @@ def test_toy_demo_other_presets_and_layouts(performed, preset, seed):
 
 
 def _check_snacks_demo(scene, script, demo, gt):
-    share = scene.task.on_plate_share(scene.data)
-    assert scene.task.success(scene.model, scene.data), f"only {share:.0%} of the bag over the plate"
-    steps = gt["steps"]
-    assert [s["segment"] for s in steps] == ["reach"] * 3 + ["manipulation"] * 2 + ["release"]
-    assert all(s["target"] == "snacks" for s in steps) and [s["reference"] for s in steps[3:5]] == ["plate"] * 2
-    side = script[0].side
-    wrist = demo.joint(f"{side}_wrist")[:, :3, 3]
-    for g, s in zip(script, steps, strict=True):
-        np.testing.assert_allclose(wrist[s["end_frame"]], g.wrist_pos_m, atol=2e-3)
-    # the bag stays (within 1 cm) where it lay until the hand closes on it and rises with it; the plate stays
-    bag, plate = gt["traj_snacks"], gt["traj_plate"]
-    grasped = steps[2]["end_frame"]
-    assert np.abs(bag[:grasped] - bag[0]).max() < 0.01 and bag[:, 2].max() - bag[0, 2] > 0.08
-    assert np.abs(plate - plate[0]).max() < 0.005
-    _person_in_frame_throughout(demo)
+    state = f"only {scene.task.on_plate_share(scene.data):.0%} of the bag over the plate"
+    _check_pick_and_put_demo(scene, script, demo, gt, "snacks", "plate", 0.08, state)
 
 
 def test_snacks_demo_picks_the_bag_up_and_lays_it_on_the_plate(performed):
