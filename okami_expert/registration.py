@@ -2,7 +2,7 @@
 and radians) that takes the source cloud onto the target cloud. Pure geometry on clouds; the
 localisers that take the clouds from cameras live in :mod:`okami_expert.localization`.
 
-Centroid alignment, a yaw search and point-to-point ICP (open3d), projected to translation + yaw; each
+Centroid alignment, a yaw search and point-to-point ICP limited to translation + yaw (:func:`icp_yaw`); each
 yaw hypothesis refit and, given both cameras' positions, scored on the surfaces both see. A box-like
 object takes its yaw from its vertical faces' directions (:func:`face_yaw`). An object symmetric about
 a vertical axis (a bottle, a bowl, a cup: :func:`vertical_axis`) has no observable yaw: registering two
@@ -54,24 +54,71 @@ def icp_yaw(
     iters: int,
     tree: cKDTree | None = None,
 ) -> tuple[np.ndarray, float]:
-    """Point-to-point ICP (open3d) from ``T0``, projected to translation + yaw; the result (4, 4) and its
-    score (share of source points within ``max_corr_m`` minus their normalised mean distance)."""
+    """Translation + yaw ICP from ``T0``: the result (4, 4) and its score (share of source points within
+    ``max_corr_m`` of the target minus their normalised mean distance), the better-scoring of full 6-DoF
+    ICP projected to translation + yaw (:func:`_icp_projected`) and ICP over translation + yaw alone
+    (:func:`_icp_4dof`). The projected fit settles a large, many-faced cloud (a cabinet seen from two
+    viewpoints) best; but a flat or small partial view lets 6-DoF ICP tilt it by tens of degrees, and
+    dropping a tilt about the world origin moves a cloud a metre away by ~1.7 cm per degree (a snack bag
+    landed 46 cm off, every yaw hypothesis matching no point at all), where the 4-DoF fit holds."""
+    tree = cKDTree(target_m) if tree is None else tree
+    a = _icp_projected(source_m, target_m, T0, max_corr_m, iters, tree)
+    b = _icp_4dof(source_m, target_m, T0, max_corr_m, iters, tree)
+    return a if a[1] >= b[1] else b
+
+
+def _icp_projected(
+    source_m: np.ndarray,
+    target_m: np.ndarray,
+    T0: np.ndarray,
+    max_corr_m: float,
+    iters: int,
+    tree: cKDTree,
+) -> tuple[np.ndarray, float]:
+    """Point-to-point ICP (open3d, 6-DoF) from ``T0``, its rotation projected to yaw and its translation
+    kept, then :func:`_fit_translation`."""
     src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source_m))
     tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target_m))
-    tree = cKDTree(target_m) if tree is None else tree
     crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters)
     res = o3d.pipelines.registration.registration_icp(
         src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit
     )
-    R = np.asarray(res.transformation)[:3, :3]
-    return _fit_translation(
-        source_m,
-        target_m,
-        yaw_matrix(np.arctan2(R[1, 0], R[0, 0])),
-        np.asarray(res.transformation)[:3, 3],
-        max_corr_m,
-        tree,
-    )
+    T = np.asarray(res.transformation)
+    return _fit_translation(source_m, target_m, yaw_matrix(np.arctan2(T[1, 0], T[0, 0])), T[:3, 3], max_corr_m, tree)
+
+
+def _icp_4dof(
+    source_m: np.ndarray,
+    target_m: np.ndarray,
+    T0: np.ndarray,
+    max_corr_m: float,
+    iters: int,
+    tree: cKDTree | None = None,
+) -> tuple[np.ndarray, float]:
+    """Point-to-point ICP over translation + yaw alone, from ``T0``'s yaw and translation: each round pairs
+    source points with their nearest target points within ``max_corr_m`` and solves the yaw and translation
+    that best superpose the pairs in closed form; then :func:`_fit_translation`."""
+    tree = cKDTree(target_m) if tree is None else tree
+    yaw = float(np.arctan2(T0[1, 0], T0[0, 0]))
+    t = np.asarray(T0[:3, 3], dtype=np.float64).copy()
+    for _ in range(iters):
+        R = yaw_matrix(yaw)
+        d, idx = tree.query(source_m @ R.T + t, k=1)
+        near = d < max_corr_m
+        if near.sum() < 3:
+            break
+        P, Q = source_m[near], target_m[idx[near]]
+        pc, qc = P.mean(axis=0), Q.mean(axis=0)
+        a, b = P[:, :2] - pc[:2], Q[:, :2] - qc[:2]
+        new_yaw = float(
+            np.arctan2(np.sum(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]), np.sum(a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1]))
+        )
+        new_t = qc - yaw_matrix(new_yaw) @ pc
+        done = abs(np.angle(np.exp(1j * (new_yaw - yaw)))) < 1e-5 and np.linalg.norm(new_t - t) < 1e-6
+        yaw, t = new_yaw, new_t
+        if done:
+            break
+    return _fit_translation(source_m, target_m, yaw_matrix(yaw), t, max_corr_m, tree)
 
 
 def _fit_translation(

@@ -75,6 +75,32 @@ def _box(centre_xy, size_m, yaw_rad: float, eye: np.ndarray, step_m: float = 0.0
     return _seen_from(P, N, eye)
 
 
+def _pillow(centre_xy, yaw_rad: float, eye: np.ndarray, half_m=(0.065, 0.028, 0.0225), step_m: float = 0.004):
+    """The points facing ``eye`` of the upper half of a flat ellipsoid (a snack bag) lying on the table (z = 1)."""
+    a, b, c = half_m
+    U, V = np.meshgrid(np.arange(0, 2 * np.pi, step_m / b), np.arange(0, np.pi / 2, step_m / c))
+    u, v = U.ravel(), V.ravel()
+    p = np.column_stack([a * np.cos(u) * np.cos(v), b * np.sin(u) * np.cos(v), c * np.sin(v)])
+    R = yaw_matrix(yaw_rad)
+    P, N = p @ R.T + [centre_xy[0], centre_xy[1], 1.0 + c], (p / np.array(half_m) ** 2) @ R.T
+    return _seen_from(P, N, eye)
+
+
+def test_a_flat_object_seen_from_two_viewpoints_is_not_tilted_off_its_cloud():
+    """A low, flat object seen obliquely in the demo and from above now: a 6-DoF fit tilts it, and dropping
+    that tilt about the world origin used to carry the cloud 20–30 cm off with no point matched; the
+    translation + yaw fit lands on it."""
+    demo_eye, head_eye = np.array([0.35, -0.9, 1.35]), np.array([0.1, 0.0, 1.6])
+    demo = _pillow((-0.25, -0.28), 1.2, demo_eye)
+    centre = np.array([-0.25, -0.28, 1.0225])
+    for turn_rad, shift in ((-0.4, (-0.05, 0.04)), (0.0, (0.0, 0.0))):
+        test = _pillow((-0.25 + shift[0], -0.28 + shift[1]), 1.2 + turn_rad, head_eye)
+        T, fit, symmetric = register(demo, test, source_eye_m=demo_eye, target_eye_m=head_eye)
+        assert not symmetric
+        assert fit > 0.9
+        np.testing.assert_allclose(T[:3, :3] @ centre + T[:3, 3], centre + [shift[0], shift[1], 0.0], atol=0.01)
+
+
 def test_an_axisymmetric_object_is_found_by_its_axis_without_a_turn():
     demo_eye, head_eye = np.array([-0.45, 0.0, 1.05]), np.array([0.0, 0.0, 1.6])
     demo = _cylinder((-0.25, -0.2), 0.022, 0.12, demo_eye)
