@@ -18,8 +18,19 @@ from okami_envs.tasks import TASKS
 ENV_IDS = ("OkamiSalt-v0", "OkamiDrawer-v0", "OkamiLaptop-v0", "OkamiToy-v0", "OkamiSnacks-v0")
 
 
-@pytest.mark.parametrize("env_id", ENV_IDS)
-@pytest.mark.parametrize("obs_type", OBS_TYPES)
+def _check_env_cases() -> list:
+    """Every task × observation type; the fast tier keeps salt × every type and every task × ``state`` and
+    ``pixels_agent_pos`` (the task's own state and the LeRobot keys), the image-only types of the other
+    tasks (the same camera code) run with ``-m slow``."""
+    fast = {"state", "pixels_agent_pos"}
+    return [
+        pytest.param(env_id, obs, marks=() if env_id == ENV_IDS[0] or obs in fast else pytest.mark.slow)
+        for obs in OBS_TYPES
+        for env_id in ENV_IDS
+    ]
+
+
+@pytest.mark.parametrize(("env_id", "obs_type"), _check_env_cases())
 def test_check_env(env_id, obs_type):
     env = gym.make(env_id, obs_type=obs_type, render_mode="rgb_array", width=96, height=96)
     check_env(env.unwrapped, skip_render_check=False)

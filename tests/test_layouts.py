@@ -1,6 +1,6 @@
-"""Layout randomisation: over 200 seeded layouts per task every task object is seen by the head camera
-and every point a hand must reach (grasp, pour or push point) is reachable by IK for the hand that
-reaches it (the salt pour by the arm carrying the bottle)."""
+"""Layout randomisation: over 200 seeded layouts per task (50 in the fast tier) every task object is seen
+by the head camera and every point a hand must reach (grasp, pour or push point) is reachable by IK for
+the hand that reaches it (the salt pour by the arm carrying the bottle)."""
 
 from __future__ import annotations
 
@@ -10,16 +10,22 @@ import pytest
 from okami_envs import ik
 
 N_LAYOUTS = 200
+FAST_LAYOUTS = 50
+"""The fast tier's layouts per task; all :data:`N_LAYOUTS` run with ``-m slow``."""
 MIN_PIXELS = 150  # at 224×224
+TASKS = ["salt", "drawer", "laptop", "toy", "snacks"]
 
 
-@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks"])
-def test_200_layouts_visible_and_reachable(envs, task):
+@pytest.mark.parametrize(
+    ("task", "n_layouts"),
+    [(t, FAST_LAYOUTS) for t in TASKS] + [pytest.param(t, N_LAYOUTS, marks=pytest.mark.slow) for t in TASKS],
+)
+def test_layouts_visible_and_reachable(envs, task, n_layouts):
     env = envs[task]
     min_pixels = {n: np.inf for n in env.task.object_names}
     worst_ik = 0.0
     xy = {n: [] for n in env.task.object_names}
-    for seed in range(N_LAYOUTS):
+    for seed in range(n_layouts):
         env.reset(seed=seed)
         seg = env.render_camera(rgb=False, segmentation=True)["segmentation"]
         for n in env.task.object_names:
