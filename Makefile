@@ -15,7 +15,7 @@ demo: setup  ## the main job on the bundled default: 20 OKAMI rollouts of the bu
 	.venv/bin/okami-generate --task drawer --out datasets/okami_drawer --resume
 
 test: setup lint  ## lint, types, then the fast tier plus small end-to-end cases (what CI runs)
-	.venv/bin/python -m pytest -m "not slow" -q
+	.venv/bin/python -m pytest -m "not slow" -q --durations=20
 
 lint: setup  ## ruff (lint + format check) and mypy on the packages
 	.venv/bin/ruff check .
