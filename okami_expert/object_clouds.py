@@ -102,7 +102,8 @@ class DemoClouds:
         self, pts: np.ndarray, other: np.ndarray, t_other: int, name: str, moved_m: float
     ) -> tuple[np.ndarray, np.ndarray]:
         """Per point of ``pts``: moved (farther than ``moved_m`` from ``other``, the cloud of frame ``t_other``,
-        and not hidden there behind something nearer the camera), and seen (not hidden)."""
+        not hidden there behind something nearer the camera, and not on a surface that frame shows at its
+        pixel and depth outside every object's mask), and seen (not hidden)."""
         d = self.demo
         far = cKDTree(other).query(pts, k=1)[0] > moved_m
         T_cw = np.linalg.inv(d.T_world_camera)
@@ -114,4 +115,12 @@ class DemoClouds:
         hidden = np.zeros(len(pts), bool)
         hidden[inside] = self._nearest_other(name, t_other)[v[inside], u[inside]] < pc[inside, 2] - HIDDEN_GAP_M
         seen = ~hidden
-        return far & seen, seen
+        # a point the other frame shows a surface at (its pixel, its depth) that no object's mask claims was
+        # cut off by that frame's mask boundary (a segmenter's mask shrinks and grows frame to frame), not
+        # moved: a snack bag's rim, eroded in one frame, read 75% of the bag moved while the hand hovered
+        unclaimed = np.zeros(len(pts), bool)
+        iv, iu = v[inside], u[inside]
+        unclaimed[inside] = (np.abs(d.depth_m[t_other][iv, iu] - pc[inside, 2]) < moved_m) & ~np.isin(
+            self.instance_ids[t_other][iv, iu], list(self.ids.values())
+        )
+        return far & seen & ~unclaimed, seen

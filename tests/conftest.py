@@ -101,18 +101,19 @@ def performed():
 
 @pytest.fixture(scope="session")
 def record_demo(tmp_path_factory, performed):
-    """``record_demo(task, preset, seed, distractors=0, noise=0.0) -> Path``: a synthetic demo file, written
-    once per session and argument set from :func:`performed` (each demonstration is performed once)."""
+    """``record_demo(task, preset, seed, distractors=0, noise=0.0, mask_noise=0.0) -> Path``: a synthetic demo
+    file, written once per session and argument set from :func:`performed` (each demonstration is performed
+    once)."""
     from okami_envs.human.record import save
 
     root = tmp_path_factory.mktemp("demos")
     done: dict[tuple, object] = {}
 
-    def get(task: str, preset: int, seed: int, distractors: int = 0, noise: float = 0.0):
-        key = (task, preset, seed, distractors, noise)
+    def get(task: str, preset: int, seed: int, distractors: int = 0, noise: float = 0.0, mask_noise: float = 0.0):
+        key = (task, preset, seed, distractors, noise, mask_noise)
         if key not in done:
-            path = root / f"{task}_d{preset}_s{seed}_x{distractors}_n{noise:g}.hdf5"
-            done[key] = save(performed(task, preset, seed, distractors), path, noise=noise)[0]
+            path = root / f"{task}_d{preset}_s{seed}_x{distractors}_n{noise:g}m{mask_noise:g}.hdf5"
+            done[key] = save(performed(task, preset, seed, distractors), path, noise=noise, mask_noise=mask_noise)[0]
         return done[key]
 
     return get

@@ -66,6 +66,18 @@ def test_salt_plan_preset_2_has_pour_reference(record_demo):
     assert sorted(plan.task_relevant_objects) == ["bottle", "bowl"]
 
 
+def test_a_hand_hovering_over_a_flat_object_is_still_reaching_for_it(record_demo):
+    """Snack bag, noise 1 (track and masks): the hand pausing above the bag hides most of it and mask
+    noise erodes its rim in one frame, which made the unmoved bag's rim look moved and cut the reach before
+    the descent (warping the descent with the plate); the reach now ends at the grasp, as in the exact demo."""
+    plan, _ = _check(record_demo("snacks", 1, 0, noise=1.0, mask_noise=1.0))
+    reach = plan.steps[0]
+    assert reach.segment_type == "reach" and reach.target_object == "snacks"
+    bag = reach.arrays["target_cloud_start"]
+    hand_end = reach.arrays["hand_keypoints"][-1, 1].mean(axis=0)  # the right hand, (left, right) order
+    assert hand_end[2] - bag[:, 2].max() < 0.08, (hand_end, bag[:, 2].max())
+
+
 def test_a_demo_without_masks_says_how_to_supply_them(record_demo, tmp_path):
     demo = read_demo(record_demo("drawer", 1, 0))
     demo.instance_ids = demo.id_to_name = None
