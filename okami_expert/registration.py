@@ -93,12 +93,11 @@ def _icp_4dof(
     T0: np.ndarray,
     max_corr_m: float,
     iters: int,
-    tree: cKDTree | None = None,
+    tree: cKDTree,
 ) -> tuple[np.ndarray, float]:
     """Point-to-point ICP over translation + yaw alone, from ``T0``'s yaw and translation: each round pairs
     source points with their nearest target points within ``max_corr_m`` and solves the yaw and translation
     that best superpose the pairs in closed form; then :func:`_fit_translation`."""
-    tree = cKDTree(target_m) if tree is None else tree
     yaw = float(np.arctan2(T0[1, 0], T0[0, 0]))
     t = np.asarray(T0[:3, 3], dtype=np.float64).copy()
     for _ in range(iters):

@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from okami_envs import ik
+from okami_envs.tasks import TASKS
 
 N_LAYOUTS = 200
 FAST_LAYOUTS = 50
 """The fast tier's layouts per task; all :data:`N_LAYOUTS` run with ``-m slow``."""
 MIN_PIXELS = 150  # at 224×224
-TASKS = ["salt", "drawer", "laptop", "toy", "snacks"]
 
 
 @pytest.mark.parametrize(
