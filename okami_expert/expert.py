@@ -79,8 +79,6 @@ MAX_CLOSE_PER_STEP: float = 0.04
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
 MOVE_CLOSED_M: float = 0.05
 """A step whose hand closes and then travels this far (palm path, metres) closes where the demo did."""
-MAX_GRASP_TILT_DEG: float = 30.0
-"""With ground-truth localisation, an object the hand was to take that tipped further than this ends the episode."""
 MIDDLE_SHARE: float = 0.4
 """A hand closes on an elongated object across its middle when the point it holds things at
 (:func:`~okami_expert.grasp.grasp_along_m`), projected on the object's long axis, lies within this share
@@ -344,7 +342,7 @@ class OkamiExpert:
         self.hand_cmd = np.zeros(12)
         self.localiser = self._localiser(self.plan)
         self.grasp_G: dict[str, np.ndarray] = {}
-        self._deltas: dict[str, tuple[np.ndarray, np.ndarray | None]] = {}
+        self._deltas: dict[str, np.ndarray] = {}
         self._turns: dict[str, tuple[float, float, float]] = {}
         """A hinged object's part's turn from the demo's (rad), the fit it was found with and the share of
         the demo's turn done at the step it was found in, as last localised."""
@@ -382,7 +380,7 @@ class OkamiExpert:
         later step anchored on an object that stands still until then (a push's end, beyond the reach:
         a cabinet on the left, demonstrated with the right hand). When neither reaches everything, the
         plan that gets further starts, and the episode ends at the step it cannot reach."""
-        Localised = tuple[dict[str, tuple[np.ndarray, np.ndarray | None]], dict[str, tuple[float, float, float]]]
+        Localised = tuple[dict[str, np.ndarray], dict[str, tuple[float, float, float]]]
         tries: list[tuple[int, str, Plan, _StepRun | None, Localised]] = []
         for plan in self.plans:
             self.plan, self.localiser = plan, self._localiser(plan)
@@ -422,7 +420,7 @@ class OkamiExpert:
             try:
                 parts = hinged_parts(step, role) if name in self.hinges else None
                 T_delta = self._delta(name, cloud, reuse=True, parts=parts, at_step=i)
-            except (NotVisible, _GraspFailed):
+            except NotVisible:
                 return None
             demo_ends = {
                 s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"]) for s in sides
@@ -509,8 +507,6 @@ class OkamiExpert:
             return self._stop(f"step {self.step_i}: not visible: {e}")
         except _Unreachable as e:
             return self._stop(f"step {self.step_i}: unreachable: {e}")
-        except _GraspFailed as e:
-            return self._stop(f"step {self.step_i}: grasp failed: {e}")
         r = self.run
         targets = ArmTargets({s: r.palm[s][r.k] for s in r.sides}, {}, {})
         t0 = time.perf_counter()
@@ -575,36 +571,29 @@ class OkamiExpert:
         parts: tuple[np.ndarray, np.ndarray] | None = None,
         at_step: int = 0,
     ) -> np.ndarray:
-        """``T_Δ`` of ``name``, localised now — or, with ``reuse``, the last one found for it, carried
-        forward by the object's own motion since then (read from the simulator with ground truth; not
-        at all otherwise). An object with a hinged part (:attr:`hinges`) is registered from ``parts``
-        (its static and moving points at plan step ``at_step``'s start, :func:`hinged_parts`) over the
-        part's turn too, kept in ``_turns``; registered again later, a fit under ``REFIT_SHARE`` of its
-        last one, or none at all (the hand hides it), keeps the last one."""
+        """``T_Δ`` of ``name``, localised now — or, with ``reuse``, the last one found for it, in every
+        localisation mode (ground truth localises better; it does not follow the object into the hand).
+        An object with a hinged part (:attr:`hinges`) is registered from ``parts`` (its static and
+        moving points at plan step ``at_step``'s start, :func:`hinged_parts`) over the part's turn too,
+        kept in ``_turns``; registered again later, a fit under ``REFIT_SHARE`` of its last one, or none
+        at all (the hand hides it), keeps the last one."""
         if reuse and name in self._deltas:
-            T, pose_then = self._deltas[name]
-            if pose_then is not None:
-                now = self.env.object_pose(name)
-                tilt = np.degrees(np.arccos(np.clip(now[:3, 2] @ pose_then[:3, 2], -1.0, 1.0)))
-                if tilt > MAX_GRASP_TILT_DEG:
-                    raise _GraspFailed(f"{name!r} tipped over by {tilt:.0f}° while being taken")
-                T = now @ np.linalg.inv(pose_then) @ T
-            return T
+            return self._deltas[name]
         if name in self.hinges and parts is not None:
             seen_before = name in self._turns and name in self._deltas
             try:
                 T, turn = self.localiser.delta_hinged(name, parts[0], parts[1], self.hinges[name])
             except NotVisible:
                 if seen_before:
-                    return self._deltas[name][0]
+                    return self._deltas[name]
                 raise
             fit = float(self.localiser.last_fitness.get(name, 1.0))
             if seen_before and fit < REFIT_SHARE * self._turns[name][1]:
-                return self._deltas[name][0]  # a worse view (the hand now hides the part) keeps the last fit
+                return self._deltas[name]  # a worse view (the hand now hides the part) keeps the last fit
             self._turns[name] = (turn, fit, float(self.hinges[name].step_progress(at_step, 1)[0]))
         else:
             T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
-        self._deltas[name] = (T, self.env.object_pose(name) if self.localisation == "ground-truth" else None)
+        self._deltas[name] = T
         return T
 
     def _middle_grasp(
@@ -654,7 +643,7 @@ class OkamiExpert:
         E = T @ P
         f = horizontal_unit(E[:3, 0])[:2]
         T[:2, 3] += footprint_centre(now, axis_now[0])[:2] - grasp_along_m(E[:3, 1]) * f - E[:2, 3]
-        self._deltas[anchor] = (T, self._deltas[anchor][1])
+        self._deltas[anchor] = T
         return T
 
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:
@@ -757,8 +746,4 @@ class OkamiExpert:
 
 
 class _Unreachable(RuntimeError):
-    pass
-
-
-class _GraspFailed(RuntimeError):
     pass

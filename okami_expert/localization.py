@@ -8,8 +8,8 @@ an object from where it was in the demo to where it is now. Three modes, named b
   matched by appearance), its cloud registered to the plan's.
 * ``oracle-masks`` — :class:`OracleMaskLocaliser`: the head camera's depth cut by the renderer's instance
   segmentation (simulator truth a real robot lacks), registered the same way.
-* ``ground-truth`` — :class:`GroundTruthLocaliser`: the object in its true state rendered from the demo
-  camera's viewpoint with the robot hidden, registered the same way (exact up to symmetry).
+* ``ground-truth`` — :class:`GroundTruthLocaliser`: the object in its true state rendered, with the robot
+  hidden, from where the demo camera stood relative to it under each yaw hypothesis (exact up to symmetry).
 
 Registration (centroid alignment, a yaw search, point-to-point ICP in open3d, projected to translation
 + yaw, scored on surfaces both cameras see) is pure geometry (:mod:`okami_expert.registration`). All
@@ -20,16 +20,27 @@ from __future__ import annotations
 
 import mujoco
 import numpy as np
+from scipy.spatial import cKDTree
 
+from okami_envs.geometry import yaw_matrix
 from okami_expert.appearance import Appearance
 from okami_expert.articulation import Hinge, register_hinged
 from okami_expert.plan import Plan, PlanError
 from okami_expert.point_clouds import backproject, clean_cloud
-from okami_expert.registration import register
+from okami_expert.registration import fitness, icp_yaw, pick_least_turn, register, vertical_axis, yaw_inits
 from okami_expert.scene_segmentation import ClusterSegmenter, ObjectSegmenter, RGBDFrame, robot_pixels
 from okami_expert.sim_env import SimEnv
 
 MIN_POINTS: int = 15
+
+GT_YAW_HYPOTHESES: int = 12
+"""Ground truth: yaw hypotheses, each fitted to the object seen from where the demo camera would stand."""
+
+GT_REFINED: int = 3
+"""Ground truth: the best-scoring hypotheses re-rendered from their fitted motion and fitted again."""
+
+GT_MAX_CORR_M: float = 0.02
+"""Ground truth: ICP's correspondence distance (m), the registration module's default."""
 
 LOCALISATIONS: tuple[str, ...] = ("vision", "oracle-masks", "ground-truth")
 """The localisation modes, by what they read: the robot's camera and model / plus the renderer's
@@ -48,9 +59,12 @@ class NotVisible(RuntimeError):
 
 class GroundTruthLocaliser:
     """No vision: perfect perception of the sim's ground truth. The object, in its true test-time state,
-    is rendered (depth + segmentation, robot hidden) by a virtual camera placed where the demo's camera
-    stood, and the plan's cloud is registered to that view: the same viewpoint, so the two partial
-    clouds show the same sides of the object and translation + yaw come out exact up to its symmetry."""
+    is rendered (depth + segmentation, robot hidden) by a virtual camera that stands where the demo's
+    camera stood *relative to the object* under each yaw hypothesis (the demo camera moved by the
+    hypothesis' ``T_Δ``), and the plan's cloud is registered to that view: at the true motion both
+    clouds show the same sides of the object, so the fit is exact up to the object's symmetry, where a
+    view from the demo camera's own pose shows a turned object's other flank (a lying toy turned 70°
+    fitted its end-for-end flip better than its true pose)."""
 
     def __init__(
         self,
@@ -67,21 +81,24 @@ class GroundTruthLocaliser:
         self.camera = camera
         self.last_fitness: dict[str, float] = {}
         self.last_cloud: dict[str, np.ndarray] = {}
-        """Each object's cloud (world, m) its last ``T_Δ`` was registered to."""
+        """Each object's cloud (world, m) its last ``T_Δ`` was registered to: its view from where the demo
+        camera stood relative to it (an object symmetric about a vertical axis: from the demo camera)."""
 
-    def rendered_cloud(self, name: str) -> np.ndarray:
-        """The object's cloud as the demo camera would see it now (the robot not drawn)."""
+    def rendered_cloud(self, name: str, T_world_camera: np.ndarray | None = None) -> np.ndarray:
+        """The object's cloud (world, m) as the demo camera — or a camera of its intrinsics at
+        ``T_world_camera`` (OpenCV axes) — would see it now (the robot not drawn)."""
         e = self.env
         m = e.model
+        T_wc = self.T_world_camera if T_world_camera is None else np.asarray(T_world_camera, dtype=np.float64)
         cam = m.camera(self.camera).id
         saved = (m.cam_pos[cam].copy(), m.cam_quat[cam].copy(), float(m.cam_fovy[cam]))
-        R_mj = self.T_world_camera[:3, :3] @ np.diag([1.0, -1.0, -1.0])  # OpenCV → MuJoCo camera axes
+        R_mj = T_wc[:3, :3] @ np.diag([1.0, -1.0, -1.0])  # OpenCV → MuJoCo camera axes
         q = np.zeros(4)
         mujoco.mju_mat2Quat(q, R_mj.ravel())
         parent = m.cam_bodyid[cam]
         if parent != 0:
             raise ValueError(f"camera {self.camera!r} must hang off the world body")
-        m.cam_pos[cam], m.cam_quat[cam] = self.T_world_camera[:3, 3], q
+        m.cam_pos[cam], m.cam_quat[cam] = T_wc[:3, 3], q
         m.cam_fovy[cam] = float(np.degrees(2 * np.arctan(self.size[1] / 2 / self.K[1, 1])))
         robot = np.isin(m.geom_bodyid, e.index.robot_body_ids)
         alpha = m.geom_rgba[robot, 3].copy()
@@ -95,9 +112,7 @@ class GroundTruthLocaliser:
             mujoco.mj_camlight(m, e.data)
         inst = e.instance_names.index(name)
         mask = out["segmentation"] == inst
-        pts = backproject(
-            out["depth"], mask, self.K, self.T_world_camera
-        )  # MuJoCo pixels are square: fx = fy, as in the demo
+        pts = backproject(out["depth"], mask, self.K, T_wc)  # MuJoCo pixels are square: fx = fy, as in the demo
         return clean_cloud(pts, voxel_m=0.004)
 
     def _now(self, name: str, n_plan_points: int) -> np.ndarray:
@@ -111,14 +126,49 @@ class GroundTruthLocaliser:
         return now
 
     def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
-        now = self._now(name, len(demo_cloud_m))
-        # one viewpoint for both clouds: every surface is seen by both, so hypotheses are scored on whole
-        # clouds (scored on mutually seen surfaces, a cabinet turned 90° hides half of itself and fits
-        # the rest better than the true pose fits a view that includes a drawer opened differently)
-        T, fit, _ = register(demo_cloud_m, now)
+        """``T_Δ`` of ``name``: an object symmetric about a vertical axis by its axis (as
+        :func:`~okami_expert.registration.register`); any other by :data:`GT_YAW_HYPOTHESES` yaws, each
+        fitted (:func:`~okami_expert.registration.icp_yaw`) to the object as seen from the demo camera
+        moved by that hypothesis, the best :data:`GT_REFINED` re-rendered from their fitted motion and
+        fitted again, and the best-scoring kept (ties to the least turn)."""
+        demo = np.asarray(demo_cloud_m, dtype=np.float64)
+        now = self._now(name, len(demo))
+        if vertical_axis(demo) is not None and vertical_axis(now) is not None:
+            T, fit, _ = register(demo, now)  # by the axis alone, as every mode does
+        else:
+            T, now = self._view_consistent(name, demo, now)
+            fit = fitness(demo, T, cKDTree(now))
         self.last_fitness[name] = fit
         self.last_cloud[name] = now
         return T
+
+    def _view_consistent(self, name: str, demo_m: np.ndarray, seen_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The best translation + yaw taking ``demo_m`` onto the object's view from the demo camera moved by
+        it, and that view; ``seen_m`` (the view from the demo camera's own pose) gives the first guesses'
+        translation."""
+
+        def fit(T0: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+            view = self.rendered_cloud(name, T0 @ self.T_world_camera)
+            if len(view) < MIN_POINTS:
+                return -np.inf, T0, view
+            T, score = icp_yaw(demo_m, view, T0, GT_MAX_CORR_M, 30)
+            return score, T, view
+
+        cs, ct = demo_m.mean(axis=0), seen_m.mean(axis=0)
+        first = []
+        for th in yaw_inits(GT_YAW_HYPOTHESES, None):
+            T0 = np.eye(4)
+            T0[:3, :3] = yaw_matrix(th)
+            T0[:3, 3] = ct - yaw_matrix(th) @ cs
+            first.append(fit(T0))
+        first.sort(key=lambda c: c[0], reverse=True)
+        refined = [fit(T) for _, T, _ in first[:GT_REFINED]]
+        refined = [c for c in refined if np.isfinite(c[0])] or [c for c in first[:1] if np.isfinite(c[0])]
+        if not refined:
+            raise NotVisible(f"{name!r} is hidden from every hypothesised viewpoint")
+        views = {id(T): view for _, T, view in refined}
+        T, _ = pick_least_turn([(score, T) for score, T, _ in refined], 0.0)
+        return T, views[id(T)]
 
     def delta_hinged(
         self, name: str, static_m: np.ndarray, moving_m: np.ndarray, hinge: Hinge

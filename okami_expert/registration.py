@@ -30,7 +30,9 @@ YAW_PENALTY: float = 0.3
 (a bottle, a bowl, a box) fits several yaws almost equally; the least turn wins unless clearly worse."""
 
 
-def _pick(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
+def pick_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
+    """The (score, (4, 4)) candidate with the best score less :data:`YAW_PENALTY` per half-turn from
+    ``prefer_yaw`` (rad); of those within :data:`SCORE_TIE` of it, the nearest that yaw."""
     dist = lambda T: abs(np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - prefer_yaw))))  # noqa: E731
     adj = [(c[0] - YAW_PENALTY * dist(c[1]) / np.pi, c) for c in cands]
     best = max(a for a, _ in adj)
@@ -175,11 +177,11 @@ def register_yaw(
         if mutual is not None:
             T, score = mutual.refine(T, max_corr_m=max_corr_m)
         cands.append((score, T))
-    best, _ = _pick(cands, prefer_yaw if around_yaw is None else around_yaw)
-    return best, _fitness(source_m, best, tree, max_corr_m)
+    best, _ = pick_least_turn(cands, prefer_yaw if around_yaw is None else around_yaw)
+    return best, fitness(source_m, best, tree, max_corr_m)
 
 
-def _fitness(source_m: np.ndarray, T: np.ndarray, target_tree: cKDTree, max_corr_m: float = 0.02) -> float:
+def fitness(source_m: np.ndarray, T: np.ndarray, target_tree: cKDTree, max_corr_m: float = 0.02) -> float:
     """Share of ``source`` points that ``T`` brings within ``max_corr_m`` of the target (its k-d tree)."""
     d, _ = target_tree.query(source_m @ T[:3, :3].T + T[:3, 3], k=1)
     return float(np.mean(d < max_corr_m))
@@ -391,11 +393,11 @@ def register(
         mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
         T, _ = register_yaw(source_m, target_m, around_yaw=around_yaw, mutual=mutual)
         T = _face_refine(source_m, target_m, T, mutual)
-        return T, _fitness(source_m, T, tree), False
+        return T, fitness(source_m, T, tree), False
     T = np.eye(4)
     T[:2, 3] = a_tgt - a_src
     T[2, 3] = np.percentile(target_m[:, 2], 95) - np.percentile(source_m[:, 2], 95)
-    return T, _fitness(source_m, T, tree), True
+    return T, fitness(source_m, T, tree), True
 
 
 ELONGATED_RATIO: float = 1.5

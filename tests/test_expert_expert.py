@@ -166,3 +166,17 @@ def test_okami_puts_the_toy_in_the_basket_with_vision(plans):
     e = _episode(env, expert, seed=5000)
     env.close()
     assert e.outcome is Outcome.SUCCESS, (e.final_info["toy_in_basket_share"], e.reason)
+
+
+@pytest.mark.slow
+def test_okami_puts_the_toy_in_the_basket_with_ground_truth(plans):
+    """Ground truth, the noise-0 toy demo: the toy, turned from the demo's layout, is registered from where
+    the demo camera stood relative to it, and the expert carries it as it does with vision (no check that
+    a toy rolling in the closing hand stays upright)."""
+    import okami_envs
+
+    env = okami_envs.make_env("toy", obs_type="state")
+    expert = OkamiExpert(plans("toy"), env, localisation="ground-truth")
+    e = _episode(env, expert, seed=5001)
+    env.close()
+    assert e.outcome is Outcome.SUCCESS, (e.final_info["toy_in_basket_share"], e.reason)

@@ -1,6 +1,6 @@
 """Localisation: registration recovers a known translation + yaw; an axisymmetric object seen from two
 viewpoints is found by its axis, unturned; the ground-truth localiser returns the identity on the demo's
-own layout and the layout change on another."""
+own layout and the layout change on another, also for an object turned far from the demo's pose."""
 
 from __future__ import annotations
 
@@ -179,6 +179,34 @@ def test_ground_truth_localiser_with_a_drawer_opened_differently(record_demo, dr
             miss = np.linalg.norm((D[:3, :3] @ p + D[:3, 3]) - (truth[:3, :3] @ p + truth[:3, 3]))
             yaw_err = abs(np.angle(np.exp(1j * (np.arctan2(D[1, 0], D[0, 0]) - np.arctan2(truth[1, 0], truth[0, 0])))))
             assert miss < 0.015 and yaw_err < np.deg2rad(8), (seed, open_m, miss, np.degrees(yaw_err))
+
+
+def test_ground_truth_localiser_finds_a_lying_toy_turned_far_from_the_demo(plans, toy_env):
+    """A toy lying on its belly, turned 40–85° from the demo's layout: seen from the demo camera's own
+    pose it shows its other flank, which its end-for-end flip fits better than its true pose (the old
+    localiser's yaw was 150° off on these layouts); seen from where the demo camera stood relative to it
+    under each hypothesis, the true motion fits."""
+    from okami_expert.expert import localisation_cloud
+
+    plan = plans("toy")
+    e = toy_env.unwrapped
+    step = next(s for s in plan.steps if s.target_object == "toy")
+    cloud = localisation_cloud(step, "target")
+    toy_env.reset(seed=0)
+    T0 = e.object_pose("toy")
+    p = T0[:3, 3]
+    turned = 0
+    for seed in (2, 3, 4, 5):
+        toy_env.reset(seed=seed)
+        truth = e.object_pose("toy") @ np.linalg.inv(T0)
+        true_yaw = np.arctan2(truth[1, 0], truth[0, 0])
+        turned += abs(true_yaw) > np.deg2rad(40)
+        loc = GroundTruthLocaliser(e, plan.demo["K"], plan.demo["T_world_camera"], plan.demo["image_size_px"])
+        D = loc.delta("toy", cloud)
+        miss = np.linalg.norm((D[:3, :3] @ p + D[:3, 3]) - (truth[:3, :3] @ p + truth[:3, 3]))
+        yaw_err = abs(np.angle(np.exp(1j * (np.arctan2(D[1, 0], D[0, 0]) - true_yaw))))
+        assert miss < 0.01 and yaw_err < np.deg2rad(5), (seed, miss, np.degrees(yaw_err))
+    assert turned == 4  # the layouts do turn it far
 
 
 def test_vision_localises_among_clutter_within_two_centimetres(cluttered_envs, plans):
