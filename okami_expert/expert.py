@@ -660,7 +660,14 @@ class OkamiExpert:
         anchor, warp, cloud = self._anchor(step)
         closed_at_start = _starts_closed(KP, sides[0], self.open_closures[sides[0]])
         held = step.segment_type == "manipulation" and closed_at_start
-        letting_go = step.segment_type == "release" and closed_at_start and bool(self.grasp_G)
+        # a hand that lets go of what it carried: of what it took with a grasp (OKAMI), or of what it held
+        # through a step warped with another object (ORION, which tracks nothing in the hand), not a part
+        # it swung about a hinge
+        letting_go = (
+            step.segment_type == "release"
+            and closed_at_start
+            and (bool(self.grasp_G) or (not self.strategy.carries_in_hand and step.target_object not in self.hinges))
+        )
         # a hinged part is not carried: the hand goes with the part, about its hinge
         carried = held and self.strategy.carries_in_hand and step.target_object not in self.hinges
         if carried and not step.reference_object:

@@ -180,3 +180,17 @@ def test_okami_puts_the_toy_in_the_basket_with_ground_truth(plans):
     e = _episode(env, expert, seed=5001)
     env.close()
     assert e.outcome is Outcome.SUCCESS, (e.final_info["toy_in_basket_share"], e.reason)
+
+
+def test_orion_lets_go_of_what_it_holds_where_its_hand_is(plans):
+    """ORION tracks nothing in the hand: a release whose hand starts closed is the demo's motion from where
+    the hand is, not a registration of the plan's cloud of the held toy (the hand hides it: the episode
+    used to stop there, "not visible")."""
+    import okami_envs
+
+    env = okami_envs.make_env("toy", obs_type="state")
+    expert = OkamiExpert(plans("toy"), env, localisation="vision", method="orion")
+    e = _episode(env, expert, seed=5000)
+    env.close()
+    assert e.outcome is not Outcome.POLICY_FAILED, e.reason
+    assert expert.step_i == len(expert.plan.steps), e.reason  # every step ran
