@@ -84,6 +84,20 @@ class Episode:
         }
 
 
+def log_episode(desc: str, done: int, total: int, episode: Episode, successes: int, show_progress: bool) -> None:
+    """One line per finished episode on stderr when it is not a terminal (a log file, a CI job), where a
+    progress bar is switched off: ``desc: episode 3/50 (seed 5002) success, 3 s; 2/3 so far``."""
+    import sys
+
+    if show_progress and not sys.stderr.isatty():
+        print(
+            f"{desc}: episode {done}/{total} (seed {episode.seed}) {episode.reason}, {episode.wall_s:.0f} s; "
+            f"{successes}/{done} so far",
+            file=sys.stderr,
+            flush=True,
+        )
+
+
 def max_steps_of(env: Any) -> int:
     """The episode length of an env: its registered ``max_episode_steps``, else its task's."""
     spec = getattr(env, "spec", None)

@@ -72,7 +72,7 @@ def run_episodes(
     from tqdm import tqdm
 
     import okami_envs
-    from okami_envs.rollout import rollout
+    from okami_envs.rollout import log_episode, rollout
     from okami_expert.expert import OkamiExpert
 
     env = okami_envs.make_env(
@@ -83,9 +83,10 @@ def run_episodes(
     frames: list[np.ndarray] = []
     interrupted = False
     t0 = time.perf_counter()
+    desc = f"{method} ({localisation}) {task}"
     bar = tqdm(
         range(episodes),
-        desc=f"{method} ({localisation}) {task}",
+        desc=desc,
         unit="episode",
         disable=not show_progress or None,
     )
@@ -115,6 +116,7 @@ def run_episodes(
                     "final": e.metrics(),
                 }
             )
+            log_episode(desc, ep + 1, episodes, e, sum(r["success"] for r in rows), show_progress)
     except KeyboardInterrupt:
         interrupted = True
     finally:

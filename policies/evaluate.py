@@ -109,7 +109,7 @@ def evaluate(
     from tqdm import tqdm
 
     import okami_envs
-    from okami_envs.rollout import rollout
+    from okami_envs.rollout import log_episode, rollout
     from okami_expert.cli_imitate import wilson_ci95
 
     policy = LeRobotPolicy(ckpt, device)
@@ -157,6 +157,7 @@ def evaluate(
                     "arm_travel_rad": {k: round(v, 3) for k, v in travel.items()},
                 }
             )
+            log_episode(f"eval {task}", ep + 1, episodes, e, sum(r["success"] for r in rows), show_progress)
             if frames and video_dir is not None:
                 from okami_envs.video import write_mp4
 

@@ -43,8 +43,11 @@ def test_one_episode_writes_the_json(record_demo, tmp_path, capsys):
         and isinstance(doc["episodes"][0]["success"], bool)
         and doc["episodes"][0]["reason"]
     )
-    assert "okami (ground-truth: simulator object state (ground truth)), drawer" in capsys.readouterr().out
+    printed = capsys.readouterr()
+    assert "okami (ground-truth: simulator object state (ground truth)), drawer" in printed.out
     assert doc["localisation"] == "ground-truth"
+    # stderr is not a terminal here, so the progress bar is off and each episode gets a log line
+    assert "okami (ground-truth) drawer: episode 1/1 (seed 0) " in printed.err
 
 
 def test_localisation_modes_and_the_no_vision_alias(capsys):

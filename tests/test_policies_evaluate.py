@@ -27,7 +27,9 @@ def test_one_episode_on_a_held_out_layout(trained_tiny, tmp_path, capsys):
     assert "drawer_open_m" in doc["episodes"][0]["final"], "each episode keeps the task's final metrics"
     travel = doc["episodes"][0]["arm_travel_rad"]  # which arm the policy worked with
     assert set(travel) == {"right", "left"} and min(travel.values()) >= 0.0 and max(travel.values()) > 0.0
-    assert "95% CI" in capsys.readouterr().out
+    printed = capsys.readouterr()
+    assert "95% CI" in printed.out
+    assert "eval drawer: episode 1/1 (seed 2) " in printed.err, "a line per episode where no progress bar shows"
 
 
 def test_training_layouts_and_other_tasks_are_refused(trained_tiny, tmp_path, capsys):
