@@ -440,9 +440,11 @@ class SnackBagSize:
         return 0.42 * self.length_m
 
 
-SNACK_FOIL = {"friction": [1.5, 0.02, 0.001], "condim": 4}
+SNACK_FOIL = {"friction": [2.5, 0.02, 0.001], "condim": 4}
 """Contact of a snack bag's foil: grippy enough for the Inspire's fingers to hold it across, with
-torsional friction so that it does not spin in the hand."""
+torsional friction so that it does not spin in the hand. A real bag gives under the fingers and is held
+over a patch; this rigid pillow is touched at a point per finger, and at 1.5 it squirted out of the
+closing hand on a third of the scripted grasps."""
 
 
 def add_snack_bag(spec: mujoco.MjSpec, name: str, size: SnackBagSize, rgba: Rgba, seal_rgba: Rgba) -> mujoco.MjsBody:

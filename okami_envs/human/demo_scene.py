@@ -24,11 +24,13 @@ CAMERA_FOVY_DEG: float = 68.0
 STAND_POS_M = np.array([-0.62, 0.0, 0.0])
 """Where the person's feet are: 22 cm behind the table's front edge, facing +x, like the robot."""
 BACKGROUND_ID, TABLE_ID, PERSON_ID = 0, 1, 2
-SCENE_REVISION: int = 3
+SCENE_REVISION: int = 4
 """Bumped whenever recordings change (camera, person, scripts, layouts), so cached bundled demos are
 re-recorded. Revision 2: the tripod moved to the person's front-right (a drawer's side is now in view).
 Revision 3: the salt bowl's region narrowed to the robot's pour reach, and the person pours by turning the
-forearm towards the bowl (the lid tipped away from it before, which carried the hand past the bowl)."""
+forearm towards the bowl (the lid tipped away from it before, which carried the hand past the bowl).
+Revision 4: the snack bag's foil grips harder (friction 2.5), which changes how it slides and settles in
+the snacks demo."""
 
 
 class DemoScene:
