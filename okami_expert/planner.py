@@ -88,6 +88,8 @@ class PlannerConfig:
         0.12  # a manipulation starts with the hand stroke that ends in contact, if shorter than this
     )
     voxel_m: float = 0.004
+    relation_min_points: int = 15  # a target seen by fewer points at a piece's end is read a little earlier …
+    relation_lookback_s: float = 0.35  # … at most this much earlier (within the piece), where it is seen
 
 
 @dataclass
@@ -390,7 +392,10 @@ class Planner:
         """The object the target is related to (contact, over or inside) at ``end`` and was not at ``start``:
         the closest such. An object that has not moved since frame 0 (less than ``moved_of_part`` of its
         points, as for movers) is seen there too: the fuller of that view and the frame's own stands for it
-        (an arm reaching over a basket hides half of it)."""
+        (an arm reaching over a basket hides half of it). A target the hand hides at ``end`` (a big hand over
+        a bag it is setting down; masks flicker frame to frame) is read at the last frame before it, within
+        ``relation_lookback_s`` and the piece, that sees it by ``relation_min_points``."""
+        end = self._seen_at_or_before(clouds, target, start, end)
         best, best_gap = None, np.inf
         for n in obj_names:
             if n == target:
@@ -409,6 +414,15 @@ class Planner:
                 if not (r_start.contact and r_end.contact):  # a support it stood on all along is no reference
                     best, best_gap = n, r_end.gap_m
         return best
+
+    def _seen_at_or_before(self, clouds, name: str, start: int, end: int) -> int:
+        """``end``, or the latest frame in ``start``…``end`` within ``relation_lookback_s`` of it where ``name``
+        has ``relation_min_points`` points; ``end`` when there is none."""
+        lookback = int(round(self.cfg.relation_lookback_s * clouds.demo.fps))
+        for t in range(end, max(start, end - lookback) - 1, -1):
+            if len(clouds.get(name, t)) >= self.cfg.relation_min_points:
+                return t
+        return end
 
     def _group(self, pieces: list[_Piece], clouds, candidates) -> list[_RawStep]:
         """Pieces → steps: manipulation pieces grouped by target and end relation; free pieces as reach/release."""

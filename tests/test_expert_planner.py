@@ -78,6 +78,43 @@ def test_a_hand_hovering_over_a_flat_object_is_still_reaching_for_it(record_demo
     assert hand_end[2] - bag[:, 2].max() < 0.08, (hand_end, bag[:, 2].max())
 
 
+class _Clouds:
+    """A stand-in for the planner's demo clouds: a bag carried onto a still plate (30 fps), hidden by the
+    hand in the last frame of the carry (``hidden``) — as demonstrator 3's big hand hid the snack bag."""
+
+    class demo:
+        fps = 30.0
+
+    def __init__(self, hidden: tuple[int, ...]) -> None:
+        rng = np.random.default_rng(0)
+        self.plate = rng.uniform([-0.1, -0.1, 1.0], [0.1, 0.1, 1.016], (200, 3))
+        self.hidden = hidden
+
+    def bag_at(self, t: int) -> np.ndarray:
+        x = 0.4 - 0.4 * min(t, 20) / 20  # slides in over frames 0-20 and stays, 3 cm above the plate's top
+        return np.random.default_rng(t).uniform([x - 0.06, -0.03, 1.04], [x + 0.06, 0.03, 1.08], (40, 3))
+
+    def get(self, name: str, t: int, clean: bool = True) -> np.ndarray:
+        if name == "plate":
+            return self.plate
+        return np.zeros((0, 3)) if t in self.hidden else self.bag_at(t)
+
+    def moved_share(self, name: str, a: int, b: int, moved_m: float) -> float:
+        return 0.0 if name == "plate" else 1.0
+
+
+def test_a_target_hidden_at_the_end_of_its_carry_is_related_where_last_seen():
+    """The end relation of a carry whose target the hand hides in its last frames (masks flicker from frame
+    to frame) is read at the last frame before that sees it; hidden longer than the look-back (0.35 s),
+    or before the carry ends, there is nothing to read."""
+    planner = Planner()
+    names = ["bag", "plate"]
+    assert planner._end_relation("bag", 0, 30, _Clouds(hidden=()), names) == "plate"
+    assert planner._end_relation("bag", 0, 30, _Clouds(hidden=(30, 29)), names) == "plate"
+    assert planner._end_relation("bag", 0, 30, _Clouds(hidden=tuple(range(15, 31))), names) is None
+    assert planner._end_relation("bag", 0, 10, _Clouds(hidden=()), names) is None  # not over it yet at frame 10
+
+
 def test_a_demo_without_masks_says_how_to_supply_them(record_demo, tmp_path):
     demo = read_demo(record_demo("drawer", 1, 0))
     demo.instance_ids = demo.id_to_name = None
