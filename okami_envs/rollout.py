@@ -8,6 +8,7 @@ with a ``reason``; :func:`rollout` steps an env with it from a seeded layout and
 from __future__ import annotations
 
 import enum
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -87,8 +88,6 @@ class Episode:
 def log_episode(desc: str, done: int, total: int, episode: Episode, successes: int, show_progress: bool) -> None:
     """One line per finished episode on stderr when it is not a terminal (a log file, a CI job), where a
     progress bar is switched off: ``desc: episode 3/50 (seed 5002) success, 3 s; 2/3 so far``."""
-    import sys
-
     if show_progress and not sys.stderr.isatty():
         print(
             f"{desc}: episode {done}/{total} (seed {episode.seed}) {episode.reason}, {episode.wall_s:.0f} s; "
