@@ -22,12 +22,19 @@ import mujoco
 import numpy as np
 from scipy.spatial import cKDTree
 
-from okami_envs.geometry import yaw_matrix
 from okami_expert.appearance import Appearance
 from okami_expert.articulation import Hinge, register_hinged
 from okami_expert.plan import Plan, PlanError
 from okami_expert.point_clouds import backproject, clean_cloud
-from okami_expert.registration import fitness, icp_yaw, pick_least_turn, register, vertical_axis, yaw_inits
+from okami_expert.registration import (
+    centroid_aligned,
+    fitness,
+    icp_yaw,
+    pick_least_turn,
+    register,
+    vertical_axis,
+    yaw_inits,
+)
 from okami_expert.scene_segmentation import ClusterSegmenter, ObjectSegmenter, RGBDFrame, robot_pixels
 from okami_expert.sim_env import SimEnv
 
@@ -155,12 +162,7 @@ class GroundTruthLocaliser:
             return score, T, view
 
         cs, ct = demo_m.mean(axis=0), seen_m.mean(axis=0)
-        first = []
-        for th in yaw_inits(GT_YAW_HYPOTHESES, None):
-            T0 = np.eye(4)
-            T0[:3, :3] = yaw_matrix(th)
-            T0[:3, 3] = ct - yaw_matrix(th) @ cs
-            first.append(fit(T0))
+        first = [fit(centroid_aligned(th, cs, ct)) for th in yaw_inits(GT_YAW_HYPOTHESES, None)]
         first.sort(key=lambda c: c[0], reverse=True)
         refined = [fit(T) for _, T, _ in first[:GT_REFINED]]
         refined = [c for c in refined if np.isfinite(c[0])] or [c for c in first[:1] if np.isfinite(c[0])]

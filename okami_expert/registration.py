@@ -48,6 +48,14 @@ def yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(2
     return around + np.linspace(-window_rad, window_rad, 5)
 
 
+def centroid_aligned(yaw_rad: float, source_centroid_m: np.ndarray, target_centroid_m: np.ndarray) -> np.ndarray:
+    """(4, 4) the turn by ``yaw_rad`` that takes the source's centroid onto the target's: a hypothesis' start."""
+    T = np.eye(4)
+    T[:3, :3] = yaw_matrix(yaw_rad)
+    T[:3, 3] = target_centroid_m - T[:3, :3] @ source_centroid_m
+    return T
+
+
 def icp_yaw(
     source_m: np.ndarray,
     target_m: np.ndarray,
@@ -170,10 +178,7 @@ def register_yaw(
         mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
     cands: list[tuple[float, np.ndarray]] = []
     for th in yaw_inits(n_yaw, around_yaw):
-        T0 = np.eye(4)
-        T0[:3, :3] = yaw_matrix(th)
-        T0[:3, 3] = ct - yaw_matrix(th) @ cs
-        T, score = icp_yaw(source_m, target_m, T0, max_corr_m, iters, tree)
+        T, score = icp_yaw(source_m, target_m, centroid_aligned(th, cs, ct), max_corr_m, iters, tree)
         if mutual is not None:
             T, score = mutual.refine(T, max_corr_m=max_corr_m)
         cands.append((score, T))
