@@ -449,11 +449,12 @@ def least_turn_across(
 
 def footprint_centre(cloud_m: np.ndarray, axis_yaw_rad: float) -> np.ndarray:
     """(3,) the middle of a cloud's horizontal footprint along and across the axis at ``axis_yaw_rad``
-    (5th–95th percentile each), at the cloud's mean height: a partial view's centroid leans towards the
-    side the camera sees, its extent's middle less (a convex object's extremes across the view are on
-    its silhouette)."""
+    (5th–95th percentile each), at the cloud's top (95th percentile height): a partial view's centroid
+    leans towards the side the camera sees, its extent's middle less (a convex object's extremes across
+    the view are on its silhouette); and a camera above sees an object's top from anywhere but its flanks
+    from one side, so the mean height of a view depends on where the camera stood."""
     P = np.asarray(cloud_m, dtype=np.float64)
     u = np.array([np.cos(axis_yaw_rad), np.sin(axis_yaw_rad)])
     v = np.array([-u[1], u[0]])
     mid = [0.5 * float(np.sum(np.percentile(P[:, :2] @ w, [5, 95]))) for w in (u, v)]
-    return np.array([*(mid[0] * u + mid[1] * v), float(P[:, 2].mean())])
+    return np.array([*(mid[0] * u + mid[1] * v), float(np.percentile(P[:, 2], 95))])

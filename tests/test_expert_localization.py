@@ -276,3 +276,21 @@ def test_footprint_centre_of_a_one_sided_view_is_its_extents_middle_not_its_cent
     cloud = np.vstack([top, side]) + [0.3, -0.1, 1.0]
     assert abs(cloud.mean(axis=0)[1] + 0.1) > 0.015
     np.testing.assert_allclose(footprint_centre(cloud, 0.0)[:2], [0.3, -0.1], atol=0.007)
+
+
+def test_footprint_centre_stands_at_the_top_whichever_flank_the_camera_sees():
+    """A 5 cm tall box lying on a table seen with its top whole and a little or a lot of one flank: the
+    mean heights of the two views are 1.3 cm apart, the footprint centre's height is the top in both
+    (a camera above sees an object's top from anywhere, so the height change between two views of it
+    is not the camera's move)."""
+    rng = np.random.default_rng(8)
+    top = np.c_[rng.uniform(-0.06, 0.06, 300), rng.uniform(-0.025, 0.025, 300), np.full(300, 0.05)]
+
+    def flank(n: int, y: float) -> np.ndarray:
+        return np.c_[rng.uniform(-0.06, 0.06, n), np.full(n, y), rng.uniform(0.0, 0.05, n)]
+
+    near = np.vstack([top, flank(900, -0.025)]) + [0.3, -0.1, 1.0]
+    far = np.vstack([top, flank(60, 0.025)]) + [0.3, -0.1, 1.0]
+    assert abs(near[:, 2].mean() - far[:, 2].mean()) > 0.01
+    for cloud in (near, far):
+        assert abs(footprint_centre(cloud, 0.0)[2] - 1.05) < 0.001
