@@ -112,7 +112,7 @@ def _icp_4dof(
     t = np.asarray(T0[:3, 3], dtype=np.float64).copy()
     for _ in range(iters):
         R = yaw_matrix(yaw)
-        d, idx = tree.query(source_m @ R.T + t, k=1)
+        d, idx = tree.query(source_m @ R.T + t, k=1, distance_upper_bound=max_corr_m)
         near = d < max_corr_m
         if near.sum() < 3:
             break
@@ -144,12 +144,12 @@ def _fit_translation(
     moved = source_m @ R.T
     t = np.asarray(t0, dtype=np.float64).copy()
     for _ in range(3):
-        d, idx = tree.query(moved + t, k=1)
+        d, idx = tree.query(moved + t, k=1, distance_upper_bound=2 * max_corr_m)
         near = d < 2 * max_corr_m
         if near.sum() < 3:
             break
         t = np.mean(target_m[idx[near]] - moved[near], axis=0)
-    d, _ = tree.query(moved + t, k=1)
+    d, _ = tree.query(moved + t, k=1, distance_upper_bound=max_corr_m)  # inf beyond: counts as max_corr_m
     T = np.eye(4)
     T[:3, :3], T[:3, 3] = R, t
     return T, float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, max_corr_m))) / max_corr_m
