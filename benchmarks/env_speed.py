@@ -49,10 +49,17 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
     physics_ms = _time(lambda: mujoco.mj_step(m, d, nstep=env._substeps), steps)
     seeds = iter(range(10_000))
     reset_ms = _time(lambda: env.reset(seed=next(seeds)), 50)
+    e = env.unwrapped
+    state = e.get_state()
+
+    def frame(**kw) -> None:
+        e.set_state(state)  # a new state version: the env's per-state frame cache would serve the last frame
+        e.render_camera(**kw)
+
     cam = {
-        "rgb": _time(lambda: env.render_camera(), 20),
-        "rgbd": _time(lambda: env.render_camera(depth=True), 20),
-        "rgbd_seg": _time(lambda: env.render_camera(depth=True, segmentation=True), 20),
+        "rgb": _time(lambda: frame(), 20),
+        "rgbd": _time(lambda: frame(depth=True), 20),
+        "rgbd_seg": _time(lambda: frame(depth=True, segmentation=True), 20),
     }
     env.close()
     return {
