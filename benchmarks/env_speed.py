@@ -26,7 +26,8 @@ import okami_envs  # noqa: E402
 from okami_envs import robot as gr1  # noqa: E402
 
 
-def _time(fn, n: int) -> float:
+def mean_ms(fn, n: int) -> float:
+    """Mean wall time of ``fn()`` over ``n`` calls after one warm-up call, ms."""
     fn()  # warm-up
     t = time.perf_counter()
     for _ in range(n):
@@ -43,12 +44,12 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
         for _ in range(steps)
     ]
     it = iter(actions * 2)
-    step_ms = _time(lambda: env.step(next(it)), steps)
+    step_ms = mean_ms(lambda: env.step(next(it)), steps)
     env.reset(seed=0)
     m, d = env.model, env.data
-    physics_ms = _time(lambda: mujoco.mj_step(m, d, nstep=env._substeps), steps)
+    physics_ms = mean_ms(lambda: mujoco.mj_step(m, d, nstep=env._substeps), steps)
     seeds = iter(range(10_000))
-    reset_ms = _time(lambda: env.reset(seed=next(seeds)), 50)
+    reset_ms = mean_ms(lambda: env.reset(seed=next(seeds)), 50)
     e = env.unwrapped
     state = e.get_state()
 
@@ -57,9 +58,9 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
         e.render_camera(**kw)
 
     cam = {
-        "rgb": _time(lambda: frame(), 20),
-        "rgbd": _time(lambda: frame(depth=True), 20),
-        "rgbd_seg": _time(lambda: frame(depth=True, segmentation=True), 20),
+        "rgb": mean_ms(lambda: frame(), 20),
+        "rgbd": mean_ms(lambda: frame(depth=True), 20),
+        "rgbd_seg": mean_ms(lambda: frame(depth=True, segmentation=True), 20),
     }
     env.close()
     return {
@@ -118,7 +119,7 @@ def bench_robosuite_stock(steps: int) -> float:
     env.reset()
     a = np.zeros(env.action_dim)
     a[:14] = gr1.READY_ARM_QPOS_RAD
-    ms = _time(lambda: env.step(a), steps)
+    ms = mean_ms(lambda: env.step(a), steps)
     env.close()
     return ms
 

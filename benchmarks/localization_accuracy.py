@@ -26,7 +26,7 @@ import numpy as np
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 
-def _first_clouds(plan) -> dict[str, np.ndarray]:
+def first_clouds(plan) -> dict[str, np.ndarray]:
     """Each object's first cloud in the plan, as the expert localises with it
     (:func:`okami_expert.expert.localisation_cloud`: the cabinet without its drawer)."""
     from okami_expert.expert import localisation_cloud
@@ -64,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
         for demonstrator in args.demonstrators:
             path = default_demo(task, 0.0, show_progress=False, demonstrator=demonstrator)
             plan = Planner().plan_file(path)
-            clouds = {n: np.asarray(c, dtype=np.float64) for n, c in _first_clouds(plan).items()}
+            clouds = {n: np.asarray(c, dtype=np.float64) for n, c in first_clouds(plan).items()}
             env.reset(seed=0)
             T_demo = {n: e.object_pose(n) for n in clouds}
             symmetric = {n: vertical_axis(c) is not None for n, c in clouds.items()}

@@ -36,13 +36,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-
-def _ms(fn, n: int) -> float:
-    fn()  # warm-up
-    t0 = time.perf_counter()
-    for _ in range(n):
-        fn()
-    return 1000.0 * (time.perf_counter() - t0) / n
+from env_speed import mean_ms  # noqa: E402
 
 
 def bench_env(task: str, steps: int) -> dict[str, float]:
@@ -58,9 +52,10 @@ def bench_plan_and_localise(task: str, localisations: list[str], layouts: int) -
     (seeds 1 …) with ``delta``, a fresh localiser per layout as an episode's is: ms per object, per mode.
     (The expert registers an object with a hinged part over the part's turn as well, which costs more:
     that is in its step start.)"""
+    from localization_accuracy import first_clouds
+
     import okami_envs
     from okami_envs.human.bundled import default_demo
-    from okami_expert.expert import localisation_cloud
     from okami_expert.localization import NotVisible, make_localiser
     from okami_expert.planner import Planner
 
@@ -68,11 +63,7 @@ def bench_plan_and_localise(task: str, localisations: list[str], layouts: int) -
     t0 = time.perf_counter()
     plan = Planner().plan_file(demo)
     plan_s = time.perf_counter() - t0
-    clouds: dict[str, np.ndarray] = {}
-    for step in plan.steps:
-        for role, name in (("target", step.target_object), ("reference", step.reference_object)):
-            if name and name not in clouds:
-                clouds[name] = np.asarray(localisation_cloud(step, role), dtype=np.float64)
+    clouds = {n: np.asarray(c, dtype=np.float64) for n, c in first_clouds(plan).items()}
     env = okami_envs.make_env(task, obs_type="state")
     e = env.unwrapped
     out: dict[str, Any] = {"plan_s": plan_s, "demo": str(demo), "localise_ms": {}}
@@ -179,7 +170,7 @@ def bench_act(config: str, device: str, iters: int) -> dict[str, Any]:
         opt.step()
         sync()
 
-    train_ms = _ms(train_step, iters)
+    train_ms = mean_ms(train_step, iters)
     policy.eval()
     policy.reset()
     obs = {
@@ -192,7 +183,7 @@ def bench_act(config: str, device: str, iters: int) -> dict[str, Any]:
             policy.select_action(obs)
         sync()
 
-    infer_ms = _ms(infer, max(iters, 20))
+    infer_ms = mean_ms(infer, max(iters, 20))
     return {
         "config": config,
         "device": device,
