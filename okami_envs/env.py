@@ -20,6 +20,8 @@ from okami_envs import layout, objects, scene
 from okami_envs import robot as gr1
 from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
 from okami_envs.tasks.base import Task
+from okami_envs.visual_meshes import VISUAL_MESHES
+from okami_envs.visual_meshes import lighten as lighten_visual_meshes
 
 OBS_TYPES: tuple[str, ...] = ("state", "pixels", "pixels_agent_pos", "rgbd")
 HEAD_CAMERA: str = "robot0_robotview"
@@ -71,6 +73,9 @@ class OkamiEnv(gym.Env):
             positions and colours are resampled every reset).
         instance: object variation, one of the task's ``instances``.
         table: table appearance, one of ``TABLE_APPEARANCES``.
+        visual_meshes: ``"light"`` (default) draws the robot with simplified display meshes (10% of
+            their triangles: a 224² head-camera frame renders ~4× faster on a CPU) or ``"full"`` with
+            the meshes as shipped; physics is the same either way (:mod:`okami_envs.visual_meshes`).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
@@ -90,6 +95,7 @@ class OkamiEnv(gym.Env):
         distractor_seed: int = 0,
         instance: str = "default",
         table: str = "default",
+        visual_meshes: str = "light",
     ) -> None:
         from okami_envs.tasks import TASKS
 
@@ -103,6 +109,8 @@ class OkamiEnv(gym.Env):
             raise ValueError(f"render_mode {render_mode!r} not in [None, 'rgb_array']")
         if table not in TABLE_APPEARANCES:
             raise ValueError(f"unknown table {table!r}; valid: {sorted(TABLE_APPEARANCES)}")
+        if visual_meshes not in VISUAL_MESHES:
+            raise ValueError(f"visual_meshes {visual_meshes!r} not in {list(VISUAL_MESHES)}")
         for name, px in (
             ("width", width),
             ("height", height),
@@ -122,6 +130,9 @@ class OkamiEnv(gym.Env):
 
         # --- build and compile the scene once ---
         spec = scene.robot_scene_spec(TABLE_APPEARANCES[table])
+        if visual_meshes == "light":
+            lighten_visual_meshes(spec)
+        self.visual_meshes: str = visual_meshes
         eye = np.array([0.15, -0.95, 1.55])
         spec.worldbody.add_camera(
             name=VIDEO_CAMERA, pos=eye, quat=look_at_quat(eye, np.array([-0.3, 0.0, 1.1])), fovy=50
