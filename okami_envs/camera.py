@@ -123,6 +123,11 @@ def look_at_quat(eye_m: np.ndarray, target_m: np.ndarray, up: np.ndarray = UP) -
     return quat
 
 
+_OBJ_GEOM: int = int(mujoco.mjtObj.mjOBJ_GEOM)
+_OBJ_UNKNOWN: int = int(mujoco.mjtObj.mjOBJ_UNKNOWN)
+"""Plain ints: numpy compares an array with a pybind11 enum element by element in Python (27 ms for a
+224² frame against 0.1 ms)."""
+
 _LIVE_RENDERERS: weakref.WeakSet[MultiRenderer] = weakref.WeakSet()
 _ATEXIT_REGISTERED = False
 
@@ -199,10 +204,10 @@ class MultiRenderer:
             r.disable_segmentation_rendering()
             if depth and "depth" not in out:
                 out["depth"] = self._read_depth_m(r)
-            geom_ids = np.where(seg[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, seg[..., 0], -1)
+            geom_ids = np.where(seg[..., 1] == _OBJ_GEOM, seg[..., 0], -1)
             ids = self._lut[geom_ids + 1]
             if extra:
-                tagged = seg[..., 1] == mujoco.mjtObj.mjOBJ_UNKNOWN
+                tagged = seg[..., 1] == _OBJ_UNKNOWN
                 ids[tagged] = seg[..., 0][tagged]
             out["segmentation"] = ids
         if depth and "depth" not in out:
