@@ -34,15 +34,18 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 REPO = Path(__file__).resolve().parent.parent
 
 
-def demo_path(task: str, noise: float) -> Path:
-    """The table's demo of ``task`` at ``noise`` (track and masks): the bundled default demo so noised."""
+def demo_path(task: str, noise: float, demonstrator: int = 1) -> Path:
+    """The table's demo of ``task`` at ``noise`` (track and masks): the bundled default demo so noised (of
+    ``demonstrator``, layout 0)."""
     from okami_envs.human.bundled import default_demo
 
-    return default_demo(task, noise=noise, mask_noise=noise, show_progress=False)
+    return default_demo(task, noise=noise, mask_noise=noise, show_progress=False, demonstrator=demonstrator)
 
 
 def cell_name(c: dict[str, Any]) -> str:
     name = f"{c['task']}_{c['method']}_{c['localisation']}_d{c['distractors']}_n{c['noise']:g}"
+    if c.get("demonstrator", 1) != 1:
+        name += f"_dem{c['demonstrator']}"
     return name if c["mirror"] else f"{name}_nomirror"
 
 
@@ -51,7 +54,7 @@ def run_cell(c: dict[str, Any]) -> dict[str, Any]:
     from okami_expert.cli_imitate import run_episodes
     from okami_expert.planner import Planner
 
-    demo = demo_path(c["task"], c["noise"])
+    demo = demo_path(c["task"], c["noise"], c.get("demonstrator", 1))
     plan = Planner().plan_file(demo)
     res = run_episodes(
         c["task"],

@@ -1,0 +1,83 @@
+"""benchmarks/paper_table.py without running rollouts: which cells the tables need, when a finished cell
+is reused, and what the tables and charts show."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).resolve().parent.parent / "benchmarks" / "paper_table.py"
+
+
+@pytest.fixture(scope="module")
+def pt():
+    spec = importlib.util.spec_from_file_location("paper_table", BENCH)
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _finished(pt, out: Path, c: dict, successes: int, code: str, interrupted: bool = False) -> None:
+    eps = [{"seed": c["seed"] + i, "success": i < successes} for i in range(c["episodes"])]
+    f = pt.cell_file(out, c)
+    f.parent.mkdir(parents=True, exist_ok=True)
+    f.write_text(json.dumps({"cell": c, "episodes": eps, "ci95": [0.1, 0.9], "code": code, "interrupted": interrupted}))
+
+
+def test_the_tables_share_cells_and_each_runs_once(pt):
+    cells = pt.planned_cells(["sim", "six", "demonstrators"], ["salt", "toy"], episodes=4, seed=None)
+    assert len(cells) == 10  # salt and toy × 3 columns, + demonstrators 2 and 3 of each
+    assert len({json.dumps(c, sort_keys=True) for c in cells}) == len(cells)
+    assert {c["seed"] for c in cells if c["task"] == "salt"} == {5000}
+    assert {c["seed"] for c in cells if c["task"] == "toy"} == {6000}
+    assert sorted(c["demonstrator"] for c in cells if c["task"] == "toy" and c["method"] == "okami"
+                  and c["localisation"] == "vision") == [1, 2, 3]  # fmt: skip
+
+
+def test_a_cell_is_rerun_when_the_code_changed_unless_older_cells_are_kept(pt, tmp_path):
+    c = pt.make_cell("drawer", "okami", "vision", 1, episodes=4, seed=None)
+    other = pt.make_cell("drawer", "orion", "vision", 1, episodes=4, seed=None)
+    assert pt.to_run(tmp_path, [c], "abc", keep_older=False) == [c]
+    _finished(pt, tmp_path, c, 3, code="abc")
+    _finished(pt, tmp_path, other, 1, code="abc", interrupted=True)
+    assert pt.to_run(tmp_path, [c, other], "abc", keep_older=False) == [other]
+    assert pt.to_run(tmp_path, [c], "new", keep_older=False) == [c]
+    assert pt.to_run(tmp_path, [c], "new", keep_older=True) == []
+    bigger = pt.make_cell("drawer", "okami", "vision", 1, episodes=5, seed=None)
+    assert pt.to_run(tmp_path, [bigger], "abc", keep_older=True) == [bigger]  # other settings: not the same cell
+
+
+def test_tables_mark_older_code_unbuilt_tasks_and_the_demonstrators_spread(pt, tmp_path):
+    for d, k in ((1, 4), (2, 1), (3, 3)):
+        _finished(pt, tmp_path, pt.make_cell("toy", "okami", "vision", d, 4, None), k, code="abc")
+    _finished(pt, tmp_path, pt.make_cell("toy", "okami", "ground-truth", 1, 4, None), 2, code="old")
+    doc = pt.build_tables(tmp_path, ["six", "demonstrators"], ["toy", "bagging"], 4, None, "abc", {"toy"}, tmp_path)
+    md = pt.tables_md(doc, "abc")
+    assert "| toy | 6000–6003 | 4/4 = 100% (10–90%) | 2/4 = 50% (10–90%) † | — |" in md
+    assert "| bagging | — | not built | not built | not built |" in md
+    assert doc["demonstrators"][0]["spread_points"] == 75.0
+    assert "75 points" in md
+
+
+def test_code_hash_follows_the_sources_a_cell_depends_on(pt, tmp_path):
+    for name in ("okami_envs", "okami_expert"):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "a.py").write_text("x = 1\n")
+    (tmp_path / "uv.lock").write_text("lock\n")
+    before = pt.code_hash(tmp_path)
+    (tmp_path / "README.md").write_text("not code\n")
+    assert pt.code_hash(tmp_path) == before
+    (tmp_path / "okami_expert" / "a.py").write_text("x = 2\n")
+    assert pt.code_hash(tmp_path) != before
+
+
+def test_bar_chart_draws_the_scored_cells_and_skips_an_empty_table(pt, tmp_path):
+    _finished(pt, tmp_path, pt.make_cell("drawer", "okami", "vision", 1, 4, None), 3, code="abc")
+    doc = pt.build_tables(tmp_path, ["sim"], ["salt", "drawer"], 4, None, "abc", {"salt", "drawer"}, tmp_path)
+    assert pt.bar_chart("sim", doc["sim"], tmp_path / "sim.png")
+    assert (tmp_path / "sim.png").stat().st_size > 1000
+    assert not pt.bar_chart("visuomotor", [], tmp_path / "v.png")
