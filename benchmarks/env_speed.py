@@ -4,7 +4,8 @@ Prints, per task:
   * env.step without cameras (obs_type='state'), ms
   * the raw physics of one control step of the same model (25 × mj_step), ms, and the ratio
   * env.reset, ms (no recompile; the target is ≤ 50 ms)
-  * head-camera ms/frame at 224×224 for RGB, RGB-D and RGB-D + segmentation
+  * head-camera ms/frame at 224×224 for RGB, RGB-D and RGB-D + segmentation, and the env's build time, with
+    the robot's light display meshes (the default) and with its full ones (``visual_meshes="full"``)
 and, as a reference, robosuite's own env.step for the same robot with its stock JOINT_POSITION
 controller (a bare table scene), so the controller overhead this suite removes is visible.
 
@@ -50,6 +51,23 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
     physics_ms = mean_ms(lambda: mujoco.mj_step(m, d, nstep=env._substeps), steps)
     seeds = iter(range(10_000))
     reset_ms = mean_ms(lambda: env.reset(seed=next(seeds)), 50)
+    env.close()
+    return {
+        "step_ms": step_ms,
+        "physics_ms": physics_ms,
+        "reset_ms": reset_ms,
+        **bench_cameras(task, "light"),
+        **{f"full_{k}": v for k, v in bench_cameras(task, "full").items()},
+    }
+
+
+def bench_cameras(task: str, visual_meshes: str) -> dict[str, float]:
+    """Building the env (s) and a head-camera frame at 224² (ms) for RGB, RGB-D and RGB-D + segmentation,
+    with the robot's ``visual_meshes`` (``light``, the default, or ``full``)."""
+    t = time.perf_counter()
+    env = okami_envs.make_env(task, obs_type="state", visual_meshes=visual_meshes)
+    make_s = time.perf_counter() - t
+    env.reset(seed=0)
     e = env.unwrapped
     state = e.get_state()
 
@@ -57,18 +75,14 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
         e.set_state(state)  # a new state version: the env's per-state frame cache would serve the last frame
         e.render_camera(**kw)
 
-    cam = {
-        "rgb": mean_ms(lambda: frame(), 20),
-        "rgbd": mean_ms(lambda: frame(depth=True), 20),
-        "rgbd_seg": mean_ms(lambda: frame(depth=True, segmentation=True), 20),
+    out = {
+        "make_s": make_s,
+        "cam_rgb_ms": mean_ms(lambda: frame(), 20),
+        "cam_rgbd_ms": mean_ms(lambda: frame(depth=True), 20),
+        "cam_rgbd_seg_ms": mean_ms(lambda: frame(depth=True, segmentation=True), 20),
     }
     env.close()
-    return {
-        "step_ms": step_ms,
-        "physics_ms": physics_ms,
-        "reset_ms": reset_ms,
-        **{f"cam_{k}_ms": v for k, v in cam.items()},
-    }
+    return out
 
 
 def bench_robosuite_stock(steps: int) -> float:
@@ -131,15 +145,19 @@ def main() -> None:
     args = p.parse_args()
     print(f"env speed, {os.cpu_count()} CPU cores, MUJOCO_GL={os.environ['MUJOCO_GL']}, head camera 224x224")
     print(
-        f"{'task':8s} {'step':>8s} {'physics':>9s} {'ratio':>6s} {'reset':>8s} {'RGB':>8s} {'RGB-D':>8s} "
-        f"{'RGB-D+seg':>10s}   (ms)"
+        f"{'task':8s} {'step':>8s} {'physics':>9s} {'ratio':>6s} {'reset':>8s} {'meshes':>7s} {'build s':>8s} "
+        f"{'RGB':>8s} {'RGB-D':>8s} {'RGB-D+seg':>10s}   (ms)"
     )
     for task in ("salt", "drawer"):
         r = bench_task(task, args.steps)
         print(
             f"{task:8s} {r['step_ms']:8.2f} {r['physics_ms']:9.2f} {r['step_ms'] / r['physics_ms']:6.2f} "
-            f"{r['reset_ms']:8.2f} "
+            f"{r['reset_ms']:8.2f} {'light':>7s} {r['make_s']:8.2f} "
             f"{r['cam_rgb_ms']:8.1f} {r['cam_rgbd_ms']:8.1f} {r['cam_rgbd_seg_ms']:10.1f}"
+        )
+        print(
+            f"{'':8s} {'':8s} {'':9s} {'':6s} {'':8s} {'full':>7s} {r['full_make_s']:8.2f} "
+            f"{r['full_cam_rgb_ms']:8.1f} {r['full_cam_rgbd_ms']:8.1f} {r['full_cam_rgbd_seg_ms']:10.1f}"
         )
     if not args.no_robosuite:
         ms = bench_robosuite_stock(args.steps)

@@ -2,7 +2,8 @@
 
 Per task (``--tasks``, default drawer and salt):
   * env.step without cameras against the raw physics of the same control step (25 × mj_step), and the ratio
-  * env.reset; the head camera's RGB, RGB-D and RGB-D + segmentation at 224², ms per frame
+  * env.reset; the head camera's RGB, RGB-D and RGB-D + segmentation at 224², ms per frame, with the
+    robot's light display meshes (the default) and its full ones
   * planning the bundled demo, s
   * localising each of the plan's objects at a step start, ms, in each mode (``--localisations``)
   * the expert: its step start (localisation, retargeting, reachability), s, and IK, ms per control step
@@ -224,7 +225,10 @@ def main(argv: list[str] | None = None) -> int:
         print(
             f"{task}: env.step {r['step_ms']:.2f} ms vs physics {r['physics_ms']:.2f} ms "
             f"({r['step_over_physics']:.2f}x); reset {r['reset_ms']:.1f} ms; head camera 224²: RGB "
-            f"{r['cam_rgb_ms']:.1f}, RGB-D {r['cam_rgbd_ms']:.1f}, RGB-D+seg {r['cam_rgbd_seg_ms']:.1f} ms\n"
+            f"{r['cam_rgb_ms']:.1f}, RGB-D {r['cam_rgbd_ms']:.1f}, RGB-D+seg {r['cam_rgbd_seg_ms']:.1f} ms "
+            f"(full meshes: {r['full_cam_rgb_ms']:.1f}, {r['full_cam_rgbd_ms']:.1f}, "
+            f"{r['full_cam_rgbd_seg_ms']:.1f} ms); env build "
+            f"{r['make_s']:.1f} s (full meshes {r['full_make_s']:.1f} s)\n"
             f"  plan {r['plan_s']:.1f} s; localise an object: {loc}; expert step start {r['step_start_s']:.2f} s, "
             f"IK {r['ik_ms_per_step']:.2f} ms per step\n"
             f"  rollouts ({args.episodes} each, one core): {r['no_images_x_real_time']:.2f}x real time without "
