@@ -21,15 +21,17 @@ README's tables; ``--seed`` overrides). Vision reads the head camera's RGB-D and
 ground truth reads the simulator's object state (see ``okami_expert.localization``).
 
 Resumable: each cell is written to ``--out/cells/<cell>.json`` as it finishes, stamped with a hash of the
-code it ran (``okami_envs``, ``okami_expert``, ``uv.lock``). A rerun skips a cell whose settings and code
-hash match, and reruns it when the code has changed (``--keep-older`` keeps such cells, marked † in the
-tables). Writes ``--out/tables.md``, ``--out/tables.json`` and a bar chart per table, ``--out/<table>.png``,
+code it ran (``okami_envs`` and ``okami_expert`` without docstrings and comments, and ``uv.lock``). A rerun
+skips a cell whose settings and code hash match, and reruns it when the code has changed (``--keep-older``
+keeps such cells, marked † in the tables). Writes ``--out/tables.md``, ``--out/tables.json`` and a bar
+chart per table, ``--out/<table>.png``,
 success with 95% Wilson intervals.
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
 import hashlib
 import json
 import os
@@ -62,16 +64,41 @@ CODE_PATHS: tuple[str, ...] = ("okami_envs", "okami_expert", "uv.lock")
 
 
 def code_hash(root: Path = REPO) -> str:
-    """A short hash of the source a cell's result depends on (the files under ``CODE_PATHS``, by path and
-    content), so that a cell is reused only for the same code, committed or not."""
+    """A short hash of the code a cell's result depends on: the Python files under ``CODE_PATHS`` by path
+    and syntax tree with docstrings dropped (an edited comment or docstring keeps a cell), and
+    ``uv.lock`` by content — committed or not."""
     h = hashlib.sha256()
     for name in CODE_PATHS:
         p = root / name
         files = sorted(f for f in p.rglob("*.py")) if p.is_dir() else [p]
         for f in files:
             h.update(str(f.relative_to(root)).encode())
-            h.update(f.read_bytes())
+            h.update(_code_of(f) if f.suffix == ".py" else f.read_bytes())
     return h.hexdigest()[:12]
+
+
+def _code_of(path: Path) -> bytes:
+    """A Python file's syntax tree without docstrings (comments are not in the tree)."""
+    tree = ast.parse(path.read_text(), filename=str(path))
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+                if isinstance(body[0].value.value, str):
+                    node.body = body[1:] or [ast.Pass()]
+        if isinstance(node, (ast.Module, ast.ClassDef)):  # attribute docstrings: a string after an assignment
+            node.body = [
+                n
+                for i, n in enumerate(node.body)
+                if not (
+                    i > 0
+                    and isinstance(n, ast.Expr)
+                    and isinstance(n.value, ast.Constant)
+                    and isinstance(n.value.value, str)
+                    and isinstance(node.body[i - 1], (ast.Assign, ast.AnnAssign))
+                )
+            ]
+    return ast.dump(tree, include_attributes=False).encode()
 
 
 def make_cell(task: str, method: str, localisation: str, demonstrator: int, episodes: int, seed: int | None) -> dict:
@@ -266,7 +293,7 @@ def bar_chart(table: str, rows: list[dict[str, Any]], path: Path) -> bool:
         groups = [f"{r['task']}\n{r['rollouts']} rollouts" for r in rows]
         series = {"ACT + DINOv2": [r["score"] for r in rows]}
     else:
-        rows = [r for r in rows if r["built"]]
+        rows = [r for r in rows if r["built"] and any(r["cells"].values())]  # a task with no cell run: no bars
         groups = [r["task"] for r in rows]
         labels = list(rows[0]["cells"]) if rows else []
         series = {lab: [r["cells"][lab] for r in rows] for lab in labels}
@@ -282,7 +309,7 @@ def bar_chart(table: str, rows: list[dict[str, Any]], path: Path) -> bool:
                 [p - 100 * s["ci95"][0], 100 * s["ci95"][1] - p] if s else [0.0, 0.0]
                 for p, s in zip(pct, scores, strict=True)
             ]
-        ).T
+        ).T.clip(min=0.0)  # a Wilson bound equal to the rate comes out a hair beyond it in floating point
         ax.bar(x + (i - (len(series) - 1) / 2) * width, pct, width, yerr=err, capsize=3, label=label)
     ax.set_xticks(x, groups)
     ax.set_ylim(0, 105)

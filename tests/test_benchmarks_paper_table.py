@@ -70,6 +70,7 @@ def test_code_hash_follows_the_sources_a_cell_depends_on(pt, tmp_path):
     (tmp_path / "uv.lock").write_text("lock\n")
     before = pt.code_hash(tmp_path)
     (tmp_path / "README.md").write_text("not code\n")
+    (tmp_path / "okami_expert" / "a.py").write_text('"""A docstring."""\n\nx = 1  # a comment\n"""x\'s docstring."""\n')
     assert pt.code_hash(tmp_path) == before
     (tmp_path / "okami_expert" / "a.py").write_text("x = 2\n")
     assert pt.code_hash(tmp_path) != before
@@ -77,6 +78,11 @@ def test_code_hash_follows_the_sources_a_cell_depends_on(pt, tmp_path):
 
 def test_bar_chart_draws_the_scored_cells_and_skips_an_empty_table(pt, tmp_path):
     _finished(pt, tmp_path, pt.make_cell("drawer", "okami", "vision", 1, 4, None), 3, code="abc")
+    zero = pt.make_cell("drawer", "orion", "vision", 1, 4, None)
+    _finished(pt, tmp_path, zero, 0, code="abc")
+    r = json.loads(pt.cell_file(tmp_path, zero).read_text())
+    r["ci95"] = [1e-17, 0.49]  # as a Wilson interval of 0/4 can come out
+    pt.cell_file(tmp_path, zero).write_text(json.dumps(r))
     doc = pt.build_tables(tmp_path, ["sim"], ["salt", "drawer"], 4, None, "abc", {"salt", "drawer"}, tmp_path)
     assert pt.bar_chart("sim", doc["sim"], tmp_path / "sim.png")
     assert (tmp_path / "sim.png").stat().st_size > 1000
