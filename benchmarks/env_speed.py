@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import argparse
 import os
+import subprocess
+import sys
 import time
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -62,11 +64,10 @@ def bench_task(task: str, steps: int) -> dict[str, float]:
 
 
 def bench_cameras(task: str, visual_meshes: str) -> dict[str, float]:
-    """Building the env (s) and a head-camera frame at 224² (ms) for RGB, RGB-D and RGB-D + segmentation,
-    with the robot's ``visual_meshes`` (``light``, the default, or ``full``)."""
-    t = time.perf_counter()
+    """Building the env in a fresh process (s) and a head-camera frame at 224² (ms) for RGB, RGB-D and
+    RGB-D + segmentation, with the robot's ``visual_meshes`` (``light``, the default, or ``full``)."""
+    make_s = build_seconds(task, visual_meshes)
     env = okami_envs.make_env(task, obs_type="state", visual_meshes=visual_meshes)
-    make_s = time.perf_counter() - t
     env.reset(seed=0)
     e = env.unwrapped
     state = e.get_state()
@@ -83,6 +84,19 @@ def bench_cameras(task: str, visual_meshes: str) -> dict[str, float]:
     }
     env.close()
     return out
+
+
+def build_seconds(task: str, visual_meshes: str) -> float:
+    """Wall time of ``make_env`` in a fresh process (s): MuJoCo caches parsed mesh files within a process,
+    so a second build there would not show what the meshes cost. The simplified meshes come from the disk
+    cache (``$OKAMI_CACHE/meshes``), as every build after the first on a machine does."""
+    code = (
+        "import time, okami_envs; t = time.perf_counter(); "
+        f"okami_envs.make_env({task!r}, obs_type='state', visual_meshes={visual_meshes!r}); "
+        "print(time.perf_counter() - t)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    return float(out.strip().splitlines()[-1])
 
 
 def bench_robosuite_stock(steps: int) -> float:

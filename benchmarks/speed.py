@@ -227,7 +227,7 @@ def main(argv: list[str] | None = None) -> int:
             f"({r['step_over_physics']:.2f}x); reset {r['reset_ms']:.1f} ms; head camera 224²: RGB "
             f"{r['cam_rgb_ms']:.1f}, RGB-D {r['cam_rgbd_ms']:.1f}, RGB-D+seg {r['cam_rgbd_seg_ms']:.1f} ms "
             f"(full meshes: {r['full_cam_rgb_ms']:.1f}, {r['full_cam_rgbd_ms']:.1f}, "
-            f"{r['full_cam_rgbd_seg_ms']:.1f} ms); env build "
+            f"{r['full_cam_rgbd_seg_ms']:.1f} ms); env build in a fresh process "
             f"{r['make_s']:.1f} s (full meshes {r['full_make_s']:.1f} s)\n"
             f"  plan {r['plan_s']:.1f} s; localise an object: {loc}; expert step start {r['step_start_s']:.2f} s, "
             f"IK {r['ik_ms_per_step']:.2f} ms per step\n"
