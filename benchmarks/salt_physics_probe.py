@@ -23,6 +23,10 @@ import numpy as np
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 
+PROBED_FIELDS: tuple[str, ...] = ("tolerance", "iterations", "ls_iterations", "noslip_iterations", "cone", "impratio")
+"""The ``model.opt`` fields a variant may set (each reset to its shipped value before the next variant)."""
+
+
 def _timed_rollout(rollout, env, expert, seed: int):
     """One rollout with each control step's physics timed: (episode, ms per step, Newton iterations per
     step, the constraint solver's share of mj_step)."""
@@ -62,11 +66,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=5000)
     p.add_argument("--variants", nargs="+", default=["as-is"], help="as-is, or FIELD=VALUE of mujoco's opt")
     args = p.parse_args(argv)
+    for variant in args.variants:
+        field = variant.split("=")[0]
+        if variant != "as-is" and (variant.count("=") != 1 or field not in PROBED_FIELDS):
+            p.error(f"variant {variant!r}: give as-is or FIELD=VALUE with FIELD one of {list(PROBED_FIELDS)}")
 
     plan = Planner().plan_file(default_demo("salt", show_progress=False))
     env = okami_envs.make_env("salt", obs_type="state")
     e = env.unwrapped
-    shipped = {f: getattr(e.model.opt, f) for f in ("tolerance", "iterations", "cone", "impratio")}
+    shipped = {f: getattr(e.model.opt, f) for f in PROBED_FIELDS}
     print(f"shipped opt: {shipped}, substeps {e._substeps}, nv {e.model.nv}")
     print(
         "| variant | wall s | steps | ms/step before grasp | ms/step p5–p95 after | solver share "
