@@ -84,8 +84,9 @@ def main(argv: list[str] | None = None) -> int:
         k = sum(r["success"] for r in agree)
         print(f"  policy's arm = expert's: {len(agree)}/{len(rows)}, succeeding on {k}/{len(agree)}")
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"eval": str(args.eval), "dataset": str(args.dataset), "rows": rows}, indent=1))
+        from okami_envs.cli import write_json
+
+        write_json(Path(args.json), {"eval": str(args.eval), "dataset": str(args.dataset), "rows": rows})
     return 0
 
 

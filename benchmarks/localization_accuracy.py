@@ -16,7 +16,6 @@ by the estimate, and, for objects with a yaw (not axisymmetric), the yaw error (
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 from pathlib import Path
@@ -146,8 +145,9 @@ def main(argv: list[str] | None = None) -> int:
             f"{yaw_txt:26s}            {bad}{f' (+{lost} not visible)' if lost else ''}"
         )
     if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(rows, indent=1))
+        from okami_envs.cli import write_json
+
+        write_json(Path(args.json), rows)
     return 0
 
 

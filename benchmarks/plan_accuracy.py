@@ -12,7 +12,6 @@ a 300-frame 320×240 demo (the time of the whole pipeline, file reading included
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
@@ -124,8 +123,9 @@ def main(argv: list[str] | None = None) -> int:
         f"max {summary['plan_s_per_300_frames']['max']} s  →  {'PASS' if ok else 'FAIL'}"
     )
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"summary": summary, "demos": rows}, indent=2))
+        from okami_envs.cli import write_json
+
+        write_json(Path(args.json), {"summary": summary, "demos": rows})
     return 0 if ok else 1
 
 

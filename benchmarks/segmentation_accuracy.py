@@ -15,7 +15,6 @@ segmentation time per frame.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import time
 from pathlib import Path
@@ -85,8 +84,9 @@ def main(argv: list[str] | None = None) -> int:
             f"{bad or '-'}   {np.median([r['ms'] for r in sel]):.0f}"
         )
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(rows, indent=1))
+        from okami_envs.cli import write_json
+
+        write_json(Path(args.json), rows)
     return 0
 
 

@@ -24,7 +24,6 @@ ratio is only meaningful within one run.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
@@ -244,8 +243,9 @@ def main(argv: list[str] | None = None) -> int:
             f"{a['infer_ms_per_step']:.1f} ms per step"
         )
     if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(results, indent=2, default=str))
+        from okami_envs.cli import write_json
+
+        write_json(Path(args.json), results)
         print(f"wrote {args.json}")
     return 0
 

@@ -10,7 +10,6 @@ with the physics unstable counts as a failure and is counted apart.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 from pathlib import Path
@@ -78,8 +77,9 @@ def main(argv: list[str] | None = None) -> int:
         )
     print(f"worst success rate {100 * worst:.0f}% (target ≤ 2%): {'met' if worst <= 0.02 else 'NOT met'}")
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(rows, indent=2))
+        from okami_envs.cli import write_json
+
+        write_json(Path(args.json), rows)
     return 0
 
 

@@ -101,8 +101,9 @@ def main() -> int:
         f"{100 * e['ci95'][1]:.0f}%) on held-out layouts"
     )
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(res, indent=1))
+        from okami_envs.cli import write_json
+
+        write_json(Path(args.json), res)
     return 0
 
 
