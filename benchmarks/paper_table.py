@@ -349,7 +349,7 @@ def main(argv: list[str] | None = None) -> int:
 
     built = {t for t in args.tasks if t in TASKS}
     code = code_hash()
-    cells = [c for c in planned_cells(args.tables, sorted(built, key=args.tasks.index), args.episodes, args.seed)]
+    cells = planned_cells(args.tables, sorted(built, key=args.tasks.index), args.episodes, args.seed)
     todo = [] if args.no_run else to_run(args.out, cells, code, args.keep_older)
     print(
         f"paper_table: code {code}; {len(cells)} cells, {len(cells) - len(todo) if not args.no_run else 'all'} "
