@@ -21,11 +21,10 @@ README's tables; ``--seed`` overrides). Vision reads the head camera's RGB-D and
 ground truth reads the simulator's object state (see ``okami_expert.localization``).
 
 Resumable: each cell is written to ``--out/cells/<cell>.json`` as it finishes, stamped with a hash of the
-code it ran (``okami_envs`` and ``okami_expert`` without docstrings and comments, and ``uv.lock``). A rerun
-skips a cell whose settings and code hash match, and reruns it when the code has changed (``--keep-older``
-keeps such cells, marked † in the tables). Writes ``--out/tables.md``, ``--out/tables.json`` and a bar
-chart per table, ``--out/<table>.png``,
-success with 95% Wilson intervals.
+code its task runs (``okami_envs`` and ``okami_expert`` without docstrings and comments, less the other tasks'
+task files, and ``uv.lock``). A rerun skips a cell whose settings and code hash match, and reruns it when the
+code has changed (``--keep-older`` keeps such cells, marked † in the tables). Writes ``--out/tables.md``,
+``--out/tables.json`` and a bar chart per table, ``--out/<table>.png``: success with 95% Wilson intervals.
 """
 
 from __future__ import annotations
@@ -63,14 +62,21 @@ COLUMNS: tuple[tuple[str, str, str], ...] = (
 CODE_PATHS: tuple[str, ...] = ("okami_envs", "okami_expert", "uv.lock")
 
 
-def code_hash(root: Path = REPO) -> str:
+TASK_FILES: str = "okami_envs/tasks"
+"""Where each task's own file lives, ``<task>.py``: it owns its scene, placements, success check and demo
+script, and no other task file imports it, so a task's cells do not depend on the other tasks' files."""
+
+
+def code_hash(root: Path = REPO, task: str | None = None) -> str:
     """A short hash of the code a cell's result depends on: the Python files under ``CODE_PATHS`` by path
     and syntax tree with docstrings dropped (an edited comment or docstring keeps a cell), and
-    ``uv.lock`` by content — committed or not."""
+    ``uv.lock`` by content — committed or not. With ``task``, the other tasks' files in ``TASK_FILES``
+    are left out (editing the salt task keeps the drawer's cells)."""
+    others = {root / TASK_FILES / f"{t}.py" for t in PAPER_TASKS if t != task} if task is not None else set()
     h = hashlib.sha256()
     for name in CODE_PATHS:
         p = root / name
-        files = sorted(f for f in p.rglob("*.py")) if p.is_dir() else [p]
+        files = sorted(f for f in p.rglob("*.py") if f not in others) if p.is_dir() else [p]
         for f in files:
             h.update(str(f.relative_to(root)).encode())
             h.update(_code_of(f) if f.suffix == ".py" else f.read_bytes())
@@ -153,12 +159,17 @@ def load_cell(out: Path, c: dict) -> dict | None:
     return r
 
 
-def to_run(out: Path, cells: list[dict], code: str, keep_older: bool) -> list[dict]:
-    """The cells with no result for this code (or none at all, with ``keep_older``)."""
+def task_codes(tasks: list[str], root: Path = REPO) -> dict[str, str]:
+    """:func:`code_hash` of each task's cells."""
+    return {t: code_hash(root, t) for t in tasks}
+
+
+def to_run(out: Path, cells: list[dict], codes: dict[str, str], keep_older: bool) -> list[dict]:
+    """The cells with no result for their task's code (or none at all, with ``keep_older``)."""
     todo = []
     for c in cells:
         r = load_cell(out, c)
-        if r is None or (r.get("code") != code and not keep_older):
+        if r is None or (r.get("code") != codes[c["task"]] and not keep_older):
             todo.append(c)
     return todo
 
@@ -180,16 +191,19 @@ def fmt(s: dict | None) -> str:
     return f"{s['k']}/{s['n']} = {100 * s['k'] / max(s['n'], 1):.0f}% ({100 * lo:.0f}–{100 * hi:.0f}%){mark}"
 
 
-def build_tables(out: Path, tables: list[str], tasks: list[str], episodes: int, seed: int | None, code: str,
-                 built: set[str], visuomotor_dir: Path) -> dict[str, Any]:  # fmt: skip
-    """Every table as data: rows of scored cells (``None`` where a cell has not run)."""
+def build_tables(out: Path, tables: list[str], tasks: list[str], episodes: int, seed: int | None,
+                 codes: dict[str, str], built: set[str], visuomotor_dir: Path) -> dict[str, Any]:  # fmt: skip
+    """Every table as data: rows of scored cells (``None`` where a cell has not run); ``codes`` gives each
+    built task's code hash."""
     doc: dict[str, Any] = {}
     for table in tables:
         if table in ("sim", "six"):
             rows = []
             for t in [t for t in tasks if table == "six" or t in SIM_TASKS]:
                 cells = {
-                    label: score(load_cell(out, make_cell(t, m, loc, 1, episodes, seed)), code) if t in built else None
+                    label: score(load_cell(out, make_cell(t, m, loc, 1, episodes, seed)), codes[t])
+                    if t in built
+                    else None
                     for label, m, loc in COLUMNS
                 }
                 rows.append({"task": t, "built": t in built, "cells": cells})
@@ -198,9 +212,11 @@ def build_tables(out: Path, tables: list[str], tasks: list[str], episodes: int, 
             rows = []
             for t in tasks:
                 cells = {
-                    f"demonstrator {d}": score(load_cell(out, make_cell(t, "okami", "vision", d, episodes, seed)), code)
-                    if t in built
-                    else None
+                    f"demonstrator {d}": (
+                        score(load_cell(out, make_cell(t, "okami", "vision", d, episodes, seed)), codes[t])
+                        if t in built
+                        else None
+                    )
                     for d in DEMONSTRATORS
                 }
                 rates = [100 * s["k"] / s["n"] for s in cells.values() if s]
@@ -236,8 +252,9 @@ def visuomotor_rows(folder: Path) -> list[dict[str, Any]]:
     return sorted(rows, key=lambda x: (x["task"], x["rollouts"] or 0))
 
 
-def tables_md(doc: dict[str, Any], code: str) -> str:
-    out = [f"Code hash {code}; † = a cell computed by older code (kept with --keep-older).", ""]
+def tables_md(doc: dict[str, Any], codes: dict[str, str]) -> str:
+    hashes = ", ".join(f"{t} {h}" for t, h in codes.items())
+    out = [f"Code hash per task: {hashes}; † = a cell computed by older code (kept with --keep-older).", ""]
     titles = {
         "sim": "Simulation table (the paper's Salt and Drawer)",
         "six": "Six tasks",
@@ -348,11 +365,11 @@ def main(argv: list[str] | None = None) -> int:
         p.error("--episodes and --workers must be at least 1")
 
     built = {t for t in args.tasks if t in TASKS}
-    code = code_hash()
+    codes = task_codes(sorted(built, key=args.tasks.index))
     cells = planned_cells(args.tables, sorted(built, key=args.tasks.index), args.episodes, args.seed)
-    todo = [] if args.no_run else to_run(args.out, cells, code, args.keep_older)
+    todo = [] if args.no_run else to_run(args.out, cells, codes, args.keep_older)
     print(
-        f"paper_table: code {code}; {len(cells)} cells, {len(cells) - len(todo) if not args.no_run else 'all'} "
+        f"paper_table: code {codes}; {len(cells)} cells, {len(cells) - len(todo) if not args.no_run else 'all'} "
         f"reused from {args.out / 'cells'}, {len(todo)} to run ({args.episodes} episodes each); "
         f"not built: {sorted(set(args.tasks) - built) or 'none'}"
     )
@@ -367,15 +384,15 @@ def main(argv: list[str] | None = None) -> int:
             for fut in as_completed(futures):
                 c = futures[fut]
                 r = fut.result()
-                r["code"] = code
+                r["code"] = codes[c["task"]]
                 write_json(cell_file(args.out, c), r)  # atomic: an interrupted run keeps every finished cell
                 k = sum(e["success"] for e in r["episodes"])
                 print(f"[{time.perf_counter() - t0:7.0f} s] {cell_name(c)}: {k}/{len(r['episodes'])}, {r['wall_s']} s")
-    doc = build_tables(args.out, args.tables, args.tasks, args.episodes, args.seed, code, built, args.visuomotor)
-    md = tables_md(doc, code)
+    doc = build_tables(args.out, args.tables, args.tasks, args.episodes, args.seed, codes, built, args.visuomotor)
+    md = tables_md(doc, codes)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "tables.md").write_text(md)
-    write_json(args.out / "tables.json", {"code": code, "tables": doc})
+    write_json(args.out / "tables.json", {"code": codes, "tables": doc})
     charts = [t for t, rows in doc.items() if bar_chart(t, rows, args.out / f"{t}.png")]
     print(md)
     print(f"wrote {args.out / 'tables.md'}, tables.json" + "".join(f", {t}.png" for t in charts))

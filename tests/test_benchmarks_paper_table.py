@@ -41,22 +41,24 @@ def test_the_tables_share_cells_and_each_runs_once(pt):
 def test_a_cell_is_rerun_when_the_code_changed_unless_older_cells_are_kept(pt, tmp_path):
     c = pt.make_cell("drawer", "okami", "vision", 1, episodes=4, seed=None)
     other = pt.make_cell("drawer", "orion", "vision", 1, episodes=4, seed=None)
-    assert pt.to_run(tmp_path, [c], "abc", keep_older=False) == [c]
+    abc, new = {"drawer": "abc"}, {"drawer": "new"}
+    assert pt.to_run(tmp_path, [c], abc, keep_older=False) == [c]
     _finished(pt, tmp_path, c, 3, code="abc")
     _finished(pt, tmp_path, other, 1, code="abc", interrupted=True)
-    assert pt.to_run(tmp_path, [c, other], "abc", keep_older=False) == [other]
-    assert pt.to_run(tmp_path, [c], "new", keep_older=False) == [c]
-    assert pt.to_run(tmp_path, [c], "new", keep_older=True) == []
+    assert pt.to_run(tmp_path, [c, other], abc, keep_older=False) == [other]
+    assert pt.to_run(tmp_path, [c], new, keep_older=False) == [c]
+    assert pt.to_run(tmp_path, [c], new, keep_older=True) == []
     bigger = pt.make_cell("drawer", "okami", "vision", 1, episodes=5, seed=None)
-    assert pt.to_run(tmp_path, [bigger], "abc", keep_older=True) == [bigger]  # other settings: not the same cell
+    assert pt.to_run(tmp_path, [bigger], abc, keep_older=True) == [bigger]  # other settings: not the same cell
 
 
 def test_tables_mark_older_code_unbuilt_tasks_and_the_demonstrators_spread(pt, tmp_path):
     for d, k in ((1, 4), (2, 1), (3, 3)):
         _finished(pt, tmp_path, pt.make_cell("toy", "okami", "vision", d, 4, None), k, code="abc")
     _finished(pt, tmp_path, pt.make_cell("toy", "okami", "ground-truth", 1, 4, None), 2, code="old")
-    doc = pt.build_tables(tmp_path, ["six", "demonstrators"], ["toy", "bagging"], 4, None, "abc", {"toy"}, tmp_path)
-    md = pt.tables_md(doc, "abc")
+    codes = {"toy": "abc"}
+    doc = pt.build_tables(tmp_path, ["six", "demonstrators"], ["toy", "bagging"], 4, None, codes, {"toy"}, tmp_path)
+    md = pt.tables_md(doc, codes)
     assert "| toy | 6000–6003 | 4/4 = 100% (10–90%) | 2/4 = 50% (10–90%) † | — |" in md
     assert "| bagging | — | not built | not built | not built |" in md
     assert doc["demonstrators"][0]["spread_points"] == 75.0
@@ -76,6 +78,21 @@ def test_code_hash_follows_the_sources_a_cell_depends_on(pt, tmp_path):
     assert pt.code_hash(tmp_path) != before
 
 
+def test_a_task_s_code_hash_leaves_out_the_other_tasks_files_only(pt, tmp_path):
+    tasks = tmp_path / "okami_envs" / "tasks"
+    tasks.mkdir(parents=True)
+    (tmp_path / "okami_expert").mkdir()
+    (tmp_path / "uv.lock").write_text("lock\n")
+    for name in ("base", "salt", "drawer"):
+        (tasks / f"{name}.py").write_text("x = 1\n")
+    drawer, salt = pt.code_hash(tmp_path, "drawer"), pt.code_hash(tmp_path, "salt")
+    (tasks / "salt.py").write_text("x = 2\n")
+    assert pt.code_hash(tmp_path, "drawer") == drawer
+    assert pt.code_hash(tmp_path, "salt") != salt
+    (tasks / "base.py").write_text("x = 2\n")  # shared by every task
+    assert pt.code_hash(tmp_path, "drawer") != drawer
+
+
 def test_bar_chart_draws_the_scored_cells_and_skips_an_empty_table(pt, tmp_path):
     _finished(pt, tmp_path, pt.make_cell("drawer", "okami", "vision", 1, 4, None), 3, code="abc")
     zero = pt.make_cell("drawer", "orion", "vision", 1, 4, None)
@@ -83,7 +100,8 @@ def test_bar_chart_draws_the_scored_cells_and_skips_an_empty_table(pt, tmp_path)
     r = json.loads(pt.cell_file(tmp_path, zero).read_text())
     r["ci95"] = [1e-17, 0.49]  # as a Wilson interval of 0/4 can come out
     pt.cell_file(tmp_path, zero).write_text(json.dumps(r))
-    doc = pt.build_tables(tmp_path, ["sim"], ["salt", "drawer"], 4, None, "abc", {"salt", "drawer"}, tmp_path)
+    codes = {"salt": "abc", "drawer": "abc"}
+    doc = pt.build_tables(tmp_path, ["sim"], ["salt", "drawer"], 4, None, codes, {"salt", "drawer"}, tmp_path)
     assert pt.bar_chart("sim", doc["sim"], tmp_path / "sim.png")
     assert (tmp_path / "sim.png").stat().st_size > 1000
     assert not pt.bar_chart("visuomotor", [], tmp_path / "v.png")
