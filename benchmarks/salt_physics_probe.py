@@ -2,9 +2,12 @@
 
     .venv/bin/python benchmarks/salt_physics_probe.py                         # the settings as shipped
     .venv/bin/python benchmarks/salt_physics_probe.py --variants as-is iterations=8 cone=0 impratio=1
+    .venv/bin/python benchmarks/salt_physics_probe.py --variants grain_condim=3 as-is  # grains with friction
 
 Runs the OKAMI expert (ground-truth localisation) from the bundled noise-1 salt demo on layout ``--seed``
-(default 5000) once per variant, each ``model.opt`` field set after ``make_env``, and prints per variant:
+(default 5000) once per variant, each ``model.opt`` field set after ``make_env`` (or, for ``grain_condim``,
+the contact dimension of the grains and of the bottle's inside; 3 gives them friction, as before they
+were made frictionless), and prints per variant:
 wall time, control steps, physics ms per control step (median before the first step whose cost exceeds
 3× the first 20 steps' median, and its 5th–95th percentile after), the constraint solver's share of
 ``mj_step`` (MuJoCo's own timers), Newton iterations per substep at the end of each step (median / max),
@@ -25,6 +28,9 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 PROBED_FIELDS: tuple[str, ...] = ("tolerance", "iterations", "ls_iterations", "noslip_iterations", "cone", "impratio")
 """The ``model.opt`` fields a variant may set (each reset to its shipped value before the next variant)."""
+GRAIN_CONDIM: str = "grain_condim"
+"""The one variant that is not a ``model.opt`` field: ``condim`` of the grains and of the geoms only grains
+touch (the bottle's inside; shipped: 1)."""
 
 
 def _timed_rollout(rollout, env, expert, seed: int):
@@ -58,6 +64,7 @@ def _timed_rollout(rollout, env, expert, seed: int):
 def main(argv: list[str] | None = None) -> int:
     import okami_envs
     from okami_envs.human.bundled import default_demo
+    from okami_envs.objects import GRAIN_BIT
     from okami_envs.rollout import rollout
     from okami_expert.expert import OkamiExpert
     from okami_expert.planner import Planner
@@ -68,14 +75,18 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     for variant in args.variants:
         field = variant.split("=")[0]
-        if variant != "as-is" and (variant.count("=") != 1 or field not in PROBED_FIELDS):
-            p.error(f"variant {variant!r}: give as-is or FIELD=VALUE with FIELD one of {list(PROBED_FIELDS)}")
+        if variant != "as-is" and (variant.count("=") != 1 or field not in (*PROBED_FIELDS, GRAIN_CONDIM)):
+            p.error(
+                f"variant {variant!r}: give as-is or FIELD=VALUE with FIELD one of {[*PROBED_FIELDS, GRAIN_CONDIM]}"
+            )
 
     plan = Planner().plan_file(default_demo("salt", show_progress=False))
     env = okami_envs.make_env("salt", obs_type="state")
     e = env.unwrapped
     shipped = {f: getattr(e.model.opt, f) for f in PROBED_FIELDS}
-    print(f"shipped opt: {shipped}, substeps {e._substeps}, nv {e.model.nv}")
+    grains = np.flatnonzero(e.model.geom_contype == GRAIN_BIT)  # the grains and the bottle's inside
+    grain_condim = e.model.geom_condim[grains].copy()
+    print(f"shipped opt: {shipped}, grain condim {set(grain_condim.tolist())}, substeps {e._substeps}, nv {e.model.nv}")
     print(
         "| variant | wall s | steps | ms/step before grasp | ms/step p5–p95 after | solver share "
         "| Newton it. median / max | success (grains) |"
@@ -84,9 +95,13 @@ def main(argv: list[str] | None = None) -> int:
     for variant in args.variants:
         for f, v in shipped.items():
             setattr(e.model.opt, f, v)
+        e.model.geom_condim[grains] = grain_condim
         if variant != "as-is":
             field, value = variant.split("=")
-            setattr(e.model.opt, field, type(shipped[field])(float(value)))
+            if field == GRAIN_CONDIM:
+                e.model.geom_condim[grains] = int(value)
+            else:
+                setattr(e.model.opt, field, type(shipped[field])(float(value)))
         expert = OkamiExpert(plan, env, localisation="ground-truth", method="okami")
         t0 = time.perf_counter()
         ep, ms, niter, share = _timed_rollout(rollout, env, expert, args.seed)

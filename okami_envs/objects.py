@@ -91,7 +91,9 @@ class BottleSize:
 # other surface (table, bowl, clutter) gets GRAIN_BIT in its conaffinity, see ``catch_grains``.
 GRAIN_BIT = 2
 SOLID_SHELL = {"contype": 4, "conaffinity": 1}
-GRAIN_ONLY = {"contype": GRAIN_BIT, "conaffinity": GRAIN_BIT}
+GRAIN_ONLY = {"contype": GRAIN_BIT, "conaffinity": GRAIN_BIT, "condim": 1}
+"""A bottle's inside, which only grains touch: frictionless (a grain's own ``condim`` is 1 too, and a pair
+takes the larger of its geoms' ``condim``), see :func:`add_grains`."""
 GRAIN = {"contype": GRAIN_BIT, "conaffinity": GRAIN_BIT}
 
 
@@ -169,7 +171,12 @@ GRAIN_RADIUS_M: float = 0.0045
 
 
 def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[mujoco.MjsBody]:
-    """``n`` loose salt grains: small free spheres (placed inside their container at reset)."""
+    """``n`` loose salt grains: small free spheres (placed inside their container at reset).
+
+    They slide without friction on each other and on the bottle's inside (``condim`` 1 on both sides of
+    those contacts) and grip everything else (the bowl, the table: a pair takes the larger ``condim``):
+    with friction, 20 grains jammed in the bottle's tube under elliptic cones kept the solver near its
+    iteration limit, 10× the physics time of a whole episode (``benchmarks/salt_physics_probe.py``)."""
     grains = []
     for i in range(n):
         b = spec.worldbody.add_body(name=f"{prefix}{i}", pos=[0, 0, -1.0 - 0.02 * i])
@@ -181,6 +188,7 @@ def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[muj
             mass=0.001,
             rgba=list(rgba),
             friction=[0.3, 0.005, 0.0001],
+            condim=1,
             **GRAIN,
         )
         grains.append(b)

@@ -18,6 +18,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from okami_envs.cache import cache_root
+
 VISUAL_MESHES: tuple[str, ...] = ("light", "full")
 """``light``: simplified display meshes (the default); ``full``: the robot's meshes as shipped."""
 
@@ -29,8 +31,8 @@ MIN_TRIANGLES: int = 200
 
 
 def cache_dir() -> Path:
-    """``$OKAMI_CACHE/meshes`` or ``~/.cache/okami/meshes``."""
-    return Path(os.environ.get("OKAMI_CACHE", Path.home() / ".cache" / "okami")) / "meshes"
+    """``meshes/`` under :func:`okami_envs.cache.cache_root`."""
+    return cache_root() / "meshes"
 
 
 def display_only_meshes(spec: mujoco.MjSpec) -> list[mujoco.MjsMesh]:

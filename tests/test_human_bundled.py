@@ -17,6 +17,17 @@ def test_cache_location_and_name(tmp_path, monkeypatch):
     )
 
 
+def test_a_task_s_demo_revision_renames_only_its_own_demos(tmp_path, monkeypatch):
+    from okami_envs.tasks import TASKS
+
+    monkeypatch.setenv("OKAMI_CACHE", str(tmp_path))
+    salt, drawer = bundled.default_demo_path("salt"), bundled.default_demo_path("drawer")
+    monkeypatch.setattr(TASKS["salt"], "demo_revision", TASKS["salt"].demo_revision + 1)
+    assert bundled.default_demo_path("salt") != salt and bundled.default_demo_path("drawer") == drawer
+    with pytest.raises(ValueError, match="unknown task 'sushi'"):
+        bundled.default_demo_path("sushi")
+
+
 def test_an_interrupted_recording_leaves_no_half_written_demo(tmp_path, monkeypatch):
     from okami_envs.human import record
 

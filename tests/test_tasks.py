@@ -87,6 +87,26 @@ def test_salt_grains_stay_in_the_upright_bottle(salt_env):
     assert env._info()["grains_spilled"] == 0
 
 
+def test_salt_grains_slide_on_each_other_and_the_bottle_and_grip_the_bowl(salt_env):
+    """A grain's contacts with another grain or the bottle's inside have one dimension (no friction), and
+    those with the bowl three (friction)."""
+    env = salt_env
+    m, d = env.model, env.data
+    env.reset(seed=1)
+    grains = {m.body(f"grain{i}").id for i in range(salt_task.N_GRAINS)}
+    _put_grains(env, 4)  # four on the bowl's floor, the rest in the bottle, touching each other
+    for _ in range(5):
+        env.step(gr1.READY_ACTION)
+    dims: dict[str, set[int]] = {}
+    for c in d.contact[: d.ncon]:
+        b1, b2 = (int(m.body_rootid[m.geom_bodyid[g]]) for g in (c.geom1, c.geom2))
+        if {b1, b2} & grains:
+            other = b2 if b1 in grains else b1
+            name = "grain" if other in grains else m.body(other).name
+            dims.setdefault(name, set()).add(int(c.dim))
+    assert dims == {"grain": {1}, "bottle": {1}, "bowl": {3}}, dims
+
+
 def test_okami_pour_criterion(salt_env):
     env = salt_env
     m, d = env.model, env.data

@@ -7,26 +7,35 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from okami_envs.cache import cache_root
+
 BUNDLED_DEMO_NOISE = 1.0
 """The noise level of the bundled demos (``okami-record-demo --noise 1 --mask-noise 1``): the paper's figures
 come from reconstructed human motion and Cutie's masks, not from exact ones."""
 
 
 def cache_dir() -> Path:
-    return Path(os.environ.get("OKAMI_CACHE", Path.home() / ".cache" / "okami")) / "demos"
+    """``demos/`` under :func:`okami_envs.cache.cache_root`."""
+    return cache_root() / "demos"
 
 
 def default_demo_path(
     task: str, demonstrator: int = 1, seed: int = 0, noise: float = 0.0, mask_noise: float = 0.0
 ) -> Path:
     """Where the cached demo of (task, demonstrator, seed, motion-track noise, mask noise) lives; the name
-    carries the file format version and the demo scene's revision, so a change to either records anew,
-    and the noise levels when not 0, so a noisy demo never takes a clean one's place."""
+    carries the file format version, the demo scene's revision and the task's own ``demo_revision`` (when
+    not 0), so a change to any of them records anew, and the noise levels when not 0, so a noisy demo never
+    takes a clean one's place."""
     from okami_envs.human.demo_file import FORMAT_VERSION
     from okami_envs.human.demo_scene import SCENE_REVISION
+    from okami_envs.tasks import TASKS
 
+    if task not in TASKS:
+        raise ValueError(f"unknown task {task!r}; valid: {sorted(TASKS)}")
+    task_rev = TASKS[task].demo_revision
+    rev = f"r{SCENE_REVISION}" + (f"t{task_rev}" if task_rev else "")
     noisy = f"_n{noise:g}m{mask_noise:g}" if noise or mask_noise else ""
-    return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}r{SCENE_REVISION}{noisy}.hdf5"
+    return cache_dir() / f"{task}_d{demonstrator}_s{seed}_v{FORMAT_VERSION}{rev}{noisy}.hdf5"
 
 
 def default_demo(

@@ -79,6 +79,9 @@ class Task(ABC):
     metric; None where the release has none."""
     graspable_objects: ClassVar[tuple[str, ...]] = ()
     """Free objects a human demonstrator may pick up (they follow the hand through a weld)."""
+    demo_revision: ClassVar[int] = 0
+    """Raised when a change to this task (its scene's physics, its demo script) changes what a recorded demo
+    of it shows, so that cached demos of the task are recorded anew (see ``okami_envs.human.bundled``)."""
 
     def __init__(self, instance: str = "default") -> None:
         if instance not in self.instances:

@@ -44,6 +44,7 @@ class SaltTask(Task):
     instruction = "pick up the salt bottle and sprinkle salt into the bowl"
     max_episode_steps = 300  # 15 s at 20 Hz
     release_check = "lid over the bowl, bottle upside down, at any step"
+    demo_revision = 1  # 1: frictionless grains
     instances: ClassVar[dict[str, SaltInstance]] = {
         "default": SaltInstance(
             bottle=objects.BottleSize(0.022, 0.12),
