@@ -23,7 +23,9 @@ ground truth reads the simulator's object state (see ``okami_expert.localization
 Resumable: each cell is written to ``--out/cells/<cell>.json`` as it finishes, stamped with a hash of the
 code its task runs (``okami_envs`` and ``okami_expert`` without docstrings and comments, less the other tasks'
 task files, and ``uv.lock``). A rerun skips a cell whose settings and code hash match, and reruns it when the
-code has changed (``--keep-older`` keeps such cells, marked † in the tables). Writes ``--out/tables.md``,
+code has changed (``--keep-older`` keeps such cells, marked † in the tables; ``--recheck N`` reruns only the
+first N episodes of such a cell and, where every one of them comes out the same in every recorded field,
+stamps the cell with the new hash, noting the check, instead of rerunning it all). Writes ``--out/tables.md``,
 ``--out/tables.json`` and a bar chart per table, ``--out/<table>.png``: success with 95% Wilson intervals.
 """
 
@@ -172,6 +174,23 @@ def to_run(out: Path, cells: list[dict], codes: dict[str, str], keep_older: bool
         if r is None or (r.get("code") != codes[c["task"]] and not keep_older):
             todo.append(c)
     return todo
+
+
+def recheck_cell(c: dict, n: int) -> dict:
+    """The first ``n`` episodes of cell ``c``: the cell it is rechecked with."""
+    return {**c, "episodes": min(n, c["episodes"])}
+
+
+def reproduces(old: dict, new: dict) -> bool:
+    """Whether the rerun ``new`` of a recheck cell gives the same demo and, episode by episode, the same
+    record (seed, success, outcome, steps, final metrics…) as the first episodes of the stored ``old``."""
+    eps = new["episodes"]
+    return (
+        not new.get("interrupted")
+        and new.get("demo") == old.get("demo")
+        and len(eps) == new["cell"]["episodes"]
+        and eps == old["episodes"][: len(eps)]
+    )
 
 
 def score(r: dict | None, code: str) -> dict | None:
@@ -360,9 +379,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--visuomotor", type=Path, default=REPO / "results" / "visuomotor")
     p.add_argument("--keep-older", action="store_true", help="reuse cells computed by other code (marked †)")
     p.add_argument("--no-run", action="store_true", help="only build the tables from the cells in --out")
+    p.add_argument(
+        "--recheck",
+        type=int,
+        default=0,
+        metavar="N",
+        help="a cell of older code: rerun its first N episodes, and keep it (restamped) if they all reproduce",
+    )
     args = p.parse_args(argv)
-    if args.episodes < 1 or args.workers < 1:
-        p.error("--episodes and --workers must be at least 1")
+    if args.episodes < 1 or args.workers < 1 or args.recheck < 0:
+        p.error("--episodes and --workers must be at least 1, --recheck at least 0")
 
     built = {t for t in args.tasks if t in TASKS}
     codes = task_codes(sorted(built, key=args.tasks.index))
@@ -380,6 +406,19 @@ def main(argv: list[str] | None = None) -> int:
             print(f"demo: {demo_path(t, NOISE, d)}")
         t0 = time.perf_counter()
         with ProcessPoolExecutor(max_workers=args.workers, mp_context=get_context("spawn")) as pool:
+            stale = [c for c in todo if load_cell(args.out, c) is not None] if args.recheck else []
+            rechecks = {pool.submit(_run_cell, recheck_cell(c, args.recheck)): c for c in stale}
+            for fut in as_completed(rechecks):
+                c = rechecks[fut]
+                old, new = load_cell(args.out, c), fut.result()
+                assert old is not None
+                if reproduces(old, new):
+                    old["code_rechecked"] = {"from": old["code"], "episodes": len(new["episodes"])}
+                    old["code"] = codes[c["task"]]
+                    write_json(cell_file(args.out, c), old)
+                    todo.remove(c)
+                verdict = "reproduced: kept" if c not in todo else "differs: rerun"
+                print(f"[{time.perf_counter() - t0:7.0f} s] {cell_name(c)}: first {len(new['episodes'])} {verdict}")
             futures = {pool.submit(_run_cell, c): c for c in todo}
             for fut in as_completed(futures):
                 c = futures[fut]

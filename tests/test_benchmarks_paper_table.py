@@ -105,3 +105,19 @@ def test_bar_chart_draws_the_scored_cells_and_skips_an_empty_table(pt, tmp_path)
     assert pt.bar_chart("sim", doc["sim"], tmp_path / "sim.png")
     assert (tmp_path / "sim.png").stat().st_size > 1000
     assert not pt.bar_chart("visuomotor", [], tmp_path / "v.png")
+
+
+def test_a_recheck_keeps_a_cell_only_when_its_first_episodes_come_out_the_same(pt):
+    c = pt.make_cell("drawer", "okami", "vision", 1, episodes=4, seed=None)
+    eps = [{"seed": 5000 + i, "success": i != 1, "steps": 100 + i, "final": {"drawer_open_m": 0.01}} for i in range(4)]
+    old = {"cell": c, "demo": "d.hdf5", "episodes": eps}
+    small = pt.recheck_cell(c, 2)
+    assert small["episodes"] == 2 and {**small, "episodes": 4} == c
+    assert pt.recheck_cell(c, 9)["episodes"] == 4
+    same = {"cell": small, "demo": "d.hdf5", "episodes": [dict(e) for e in eps[:2]]}
+    assert pt.reproduces(old, same)
+    one_step_more = {**same, "episodes": [eps[0], {**eps[1], "steps": 102}]}
+    other_demo = {**same, "demo": "e.hdf5"}
+    cut_short = {**same, "episodes": eps[:1]}
+    interrupted = {**same, "interrupted": True}
+    assert not any(pt.reproduces(old, r) for r in (one_step_more, other_demo, cut_short, interrupted))
