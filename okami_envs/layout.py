@@ -16,6 +16,9 @@ DISTRACTOR_REGION = Placement(
 )
 CLEARANCE_M: float = 0.01
 MAX_TRIES: int = 500
+MAX_LAYOUTS: int = 20
+"""Fresh layouts :func:`sample_layout` draws before it gives up: an early object can stand where a later one
+has no room (toy seed 588: the toy in the corner of its region that the basket's region needs)."""
 
 
 @dataclass(frozen=True)
@@ -73,24 +76,32 @@ def sample_layout(
     task: Task, distractors: list[Distractor], rng: np.random.Generator, table_z_m: float
 ) -> list[tuple[str, np.ndarray, float]]:
     """(name, position of the body frame in the world, yaw) for every task object, then every distractor,
-    drawn uniformly from their regions by rejection so that no two footprints overlap (``CLEARANCE_M`` apart)."""
-    placed: list[tuple[np.ndarray, float]] = []
-    out = []
+    drawn uniformly from their regions by rejection so that no two footprints overlap (``CLEARANCE_M`` apart).
+    An object with no room after ``MAX_TRIES`` draws starts a fresh layout (up to ``MAX_LAYOUTS``); a layout
+    that needs none draws exactly what it did before restarts existed."""
     items = [(n, r, r.radius_m) for n, r in task.placements().items()] + [
         (d.name, DISTRACTOR_REGION, d.radius_m) for d in distractors
     ]
-    for name, region, radius in items:
-        for _ in range(MAX_TRIES):
-            xy, yaw = region.sample(rng)
-            if all(np.linalg.norm(xy - p) > radius + r + CLEARANCE_M for p, r in placed):
+    stuck = ""
+    for _ in range(MAX_LAYOUTS):
+        placed: list[tuple[np.ndarray, float]] = []
+        out = []
+        for name, region, radius in items:
+            for _ in range(MAX_TRIES):
+                xy, yaw = region.sample(rng)
+                if all(np.linalg.norm(xy - p) > radius + r + CLEARANCE_M for p, r in placed):
+                    break
+            else:
+                stuck = name
                 break
+            placed.append((xy, radius))
+            out.append((name, np.array([xy[0], xy[1], table_z_m]), yaw))
         else:
-            raise RuntimeError(
-                f"could not place {name!r} without overlap after {MAX_TRIES} tries; use fewer distractors"
-            )
-        placed.append((xy, radius))
-        out.append((name, np.array([xy[0], xy[1], table_z_m]), yaw))
-    return out
+            return out
+    raise RuntimeError(
+        f"could not place {stuck!r} without overlap in {MAX_LAYOUTS} fresh layouts of {MAX_TRIES} tries an object; "
+        "use fewer distractors"
+    )
 
 
 def set_body_pose(

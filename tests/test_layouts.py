@@ -45,3 +45,42 @@ def test_layouts_visible_and_reachable(envs, task, n_layouts):
     for n, pts in xy.items():
         pts = np.array(pts)
         assert np.ptp(pts[:, 0]) > 0.08 and np.ptp(pts[:, 1]) > 0.12, (n, np.ptp(pts, axis=0))
+
+
+class _Cornered:
+    """Two objects: the first anywhere in a 30 cm strip, the second in a 10 cm square at one end of it, so
+    that the first often stands where the second has no room."""
+
+    def placements(self):
+        from okami_envs.tasks.base import Placement
+
+        return {
+            "first": Placement((0.0, 0.3), (0.0, 0.0), (0.0, 0.0), 0.05),
+            "second": Placement((0.0, 0.1), (0.0, 0.0), (0.0, 0.0), 0.05),
+        }
+
+
+def test_a_layout_with_no_room_for_a_later_object_is_drawn_afresh():
+    from okami_envs import layout
+
+    stuck = 0
+    for seed in range(40):
+        rng = np.random.default_rng(seed)
+        (_, p1, _), (_, p2, _) = layout.sample_layout(_Cornered(), [], rng, 0.8)
+        assert abs(p1[0] - p2[0]) > 0.1 + layout.CLEARANCE_M and p1[2] == p2[2] == 0.8
+        # the same draws, one layout only: where the first stood with room to spare it is the same layout
+        ref = np.random.default_rng(seed)
+        first_xy, _ = _Cornered().placements()["first"].sample(ref)
+        if first_xy[0] > 0.1 + 0.1 + layout.CLEARANCE_M:
+            assert np.allclose(p1[:2], first_xy)
+        else:
+            stuck += not np.allclose(p1[:2], first_xy)
+    assert stuck > 0  # some seeds did need a fresh layout
+
+
+def test_toy_seed_588_has_a_layout(envs):
+    env = envs["toy"]
+    env.reset(seed=588)  # raised before: the toy took the basket's room
+    xy = {n: env.data.xpos[env.model.body(n).id][:2] for n in ("toy", "basket")}
+    p = env.task.placements()
+    assert np.linalg.norm(xy["toy"] - xy["basket"]) > p["toy"].radius_m + p["basket"].radius_m
