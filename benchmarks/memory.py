@@ -9,9 +9,10 @@ Resets: ``make_env(task, obs_type="pixels_agent_pos")`` (so each reset renders t
 Generation: ``datagen.generate`` of ``--episodes`` drawer layouts from the bundled demo (``--localisation``,
 224² RGB, LeRobot format, ``--workers`` local processes) into a temporary folder, with the RSS of this
 process (which writes the LeRobot dataset) and of each worker read every ``--sample-s`` seconds beside the
-number of finished episodes. For each series it prints the first and last reading and the growth per 1000
-(resets or episodes) of a least-squares line through the readings after the first 10% of the run: a flat
-run shows a growth near 0 MB. Readings are ``psutil``'s ``memory_info().rss``.
+number of finished episodes, kept while every worker is alive (a worker starting or exiting is not a trend).
+For each series it prints the first and last reading and the growth per 1000 (resets or episodes) of a
+least-squares line through the readings after the first 10% of the run: a flat run shows a growth near 0 MB.
+Readings are ``psutil``'s ``memory_info().rss``.
 """
 
 from __future__ import annotations
@@ -114,7 +115,8 @@ def generation(episodes: int, workers: int, localisation: str, sample_s: float) 
             stop.set()
             th.join()
         wall = time.perf_counter() - t0
-    during = [s for s in samples if s[3]]  # while workers ran
+    n_workers = max((len(s[3]) for s in samples), default=0)
+    during = [s for s in samples if s[3] and len(s[3]) == n_workers]  # while every worker ran (not start or exit)
     xs = [float(s[1]) for s in during]
     worker_max = [max(s[3]) for s in during]
     return {
@@ -127,7 +129,7 @@ def generation(episodes: int, workers: int, localisation: str, sample_s: float) 
         "wall_s": round(wall, 1),
         "main": series(xs, [s[2] for s in during]),
         "largest_worker": series(xs, worker_max),
-        "workers_seen": max((len(s[3]) for s in during), default=0),
+        "workers_seen": n_workers,
     }
 
 
