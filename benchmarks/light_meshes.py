@@ -28,8 +28,7 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 import okami_envs  # noqa: E402
-
-ROBOT_INSTANCE = 2  # segmentation ids: 0 background, 1 table, 2 robot
+from okami_envs.env import ROBOT_ID  # noqa: E402
 
 
 def simplify_seconds() -> float:
@@ -72,8 +71,8 @@ def run(task: str, mode: str, seed: int) -> tuple[np.ndarray, dict[str, Any], in
 def compare(task: str, seed: int) -> dict[str, Any]:
     q_full, obs_full, tri_full = run(task, "full", seed)
     q_light, obs_light, tri_light = run(task, "light", seed)
-    a = obs_full["segmentation"]["robotview"] == ROBOT_INSTANCE
-    b = obs_light["segmentation"]["robotview"] == ROBOT_INSTANCE
+    a = obs_full["segmentation"]["robotview"] == ROBOT_ID
+    b = obs_light["segmentation"]["robotview"] == ROBOT_ID
     both = a & b
     dd_mm = 1e3 * np.abs(obs_full["depth"]["robotview"] - obs_light["depth"]["robotview"])[both]
     return {

@@ -2,22 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-BENCH = Path(__file__).resolve().parent.parent / "benchmarks" / "joint_limits.py"
-
 
 @pytest.fixture(scope="module")
-def jl():
-    spec = importlib.util.spec_from_file_location("joint_limits_bench", BENCH)
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+def jl(load_benchmark):
+    return load_benchmark("joint_limits")
 
 
 def test_a_joint_is_at_a_limit_within_the_margin_of_either_end(jl):

@@ -2,21 +2,12 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import pytest
-
-BENCH = Path(__file__).resolve().parent.parent / "benchmarks" / "memory.py"
 
 
 @pytest.fixture(scope="module")
-def mem():
-    spec = importlib.util.spec_from_file_location("memory_bench", BENCH)
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+def mem(load_benchmark):
+    return load_benchmark("memory")
 
 
 def test_growth_is_the_slope_past_the_first_tenth_per_1000(mem):

@@ -3,22 +3,15 @@ is reused, and what the tables and charts show."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
 
-BENCH = Path(__file__).resolve().parent.parent / "benchmarks" / "paper_table.py"
-
 
 @pytest.fixture(scope="module")
-def pt():
-    spec = importlib.util.spec_from_file_location("paper_table", BENCH)
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+def pt(load_benchmark):
+    return load_benchmark("paper_table")
 
 
 def _finished(pt, out: Path, c: dict, successes: int, code: str, interrupted: bool = False) -> None:

@@ -12,6 +12,7 @@ import pytest
 
 import okami_envs
 from okami_envs import visual_meshes
+from okami_envs.env import ROBOT_ID
 
 
 def _sphere_stl(path: Path, radius_m: float = 0.05, resolution: int = 60) -> Path:
@@ -80,26 +81,15 @@ def test_lighten_simplifies_display_meshes_only_and_caches_them_per_file_content
         visual_meshes.lighten(_spec_with(display, shared))
 
 
-def test_light_meshes_step_the_same_physics_and_draw_the_robot_where_full_meshes_do():
-    outcome = {}
-    for mode in ("full", "light"):
-        env = okami_envs.make_env("drawer", obs_type="rgbd", visual_meshes=mode)
-        env.reset(seed=3)
-        a0 = env.agent_pos().astype(np.float64)
-        qpos = []
-        for k in range(30):
-            swing = np.sin(k / 8.0) * np.r_[np.full(14, 0.15), np.full(12, 0.5)]
-            obs, *_ = env.step(np.clip(a0 + swing, env.action_space.low, env.action_space.high))
-            qpos.append(env.data.qpos.copy())
-        m = env.model
-        drawn = (m.geom_type == mujoco.mjtGeom.mjGEOM_MESH) & (m.geom_group < 3)
-        outcome[mode] = (np.array(qpos), obs, m.mesh_facenum[m.geom_dataid[drawn]].sum())
-        env.close()
-    (q_full, obs_full, faces_full), (q_light, obs_light, faces_light) = outcome["full"], outcome["light"]
+def test_light_meshes_step_the_same_physics_and_draw_the_robot_where_full_meshes_do(load_benchmark):
+    run = load_benchmark("light_meshes").run  # 30 steps of swinging arms on drawer layout 3
+    (q_full, obs_full, faces_full), (q_light, obs_light, faces_light) = (
+        run("drawer", "full", 3),
+        run("drawer", "light", 3),
+    )
     np.testing.assert_array_equal(q_light, q_full)
     assert faces_light < 0.15 * faces_full
-    robot = 2  # instance id: 0 background, 1 table, 2 robot
-    a, b = obs_full["segmentation"]["robotview"] == robot, obs_light["segmentation"]["robotview"] == robot
+    a, b = obs_full["segmentation"]["robotview"] == ROBOT_ID, obs_light["segmentation"]["robotview"] == ROBOT_ID
     assert a.sum() > 2000  # the arms and hands are in view
     assert (a & b).sum() / (a | b).sum() > 0.95
 
