@@ -406,12 +406,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"demo: {demo_path(t, NOISE, d)}")
         t0 = time.perf_counter()
         with ProcessPoolExecutor(max_workers=args.workers, mp_context=get_context("spawn")) as pool:
-            stale = [c for c in todo if load_cell(args.out, c) is not None] if args.recheck else []
-            rechecks = {pool.submit(_run_cell, recheck_cell(c, args.recheck)): c for c in stale}
+            stored = [(c, load_cell(args.out, c)) for c in todo] if args.recheck else []
+            rechecks = {pool.submit(_run_cell, recheck_cell(c, args.recheck)): (c, old) for c, old in stored if old}
             for fut in as_completed(rechecks):
-                c = rechecks[fut]
-                old, new = load_cell(args.out, c), fut.result()
-                assert old is not None
+                (c, old), new = rechecks[fut], fut.result()
                 if reproduces(old, new):
                     old["code_rechecked"] = {"from": old["code"], "episodes": len(new["episodes"])}
                     old["code"] = codes[c["task"]]
