@@ -16,7 +16,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from collections import Counter, defaultdict
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -38,7 +38,6 @@ def run(task: str, demonstrator: int, seeds: list[int], localisation: str) -> li
     import okami_envs
     from okami_envs import robot as gr1
     from okami_envs.human.bundled import default_demo
-    from okami_envs.rollout import rollout
     from okami_expert.expert import OkamiExpert
     from okami_expert.planner import Planner
 
@@ -50,32 +49,37 @@ def run(task: str, demonstrator: int, seeds: list[int], localisation: str) -> li
     out = []
     for seed in seeds:
         expert = OkamiExpert(plan, env, localisation=localisation, method="okami")
-        steps: dict[int, int] = defaultdict(int)
-        hits: dict[int, Counter[str]] = defaultdict(Counter)
-        limited: dict[int, int] = defaultdict(int)
-
-        def on_step(t: int, obs: Any, action: Any, info: dict, expert: OkamiExpert = expert, steps=steps,
-                    hits=hits, limited=limited) -> None:  # fmt: skip
-            k = int(expert.step_i)
-            steps[k] += 1
-            at = at_limits(e.data.qpos[e.index.arm_qpos], limits)
-            if at.any():
-                limited[k] += 1
-                hits[k].update(names[i] for i in np.flatnonzero(at))
-
-        ep = rollout(env, expert, seed, on_step=on_step)
+        steps, ep = _limits_per_step(env, expert, seed, limits, names)
         out.append(
             {
                 "seed": seed,
                 "success": bool(ep.success),
-                "steps": {
-                    k: {"control_steps": steps[k], "at_limit": limited[k], "joints": dict(hits[k])} for k in steps
-                },
+                "steps": steps,
                 "segments": [s.segment_type for s in plan.steps],
             }
         )
     env.close()
     return out
+
+
+def _limits_per_step(env: Any, expert: Any, seed: int, limits: np.ndarray, names: list[str]) -> tuple[dict, Any]:
+    """Roll ``expert`` out on layout ``seed``: per plan step, control steps, those with a joint at a limit, and
+    how often each joint was there; and the episode."""
+    from okami_envs.rollout import rollout
+
+    e = env.unwrapped
+    steps: dict[int, dict[str, Any]] = {}
+
+    def on_step(t: int, obs: Any, action: Any, info: dict) -> None:
+        s = steps.setdefault(int(expert.step_i), {"control_steps": 0, "at_limit": 0, "joints": Counter()})
+        s["control_steps"] += 1
+        at = at_limits(e.data.qpos[e.index.arm_qpos], limits)
+        if at.any():
+            s["at_limit"] += 1
+            s["joints"].update(names[i] for i in np.flatnonzero(at))
+
+    ep = rollout(env, expert, seed, on_step=on_step)
+    return {k: {**s, "joints": dict(s["joints"])} for k, s in steps.items()}, ep
 
 
 def summarise(episodes: list[dict[str, Any]]) -> list[dict[str, Any]]:
