@@ -13,6 +13,17 @@ from okami_expert.scene_segmentation import TablePlane, trim_mask
 
 HIDDEN_GAP_M: float = 0.005
 """A point is hidden in a frame when something else is at least this much nearer the camera around its pixel."""
+OCCLUDED_SHARE: float = 0.8
+"""A frame's cloud of an object is occluded or cut short by its mask when it holds less than this share of
+the points of an earlier frame's cloud of the object in the same place (:meth:`DemoClouds.fullest_view`)."""
+SAME_PLACE_MOVED: float = 0.05
+"""An earlier frame shows an object where it is now when at most this share of the points seen now
+lies away from that frame's cloud (a drawer opened since moves 17% of its cabinet)."""
+SAME_PLACE_SEEN: float = 0.5
+"""… judged only when at least this share of the points seen now is in view in the earlier frame."""
+SAME_PLACE_MIN_POINTS: int = 20
+"""… and only when at least this many points are seen now: a held toy showing 5 points between the
+fingers says nothing about where it is."""
 
 
 class DemoClouds:
@@ -48,6 +59,31 @@ class DemoClouds:
                 clean_cloud(pts, self.voxel_m) if clean else clean_cloud(pts, self.voxel_m, nb_neighbors=0)
             )
         return self._cache[key]
+
+    def fullest_view(self, name: str | None, t: int, stride: int = 2) -> int:
+        """The frame whose cloud of ``name`` stands for it at frame ``t``: ``t`` itself, unless its cloud is
+        occluded (a hand or arm in front) or cut short by its mask (:data:`OCCLUDED_SHARE`) and an earlier
+        frame (every ``stride``-th) shows the object in the same place (:data:`SAME_PLACE_MOVED`: every
+        point seen at ``t`` lies on that frame's cloud) more fully; then the fullest such frame (the latest
+        of equals). The plan's cloud of an object is what the robot registers its own view to: a partial
+        one lets a box-like basket fit its view a quarter-turn off."""
+        if name is None or name not in self.ids:
+            return t
+        n_now = len(self.get(name, t))
+        pts_now = self.get(name, t, clean=False)
+        best, n_best = t, n_now
+        for t2 in range(t - stride, -1, -stride):
+            n2 = len(self.get(name, t2))
+            if n2 <= n_best or n_now >= OCCLUDED_SHARE * n2 or len(pts_now) < SAME_PLACE_MIN_POINTS:
+                continue
+            other = self.get(name, t2, clean=False)
+            if len(other) < 5:
+                continue
+            moved, seen = self._moved_mask(pts_now, other, t2, name, self.moved_m)
+            # positive evidence only: most of what is seen now is in view in frame t2, and lies on it
+            if seen.sum() >= SAME_PLACE_SEEN * len(pts_now) and np.mean(moved[seen]) <= SAME_PLACE_MOVED:
+                best, n_best = t2, n2
+        return best
 
     def _nearest_other(self, name: str, t: int) -> np.ndarray:
         """(H, W) depth of the nearest pixel of anything but ``name`` in a 5×5 neighbourhood (inf where none)."""

@@ -207,7 +207,8 @@ class Planner:
             cloud=clouds.get,
             relation=lambda a, b, t: relation(clouds.get(a, t), clouds.get(b, t)),
         )
-        steps = [self._plan_step(s, evidence, clouds, motion) for s in steps_raw]
+        cloud_frames: list[dict[str, int]] = []
+        steps = [self._plan_step(s, evidence, clouds, motion, cloud_frames) for s in steps_raw]
         moved = {n for s in steps_raw for n in s.movers}
         refs = {s.reference_object for s in steps if s.reference_object}
         relevant = self.identifier.task_relevant(evidence, sorted(moved), sorted(refs))
@@ -250,6 +251,7 @@ class Planner:
                 "rest_m_s": round(motion.rest_m_s, 4),
                 "hand_jitter_m": round(motion.jitter_m, 4),
                 "motion_outliers_rejected": motion.n_outliers,
+                "start_cloud_frames": cloud_frames,
                 "timing_s": timing,
             },
             arrays={
@@ -307,9 +309,12 @@ class Planner:
         cuts = [c for c in temporal.snap(cps, onsets, valleys, int(round(cfg.snap_window_s * fps))) if 0 < c < T]
         return cps, cuts, valleys
 
-    def _plan_step(self, s: _RawStep, evidence: Evidence, clouds: DemoClouds, motion: _Motion) -> PlanStep:
+    def _plan_step(
+        self, s: _RawStep, evidence: Evidence, clouds: DemoClouds, motion: _Motion, cloud_frames: list[dict[str, int]]
+    ) -> PlanStep:
         """A labelled piece of the demo as a plan step: its arm, target and reference (the identifier's
-        say for manipulations), relation, clouds and the human motion over it."""
+        say for manipulations), relation, clouds and the human motion over it; appends to ``cloud_frames``
+        the frames its start clouds come from."""
         arm = _moving_arm(motion.hand_speed[s.start : s.end + 1], self.cfg.hand_moving_m_s)
         target, ref = s.target, s.reference
         assert target is not None, "grouping gives every step a target"
@@ -322,14 +327,19 @@ class Planner:
             rel = "contact" if contact else "non-contact"
         none = np.zeros((0, 3))
         step = PlanStep(s.start, s.end, s.segment, arm, target, ref, rel)
+        # the step's start clouds from the fullest view of each object in its place then (a hand or arm
+        # in front of it at the cut, or its mask cut short there, leaves the robot too little to register)
+        t_target = clouds.fullest_view(target, s.start)
+        t_ref = clouds.fullest_view(ref, s.start) if ref else s.start
+        cloud_frames.append({"target": t_target, **({"reference": t_ref} if ref else {})})
         step.arrays = {
-            "target_cloud_start": clouds.get(target, s.start).astype(np.float32),
+            "target_cloud_start": clouds.get(target, t_target).astype(np.float32),
             "target_cloud_end": clouds.get(target, s.end).astype(np.float32),
-            "reference_cloud_start": (clouds.get(ref, s.start) if ref else none).astype(np.float32),
+            "reference_cloud_start": (clouds.get(ref, t_ref) if ref else none).astype(np.float32),
             "reference_cloud_end": (clouds.get(ref, s.end) if ref else none).astype(np.float32),
-            "target_static_start": clouds.static_part(target, s.start, min_share=STATIC_MIN_SHARE).astype(np.float32),
+            "target_static_start": clouds.static_part(target, t_target, min_share=STATIC_MIN_SHARE).astype(np.float32),
             "reference_static_start": (
-                clouds.static_part(ref, s.start, min_share=STATIC_MIN_SHARE) if ref else none
+                clouds.static_part(ref, t_ref, min_share=STATIC_MIN_SHARE) if ref else none
             ).astype(np.float32),
             "joints_T_world": motion.joints[s.start : s.end + 1].astype(np.float32),
             "hand_keypoints": motion.keypoints[s.start : s.end + 1].astype(np.float32),

@@ -42,6 +42,10 @@ def test_drawer_plan_preset_1(record_demo, tmp_path):
     moved_of_all = np.mean(np.min(np.linalg.norm(cloud[:, None] - end[None], axis=2), axis=1) > 0.015)
     moved_of_static = np.mean(np.min(np.linalg.norm(static[:, None] - end[None], axis=2), axis=1) > 0.015)
     assert moved_of_all > 0.05 and moved_of_static < 0.01 and len(static) > 0.5 * len(cloud)
+    # each step's start clouds come from a frame at or before its start, recorded in the plan
+    frames = plan.info["start_cloud_frames"]
+    assert len(frames) == len(plan.steps)
+    assert all(0 <= t <= s.start_frame for f, s in zip(frames, plan.steps, strict=True) for t in f.values())
     # human motion sliced per step
     assert push.arrays["joints_T_world"].shape == (push.n_frames, 52, 4, 4)
     assert push.arrays["hand_keypoints"].shape == (push.n_frames, 2, 21, 3)
