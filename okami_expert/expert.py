@@ -34,7 +34,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from scipy.ndimage import median_filter
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation, Slerp
 
@@ -163,24 +162,6 @@ def demo_open_closures(plan: Plan) -> dict[str, np.ndarray]:
     """Each hand's open-hand closures (6,) over the whole demo (all steps' keypoints), to calibrate by."""
     kps = np.concatenate([s.arrays["hand_keypoints"] for s in plan.steps]).astype(np.float64)
     return {side: open_hand_closures(kps[:, skeleton.HANDS.index(side)], side) for side in skeleton.HANDS}
-
-
-CLOSURE_MEDIAN_S: float = 0.2
-"""The hands' finger closures are median-filtered over this long a window of the demo: a reconstructed
-(or noisy) hand track's thumb bend jumps frame to frame (a grasp read 0.23, then 0.69, 0.54, 1.0), and
-the robot's grip is what the frame the hand closes at reads; a median keeps the closing's onset in place."""
-
-
-def demo_step_closures(plan: Plan, open_closures: dict[str, np.ndarray]) -> list[np.ndarray]:
-    """Per plan step, (n, 12) Inspire closures [right 6, left 6] of the demo's hands at the step's frames,
-    calibrated to the open hand (``open_closures``, :func:`demo_open_closures`) and median-filtered over
-    the whole demo (:data:`CLOSURE_MEDIAN_S`; steps are contiguous, so no step's ends are cut short)."""
-    kps = np.concatenate([s.arrays["hand_keypoints"] for s in plan.steps]).astype(np.float64)
-    c = np.concatenate([inspire_closures(kps[:, skeleton.HANDS.index(s)], s, open_closures[s]) for s in SIDES], axis=1)
-    w = max(1, int(round(CLOSURE_MEDIAN_S * float(plan.demo["fps"]))) | 1)
-    c = median_filter(c, size=(w, 1), mode="nearest")
-    ends = np.cumsum([len(s.arrays["hand_keypoints"]) for s in plan.steps])
-    return np.split(c, ends[:-1])
 
 
 REFIT_SHARE: float = 0.85
@@ -331,7 +312,6 @@ class OkamiExpert:
         self.plans = [plan, mirror_plan(plan)] if mirror else [plan]
         self._open_closures = [demo_open_closures(p) for p in self.plans]
         self._hinges = [plan_hinges(p, o) for p, o in zip(self.plans, self._open_closures, strict=True)]
-        self._closures = [demo_step_closures(p, o) for p, o in zip(self.plans, self._open_closures, strict=True)]
         self.env: SimEnv = env.unwrapped
         self.kin = ArmKinematics.from_mujoco(self.env.model)
         self.distal_in_palm = {s: distal_in_palm(self.env.model, s) for s in SIDES}
@@ -708,7 +688,10 @@ class OkamiExpert:
             for k in range(n):  # body retargeting: the posture the robot's arm takes along the step
                 q = self.ik.solve(q, targets[k], sides, q_posture=self.ik.q_ready, iters=12 if k == 0 else 3)
                 q_ret[k] = q
-        closures = self._closures[0 if self.plan is self.plans[0] else 1][i].copy()
+        closures = np.concatenate(
+            [inspire_closures(KP[:, skeleton.HANDS.index(s)], s, self.open_closures[s]) for s in ("right", "left")],
+            axis=1,
+        )
         target_cloud = step.arrays["target_cloud_start"]
         if len(target_cloud) and fits_in_hand(target_cloud):  # a hand that wraps it whole opposes its thumb
             closures = np.concatenate([opposed_thumb(closures[:, gr1.HAND_CLOSURE_SLICES[s]]) for s in SIDES], axis=1)

@@ -121,35 +121,6 @@ def test_fingers_close_where_the_demo_closed_them_when_the_hand_then_moves_close
     assert closing_sample({"left": palm["right"]}, closures, ("left",)) == 15
 
 
-def test_the_hands_closures_are_median_filtered_over_the_whole_demo(plans):
-    import copy
-
-    from okami_envs.human import skeleton
-    from okami_expert.expert import demo_open_closures, demo_step_closures
-    from okami_expert.hand_retarget import inspire_closures
-
-    plan = plans("toy")
-    o = demo_open_closures(plan)
-    clean = demo_step_closures(plan, o)
-    assert [c.shape for c in clean] == [(len(s.arrays["hand_keypoints"]), 12) for s in plan.steps]
-    # one glitched frame in the carry: the right hand reads open (its keypoints from the demo's first frame)
-    right = skeleton.HANDS.index("right")
-    glitched = copy.deepcopy(plan)
-    kp = glitched.steps[1].arrays["hand_keypoints"]
-    k = len(kp) // 2
-    kp[k, right] = plan.steps[0].arrays["hand_keypoints"][0, right]
-    raw = inspire_closures(kp[:, right].astype(np.float64), "right", o["right"])[:, :4].mean(axis=1)
-    assert raw[k] < raw[k - 1] - 0.5  # the glitch reads as a hand opening mid-carry
-    filtered = demo_step_closures(glitched, o)[1][:, :4].mean(axis=1)
-    np.testing.assert_allclose(filtered[k], clean[1][k, :4].mean(), atol=0.05)
-    # the grasp's closing is not moved: the reach's first frame past half closed stays within a frame
-    first = lambda c: int(np.argmax(c[:, :4].mean(axis=1) > 0.5))  # noqa: E731
-    unfiltered = inspire_closures(
-        plan.steps[0].arrays["hand_keypoints"][:, right].astype(np.float64), "right", o["right"]
-    )
-    assert abs(first(clean[0]) - first(unfiltered)) <= 1
-
-
 def test_the_laptops_lid_is_found_hinged_where_it_is(plans, performed):
     """The plan's hand hooks the lid and swings it shut: the hinge fitted to its bearing point's arc lies
     on the laptop's true hinge axis; nothing in the salt and drawer demos is hinged."""
