@@ -110,17 +110,19 @@ bend (:data:`THUMB_FLEX_CLOSED_RAD`)."""
 
 def opposed_thumb(closures: np.ndarray) -> np.ndarray:
     """(…, 6) Inspire closures with the thumb opposing the fingers as they wrap: its rotation at least
-    2·m − 0.5 (m: the four fingers' mean closure, so fully opposed from m = 0.75) and, once the fingers
-    close past a quarter, its bend at most :data:`THUMB_WRAP_BEND_MAX`. The thumb's rotation is read
-    from its metacarpal's short rise out of the palm plane, which a reconstruction's finger noise and a
-    demo's own open-hand scale shrink (a person's grasp of a lying toy read 0.6 with the fingers at
-    0.9): an Inspire thumb that bends before it has swung round curls under the palm and squeezes a
-    light object out of the grasp instead of holding it against the fingers. For a hand that wraps an
-    object whole: a hand hooking a lid's edge with the thumb swung round closed 44 laptops of 50, 48
-    without."""
+    r = 2·m − 0.5 (m: the four fingers' mean closure, so fully opposed from m = 0.75) and, once the
+    fingers close past a quarter, its bend r · :data:`THUMB_WRAP_BEND_MAX`, following the swing. The
+    thumb's rotation is read from its metacarpal's short rise out of the palm plane, which a
+    reconstruction's finger noise and a demo's own open-hand scale shrink (a person's grasp of a lying
+    toy read 0.6 with the fingers at 0.9): an Inspire thumb that bends before it has swung round curls
+    under the palm and squeezes a light object out of the grasp instead of holding it against the
+    fingers. Its bend is not read at all while the fingers wrap: a noisy track's thumb bend jumps frame
+    to frame (a grasp of the toy read 0 at the frame the hand closed on, then 0.69, 0.54, 1.0), and a
+    straight thumb let the toy drop mid-carry. For a hand that wraps an object whole: a hand hooking a
+    lid's edge with the thumb swung round closed 44 laptops of 50, 48 without."""
     c = np.array(closures, dtype=np.float64, copy=True)
     m = c[..., :4].mean(axis=-1)
     want_rot = np.clip(2.0 * m - 0.5, 0.0, 1.0)
-    c[..., 4] = np.where(want_rot > 0.0, np.minimum(c[..., 4], THUMB_WRAP_BEND_MAX), c[..., 4])
+    c[..., 4] = np.where(want_rot > 0.0, THUMB_WRAP_BEND_MAX * want_rot, c[..., 4])
     c[..., 5] = np.maximum(c[..., 5], want_rot)
     return c

@@ -70,7 +70,8 @@ def test_closures_calibrated_to_a_demos_half_closed_open_hand(shapes):
 
 def test_the_thumb_opposes_as_the_fingers_wrap():
     """Fingers closing on a lying toy with the thumb read short of opposition (rotation 0.6, bend 0.9): the
-    thumb swings fully round and bends only halfway; an open hand and a fist's own opposed thumb are kept."""
+    thumb swings fully round and bends halfway, its bend following the swing, whatever the bend read;
+    an open hand is kept."""
     from okami_expert.hand_retarget import THUMB_WRAP_BEND_MAX, opposed_thumb
 
     c = np.array(
@@ -79,12 +80,14 @@ def test_the_thumb_opposes_as_the_fingers_wrap():
             [0.0, 0.0, 0.0, 0.0, 0.3, 0.1],  # open: untouched
             [0.5, 0.5, 0.5, 0.5, 0.2, 0.1],  # half closed: rotation at least 0.5
             [1.0, 1.0, 1.0, 1.0, 0.4, 1.0],  # already opposed
+            [0.9, 0.9, 0.9, 0.9, 0.0, 1.0],  # wrapping, the thumb's bend read 0 (a noisy frame)
         ]
     )
     out = opposed_thumb(c)
     np.testing.assert_allclose(out[:, :4], c[:, :4])  # the fingers are the person's
     np.testing.assert_allclose(out[0, 4:], [THUMB_WRAP_BEND_MAX, 1.0])
     np.testing.assert_allclose(out[1], c[1])
-    np.testing.assert_allclose(out[2, 4:], [0.2, 0.5])
-    np.testing.assert_allclose(out[3], c[3])
+    np.testing.assert_allclose(out[2, 4:], [0.5 * THUMB_WRAP_BEND_MAX, 0.5])  # the bend follows the swing
+    np.testing.assert_allclose(out[3, 4:], [THUMB_WRAP_BEND_MAX, 1.0])  # a fist's bend is the power grasp's
+    np.testing.assert_allclose(out[4, 4:], [THUMB_WRAP_BEND_MAX, 1.0])  # a thumb read straight still bends
     np.testing.assert_allclose(c[0, 4:], [0.9, 0.6])  # the input is not modified
