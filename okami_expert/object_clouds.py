@@ -63,8 +63,8 @@ class DemoClouds:
     def fullest_view(self, name: str | None, t: int, stride: int = 2) -> int:
         """The frame whose cloud of ``name`` stands for it at frame ``t``: ``t`` itself, unless its cloud is
         occluded (a hand or arm in front) or cut short by its mask (:data:`OCCLUDED_SHARE`) and an earlier
-        frame (every ``stride``-th) shows the object in the same place (:data:`SAME_PLACE_MOVED`: every
-        point seen at ``t`` lies on that frame's cloud) more fully; then the fullest such frame (the latest
+        frame (every ``stride``-th) shows the object in the same place (:data:`SAME_PLACE_MOVED`: all but a
+        few of the points seen at ``t`` lie on that frame's cloud) more fully; then the fullest such frame (the latest
         of equals). The plan's cloud of an object is what the robot registers its own view to: a partial
         one lets a box-like basket fit its view a quarter-turn off."""
         if name is None or name not in self.ids:
