@@ -46,9 +46,9 @@ def run(task: str, demonstrator: int, seeds: list[int], localisation: str) -> li
     e = env.unwrapped
     limits = e.index.arm_limits_rad
     names = [n.removeprefix("robot0_") for n in gr1.ARM_JOINTS]
+    expert = OkamiExpert(plan, env, localisation=localisation, method="okami")  # reset by each rollout
     out = []
     for seed in seeds:
-        expert = OkamiExpert(plan, env, localisation=localisation, method="okami")
         steps, ep = _limits_per_step(env, expert, seed, limits, names)
         out.append(
             {
