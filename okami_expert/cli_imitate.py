@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from okami_envs.cli import EXIT_INTERRUPTED, ArgumentParser, non_negative_int, positive_int, usage_error
+from okami_expert.hand_retarget import THUMB_BEND_RULES
 from okami_expert.methods import METHODS
 
 
@@ -65,6 +66,7 @@ def run_episodes(
     show_progress: bool = True,
     distractors: int = 0,
     mirror: bool = True,
+    thumb_bend: str = "swing",
 ) -> dict[str, Any]:
     """Episodes ``seed`` … ``seed + episodes - 1`` of the OKAMI (or ORION) expert through
     :func:`okami_envs.rollout.rollout`. Ctrl-C stops after the finished episodes (``"interrupted": true``)."""
@@ -78,7 +80,7 @@ def run_episodes(
     env = okami_envs.make_env(
         task, obs_type="state", render_mode="rgb_array" if video else None, distractors=distractors
     )
-    expert = OkamiExpert(plan, env, localisation=localisation, method=method, mirror=mirror)
+    expert = OkamiExpert(plan, env, localisation=localisation, method=method, mirror=mirror, thumb_bend=thumb_bend)
     rows: list[dict[str, Any]] = []
     frames: list[np.ndarray] = []
     interrupted = False
@@ -220,6 +222,13 @@ def main(argv: list[str] | None = None) -> int:
         "mirror-image plan, this project's addition)",
     )
     p.add_argument("--method", choices=sorted(METHODS), default="okami")
+    p.add_argument(
+        "--thumb-bend",
+        choices=THUMB_BEND_RULES,
+        default="swing",
+        help="the thumb's bend while a hand wraps an object: follow its swing (default), the demo's reading, or "
+        "the grip's median reading (benchmarks/thumb_rule.py compares them)",
+    )
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
     args = p.parse_args(argv)
@@ -255,6 +264,7 @@ def main(argv: list[str] | None = None) -> int:
         args.video,
         distractors=args.distractors,
         mirror=not args.no_mirror,
+        thumb_bend=args.thumb_bend,
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])

@@ -52,7 +52,13 @@ from okami_expert.grasp import (
     hook_palm_offset,
     robot_palm_offset,
 )
-from okami_expert.hand_retarget import hand_frame, inspire_closures, open_hand_closures, opposed_thumb
+from okami_expert.hand_retarget import (
+    THUMB_BEND_RULES,
+    hand_frame,
+    inspire_closures,
+    open_hand_closures,
+    opposed_thumb,
+)
 from okami_expert.kinematics import ArmKinematics, distal_in_palm
 from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
@@ -283,7 +289,9 @@ class OkamiExpert:
     camera's RGB-D and the robot's model only; ``oracle-masks``: plus the renderer's segmentation;
     ``ground-truth``: the simulator's object state), ``segmenter``: the object segmenter of ``vision``
     (default: clusters matched by appearance); ``speed``: >1 replays faster than the human; ``mirror``:
-    serve a layout the demo's arm cannot with the mirror-image plan (False: the paper's protocol)."""
+    serve a layout the demo's arm cannot with the mirror-image plan (False: the paper's protocol);
+    ``thumb_bend``: the thumb's bend while a hand wraps an object, one of
+    :data:`~okami_expert.hand_retarget.THUMB_BEND_RULES` (``benchmarks/thumb_rule.py`` compares them)."""
 
     def __init__(
         self,
@@ -295,6 +303,7 @@ class OkamiExpert:
         max_joint_speed_rad_s: float | np.ndarray | None = None,
         segmenter: ObjectSegmenter | None = None,
         mirror: bool = True,
+        thumb_bend: str = "swing",
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -304,7 +313,10 @@ class OkamiExpert:
             method = METHODS[method]
         if not plan.steps:
             raise ValueError("the plan has no steps")
+        if thumb_bend not in THUMB_BEND_RULES:
+            raise ValueError(f"thumb_bend must be one of {THUMB_BEND_RULES}, got {thumb_bend!r}")
         self.plan, self.localisation, self.speed = plan, localisation, speed
+        self.thumb_bend = thumb_bend
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -694,7 +706,9 @@ class OkamiExpert:
         )
         target_cloud = step.arrays["target_cloud_start"]
         if len(target_cloud) and fits_in_hand(target_cloud):  # a hand that wraps it whole opposes its thumb
-            closures = np.concatenate([opposed_thumb(closures[:, gr1.HAND_CLOSURE_SLICES[s]]) for s in SIDES], axis=1)
+            closures = np.concatenate(
+                [opposed_thumb(closures[:, gr1.HAND_CLOSURE_SLICES[s]], self.thumb_bend) for s in SIDES], axis=1
+            )
         if carried:  # a held object stays held: the fingers never open past the grip they took it with
             for s in sides:
                 j = gr1.HAND_CLOSURE_SLICES[s]

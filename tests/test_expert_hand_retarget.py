@@ -91,3 +91,30 @@ def test_the_thumb_opposes_as_the_fingers_wrap():
     np.testing.assert_allclose(out[3, 4:], [THUMB_WRAP_BEND_MAX, 1.0])  # a fist's bend is the power grasp's
     np.testing.assert_allclose(out[4, 4:], [THUMB_WRAP_BEND_MAX, 1.0])  # a thumb read straight still bends
     np.testing.assert_allclose(c[0, 4:], [0.9, 0.6])  # the input is not modified
+
+
+def test_the_thumb_bend_rules_read_the_demo_differently():
+    """A wrapped stretch whose bend reads 0 at the closing frame, then 0.3, 0.2, 0.4 (a noisy track): "read"
+    keeps each frame's reading (capped), "held" one level for the stretch (the median, 0.25) following the
+    swing, "swing" the most; all three leave an open frame and the rotation alone."""
+    from okami_expert.hand_retarget import THUMB_WRAP_BEND_MAX, opposed_thumb
+
+    c = np.array(
+        [
+            [0.0, 0.0, 0.0, 0.0, 0.3, 0.1],  # open
+            [0.5, 0.5, 0.5, 0.5, 0.0, 0.1],  # closing, r = 0.5
+            [0.9, 0.9, 0.9, 0.9, 0.3, 0.6],
+            [0.9, 0.9, 0.9, 0.9, 0.2, 0.6],
+            [0.9, 0.9, 0.9, 0.9, 0.9, 0.6],  # read past the most
+        ]
+    )
+    swing, read, held = (opposed_thumb(c, bend=b) for b in ("swing", "read", "held"))
+    for out in (swing, read, held):
+        np.testing.assert_allclose(out[0], c[0])
+        np.testing.assert_allclose(out[:, 5], [0.1, 0.5, 1.0, 1.0, 1.0])
+    np.testing.assert_allclose(swing[1:, 4], THUMB_WRAP_BEND_MAX * np.array([0.5, 1.0, 1.0, 1.0]))
+    np.testing.assert_allclose(read[1:, 4], [0.0, 0.3, 0.2, THUMB_WRAP_BEND_MAX])
+    level = min(float(np.median([0.0, 0.3, 0.2, 0.9])), THUMB_WRAP_BEND_MAX)
+    np.testing.assert_allclose(held[1:, 4], level * np.array([0.5, 1.0, 1.0, 1.0]))
+    with pytest.raises(ValueError, match="bend must be one of"):
+        opposed_thumb(c, bend="straight")

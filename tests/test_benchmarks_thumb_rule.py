@@ -1,0 +1,38 @@
+"""benchmarks/thumb_rule.py: its cells' order and the table of successes per rule."""
+
+from __future__ import annotations
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def tr(load_benchmark):
+    return load_benchmark("thumb_rule")
+
+
+def test_cells_run_row_by_row_with_each_rows_rules_together(tr):
+    cells = tr.planned_cells(["toy", "snacks"], ["swing", "read"], [1, 2], [1], 5, 11)
+    assert len(cells) == 2 * 2 * 3
+    assert [(c["localisation"], c["demonstrator"]) for c in cells[:4]] == [("ground-truth", 1)] * 4
+    assert [(c["task"], c["rule"]) for c in cells[:4]] == [
+        ("toy", "swing"),
+        ("toy", "read"),
+        ("snacks", "swing"),
+        ("snacks", "read"),
+    ]
+    assert len({tr.cell_name(c) for c in cells}) == len(cells)
+
+
+def test_the_table_totals_each_rule_and_marks_cells_not_run(tr):
+    cells = tr.planned_cells(["toy"], ["swing", "read"], [2], [1], 2, 11)
+    ep = lambda *ok: {"episodes": [{"success": s} for s in ok]}  # noqa: E731
+    results = {
+        "toy_ground-truth_dem1_swing": ep(True, True),
+        "toy_ground-truth_dem1_read": ep(True, False),
+        "toy_vision_dem2_swing": ep(False, True),
+    }
+    md = tr.table(cells, results, ["swing", "read"]).splitlines()
+    assert md[2] == "| toy | ground truth, demonstrator 1 | 2/2 | 1/2 |"
+    assert md[3] == "| toy | vision, demonstrator 2 | 1/2 | — |"
+    assert md[4] == "| toy | **total** | **3/4** | **1/2** |"
+    assert md[-1] == "| all | **total** | **3/4** | **1/2** |"
