@@ -69,15 +69,18 @@ class DemoClouds:
         one lets a box-like basket fit its view a quarter-turn off."""
         if name is None or name not in self.ids:
             return t
-        n_now = len(self.get(name, t))
         pts_now = self.get(name, t, clean=False)
+        if len(pts_now) < SAME_PLACE_MIN_POINTS:
+            return t
+        n_now = len(self.get(name, t))
         best, n_best = t, n_now
         for t2 in range(t - stride, -1, -stride):
-            n2 = len(self.get(name, t2))
-            if n2 <= n_best or n_now >= OCCLUDED_SHARE * n2 or len(pts_now) < SAME_PLACE_MIN_POINTS:
-                continue
             other = self.get(name, t2, clean=False)
-            if len(other) < 5:
+            # the cleaned cloud holds at most the raw one's points: a raw view too small is skipped unfiltered
+            if len(other) < 5 or len(other) <= n_best or n_now >= OCCLUDED_SHARE * len(other):
+                continue
+            n2 = len(self.get(name, t2))
+            if n2 <= n_best or n_now >= OCCLUDED_SHARE * n2:
                 continue
             moved, seen = self._moved_mask(pts_now, other, t2, name, self.moved_m)
             # positive evidence only: most of what is seen now is in view in frame t2, and lies on it
