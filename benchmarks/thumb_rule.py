@@ -11,7 +11,8 @@ runs ``--episodes`` layouts from ``--seed`` (default 11: dev layouts, never the 
 6000+). Vision reads the head camera's RGB-D and the robot's own model; ground truth reads the simulator's
 object state. Cells run in ``--workers`` processes, are written to ``--out/cells/<cell>.json`` as they finish
 (stamped with ``paper_table.code_hash``), and a rerun skips a cell whose settings and code match. Prints and
-writes ``--out/table.md`` and ``table.json``: per task and row, successes under each rule, and the totals.
+writes ``--out/table.md`` and ``table.json``: per task and row, successes under each rule, the totals, and
+each rule against the first layout by layout (``--no-run``: only the tables, from the cells there).
 """
 
 from __future__ import annotations
@@ -121,6 +122,35 @@ def table(cells: list[dict[str, Any]], results: dict[str, dict[str, Any]], rules
     return "\n".join(out)
 
 
+def paired(cells: list[dict[str, Any]], results: dict[str, dict[str, Any]], rules: list[str]) -> str:
+    """Markdown: per task and row, each rule against the first, layout by layout — how many layouts only it
+    succeeds on (+) and only the first does (−): a difference in totals that is noise shows as both."""
+    base, others = rules[0], rules[1:]
+    out = [
+        "| task | row | " + " | ".join(f"{r} vs {base}" for r in others) + " |",
+        "| --- | --- | " + " | ".join("---" for _ in others) + " |",
+    ]
+    for t in dict.fromkeys(c["task"] for c in cells):
+        for rn in dict.fromkeys(row_name(c) for c in cells if c["task"] == t):
+            ok = {
+                c["rule"]: {e["seed"]: e["success"] for e in results[cell_name(c)]["episodes"]}
+                for c in cells
+                if c["task"] == t and row_name(c) == rn and cell_name(c) in results
+            }
+            vals = []
+            for r in others:
+                if base not in ok or r not in ok:
+                    vals.append("—")
+                    continue
+                seeds = ok[base].keys() & ok[r].keys()
+                vals.append(
+                    f"+{sum(ok[r][s] and not ok[base][s] for s in seeds)} / "
+                    f"−{sum(ok[base][s] and not ok[r][s] for s in seeds)}"
+                )
+            out.append(f"| {t} | {rn} | " + " | ".join(vals) + " |")
+    return "\n".join(out)
+
+
 def main(argv: list[str] | None = None) -> int:
     from paper_table import code_hash
 
@@ -137,6 +167,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=11, help="first dev layout (default 11)")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--out", type=Path, default=REPO / "results" / "thumb_rule")
+    p.add_argument(
+        "--no-run",
+        action="store_true",
+        help="only build the tables from the cells in --out, whatever code stamped them",
+    )
     args = p.parse_args(argv)
     if args.episodes < 1 or args.workers < 1:
         p.error("--episodes and --workers must be at least 1")
@@ -149,9 +184,10 @@ def main(argv: list[str] | None = None) -> int:
         f = args.out / "cells" / f"{cell_name(c)}.json"
         if f.exists():
             r = json.loads(f.read_text())
-            if r.get("cell") == c and r.get("code") == codes[c["task"]] and not r.get("interrupted"):
+            same_code = args.no_run or r.get("code") == codes[c["task"]]
+            if r.get("cell") == c and same_code and not r.get("interrupted"):
                 results[cell_name(c)] = r
-    todo = [c for c in cells if cell_name(c) not in results]
+    todo = [] if args.no_run else [c for c in cells if cell_name(c) not in results]
     print(f"thumb_rule: code {codes}; {len(cells)} cells, {len(cells) - len(todo)} reused, {len(todo)} to run")
     if todo:
         from okami_table import demo_path
@@ -170,14 +206,18 @@ def main(argv: list[str] | None = None) -> int:
                 k = sum(e["success"] for e in r["episodes"])
                 print(f"[{time.perf_counter() - t0:7.0f} s] {cell_name(c)}: {k}/{len(r['episodes'])}", flush=True)
     md = table(cells, results, args.rules)
+    if len(args.rules) > 1:
+        md += "\n\nLayout by layout, against the first rule:\n\n" + paired(cells, results, args.rules)
     layouts = f"layouts {args.seed}–{args.seed + args.episodes - 1}"
-    head = f"Thumb-bend rules, OKAMI expert, {layouts}, demos at noise {NOISE:g}; code {codes}."
+    stamps = sorted({f"{r['cell']['task']} {r['code']}" for r in results.values()})
+    head = f"Thumb-bend rules, OKAMI expert, {layouts}, demos at noise {NOISE:g}; cells of code {', '.join(stamps)}."
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "table.md").write_text(head + "\n\n" + md + "\n")
     write_json(
         args.out / "table.json",
         {
             "code": codes,
+            "cell_codes": stamps,
             "cells": [
                 {**c, "successes": sum(e["success"] for e in results[cell_name(c)]["episodes"])}
                 for c in cells

@@ -36,3 +36,15 @@ def test_the_table_totals_each_rule_and_marks_cells_not_run(tr):
     assert md[3] == "| toy | vision, demonstrator 2 | 1/2 | — |"
     assert md[4] == "| toy | **total** | **3/4** | **1/2** |"
     assert md[-1] == "| all | **total** | **3/4** | **1/2** |"
+
+
+def test_the_paired_table_counts_layouts_won_and_lost_against_the_first_rule(tr):
+    cells = tr.planned_cells(["toy"], ["swing", "read"], [], [1], 3, 11)
+    ep = lambda *ok: {"episodes": [{"seed": 11 + i, "success": s} for i, s in enumerate(ok)]}  # noqa: E731
+    results = {
+        "toy_ground-truth_dem1_swing": ep(True, False, True),
+        "toy_ground-truth_dem1_read": ep(False, True, True),
+    }
+    md = tr.paired(cells, results, ["swing", "read"]).splitlines()
+    assert md[0] == "| task | row | read vs swing |"
+    assert md[2] == "| toy | ground truth, demonstrator 1 | +1 / −1 |"
