@@ -66,10 +66,11 @@ def run_episodes(
     show_progress: bool = True,
     distractors: int = 0,
     mirror: bool = True,
-    thumb_bend: str = "swing",
+    expert_options: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Episodes ``seed`` … ``seed + episodes - 1`` of the OKAMI (or ORION) expert through
-    :func:`okami_envs.rollout.rollout`. Ctrl-C stops after the finished episodes (``"interrupted": true``)."""
+    :func:`okami_envs.rollout.rollout` (``expert_options``: more keyword arguments of
+    :class:`~okami_expert.expert.OkamiExpert`). Ctrl-C stops after the finished episodes (``"interrupted": true``)."""
     import numpy as np
     from tqdm import tqdm
 
@@ -80,7 +81,7 @@ def run_episodes(
     env = okami_envs.make_env(
         task, obs_type="state", render_mode="rgb_array" if video else None, distractors=distractors
     )
-    expert = OkamiExpert(plan, env, localisation=localisation, method=method, mirror=mirror, thumb_bend=thumb_bend)
+    expert = OkamiExpert(plan, env, localisation=localisation, method=method, mirror=mirror, **(expert_options or {}))
     rows: list[dict[str, Any]] = []
     frames: list[np.ndarray] = []
     interrupted = False
@@ -225,9 +226,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--thumb-bend",
         choices=THUMB_BEND_RULES,
-        default="swing",
-        help="the thumb's bend while a hand wraps an object: follow its swing (default), the demo's reading, or "
-        "the grip's median reading (benchmarks/thumb_rule.py compares them)",
+        default="held",
+        help="the thumb's bend while a hand wraps an object: the grip's median reading (default), the most "
+        "following its swing, or each frame's reading (benchmarks/expert_options.py compares them)",
+    )
+    p.add_argument(
+        "--release-open-per-step",
+        type=float,
+        default=None,
+        help="how fast a hand opens to let go of what it carried, closure per control step, in (0, 1] (default: "
+        "okami_expert.expert.RELEASE_OPEN_PER_STEP; 1 opens at once)",
     )
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
@@ -244,6 +252,8 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.task not in TASKS:
         return fail(f"unknown task {args.task!r}; valid: {sorted(TASKS)}")
+    if args.release_open_per_step is not None and not 0.0 < args.release_open_per_step <= 1.0:
+        return fail(f"--release-open-per-step must be in (0, 1], got {args.release_open_per_step}")
     try:
         for opt, path in (("--json", args.json), ("--video", args.video)):
             if path is not None:
@@ -264,7 +274,8 @@ def main(argv: list[str] | None = None) -> int:
         args.video,
         distractors=args.distractors,
         mirror=not args.no_mirror,
-        thumb_bend=args.thumb_bend,
+        expert_options={"thumb_bend": args.thumb_bend}
+        | ({} if args.release_open_per_step is None else {"release_open_per_step": args.release_open_per_step}),
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])

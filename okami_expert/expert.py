@@ -83,6 +83,9 @@ fingers close there rather than never."""
 MAX_CLOSE_PER_STEP: float = 0.04
 """Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
+RELEASE_OPEN_PER_STEP: float = 1.0
+"""Closure falls at most this much per control step while a hand lets go of an object it carried (any
+other hand opens at once)."""
 MOVE_CLOSED_M: float = 0.05
 """A step whose hand closes and then travels this far (palm path, metres) closes where the demo did."""
 MIDDLE_SHARE: float = 0.4
@@ -116,6 +119,8 @@ class _StepRun:
     then moves closed (:func:`closing_sample`)."""
     nearest_m: list[float] = field(default_factory=list)
     """While waiting at the step's end: the palm's distance to the closing pose, step by step."""
+    open_per_step: float = 1.0
+    """The most the closures fall per control step."""
 
     def __post_init__(self) -> None:
         if self.close_k < 0:
@@ -291,7 +296,9 @@ class OkamiExpert:
     (default: clusters matched by appearance); ``speed``: >1 replays faster than the human; ``mirror``:
     serve a layout the demo's arm cannot with the mirror-image plan (False: the paper's protocol);
     ``thumb_bend``: the thumb's bend while a hand wraps an object, one of
-    :data:`~okami_expert.hand_retarget.THUMB_BEND_RULES` (``benchmarks/thumb_rule.py`` compares them)."""
+    :data:`~okami_expert.hand_retarget.THUMB_BEND_RULES`; ``release_open_per_step``: how fast (closure per
+    control step) a hand opens to let go of what it carried (``benchmarks/expert_options.py`` compares
+    settings of both)."""
 
     def __init__(
         self,
@@ -303,7 +310,8 @@ class OkamiExpert:
         max_joint_speed_rad_s: float | np.ndarray | None = None,
         segmenter: ObjectSegmenter | None = None,
         mirror: bool = True,
-        thumb_bend: str = "swing",
+        thumb_bend: str = "held",
+        release_open_per_step: float = RELEASE_OPEN_PER_STEP,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -317,6 +325,9 @@ class OkamiExpert:
             raise ValueError(f"thumb_bend must be one of {THUMB_BEND_RULES}, got {thumb_bend!r}")
         self.plan, self.localisation, self.speed = plan, localisation, speed
         self.thumb_bend = thumb_bend
+        if not 0.0 < release_open_per_step <= 1.0:
+            raise ValueError(f"release_open_per_step must be in (0, 1], got {release_open_per_step}")
+        self.release_open_per_step = release_open_per_step
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -553,9 +564,9 @@ class OkamiExpert:
         if r.k <= r.close_k and to_close > CLOSE_WHEN_WITHIN_M and not stalled:
             want = np.minimum(want, np.maximum(self.hand_cmd, r.closures[0]))
         self.hand_cmd = self.hand_cmd + np.clip(
-            want - self.hand_cmd, -1.0, MAX_CLOSE_PER_STEP
-        )  # wrap gently; open at once
-        behind = bool(np.any(r.closures[-1] - self.hand_cmd > 0.02))
+            want - self.hand_cmd, -r.open_per_step, MAX_CLOSE_PER_STEP
+        )  # wrap gently
+        behind = bool(np.any(np.abs(r.closures[-1] - self.hand_cmd) > 0.02))
         if last and r.waited < MAX_WAIT_STEPS and (behind or (to_end > CLOSE_WHEN_WITHIN_M and not stalled)):
             r.waited += 1
         else:
@@ -763,7 +774,16 @@ class OkamiExpert:
         warped = {s: _resample_poses(warped[s], at) for s in sides}
         if letting_go:
             self.grasp_G.clear()
-        return _StepRun(i, sides, warped, _resample(q_ret, at), _resample(closures, at), anchor, warp)
+        return _StepRun(
+            i,
+            sides,
+            warped,
+            _resample(q_ret, at),
+            _resample(closures, at),
+            anchor,
+            warp,
+            open_per_step=self.release_open_per_step if letting_go else 1.0,
+        )
 
 
 class _Unreachable(RuntimeError):

@@ -108,26 +108,25 @@ THUMB_WRAP_BEND_MAX: float = 0.5
 bend (:data:`THUMB_FLEX_CLOSED_RAD`)."""
 
 
-THUMB_BEND_RULES: tuple[str, ...] = ("swing", "read", "held")
-"""How :func:`opposed_thumb` sets the thumb's bend while the fingers wrap: ``"swing"`` r · the most
-(:data:`THUMB_WRAP_BEND_MAX`); ``"read"`` the demo's reading, capped at the most; ``"held"`` r · the
-median reading over the wrapped frames, capped at the most (the grip's own bend, not one frame's)."""
+THUMB_BEND_RULES: tuple[str, ...] = ("held", "swing", "read")
+"""How :func:`opposed_thumb` sets the thumb's bend while the fingers wrap: ``"held"`` (the default) r · the
+median reading over the wrapped frames, capped at the most (the grip's own bend, not one frame's);
+``"swing"`` r · the most (:data:`THUMB_WRAP_BEND_MAX`); ``"read"`` the demo's reading, capped at the most."""
 
 
-def opposed_thumb(closures: np.ndarray, bend: str = "swing") -> np.ndarray:
-    """(…, 6) Inspire closures with the thumb opposing the fingers as they wrap: its rotation at least
-    r = 2·m − 0.5 (m: the four fingers' mean closure, so fully opposed from m = 0.75) and, once the
-    fingers close past a quarter, its bend set by the rule ``bend`` (:data:`THUMB_BEND_RULES`; the
-    default r · :data:`THUMB_WRAP_BEND_MAX`, following the swing). The thumb's rotation is read from its
-    metacarpal's short rise out of the palm plane, which a reconstruction's finger noise and a demo's
-    own open-hand scale shrink (a person's grasp of a lying toy read 0.6 with the fingers at 0.9): an
-    Inspire thumb that bends before it has swung round curls under the palm and squeezes a light object
-    out of the grasp instead of holding it against the fingers. A noisy track's thumb bend jumps frame
-    to frame (a grasp of the toy read 0 at the frame the hand closed on, then 0.69, 0.54, 1.0), and a
-    straight thumb let the toy drop mid-carry: the default does not read it while the fingers wrap, and
-    ``"held"`` reads it over the whole wrapped stretch (the frames of ``closures``' leading axis). For a
-    hand that wraps an object whole: a hand hooking a lid's edge with the thumb swung round closed 44
-    laptops of 50, 48 without."""
+def opposed_thumb(closures: np.ndarray, bend: str = "held") -> np.ndarray:
+    """(…, 6) Inspire closures with the thumb opposing the fingers as they wrap: its rotation at least r = 2·m − 0.5
+    (m: the four fingers' mean closure, so fully opposed from m = 0.75) and, once the fingers close past a
+    quarter, its bend set by the rule ``bend`` (:data:`THUMB_BEND_RULES`; the default r · the wrapped stretch's
+    median reading, at most :data:`THUMB_WRAP_BEND_MAX`). The thumb's rotation is read from its metacarpal's
+    short rise out of the palm plane, which a reconstruction's finger noise and a demo's own open-hand scale
+    shrink (a person's grasp of a lying toy read 0.6 with the fingers at 0.9): an Inspire thumb that bends
+    before it has swung round curls under the palm and squeezes a light object out of the grasp instead of
+    holding it against the fingers. A noisy track's thumb bend jumps frame to frame (a grasp of the toy read 0
+    at the frame the hand closed on, then 0.69, 0.54, 1.0), and a straight thumb let the toy drop mid-carry:
+    ``"held"`` reads it over the whole wrapped stretch (the frames of ``closures``' leading axis), ``"swing"``
+    not at all. For a hand that wraps an object whole: a hand hooking a lid's edge with the thumb swung round
+    closed 44 laptops of 50, 48 without."""
     if bend not in THUMB_BEND_RULES:
         raise ValueError(f"bend must be one of {THUMB_BEND_RULES}, got {bend!r}")
     c = np.array(closures, dtype=np.float64, copy=True)

@@ -70,8 +70,8 @@ def test_closures_calibrated_to_a_demos_half_closed_open_hand(shapes):
 
 def test_the_thumb_opposes_as_the_fingers_wrap():
     """Fingers closing on a lying toy with the thumb read short of opposition (rotation 0.6, bend 0.9): the
-    thumb swings fully round and bends halfway, its bend following the swing, whatever the bend read;
-    an open hand is kept."""
+    thumb swings fully round and, under the "swing" rule, bends halfway, its bend following the swing,
+    whatever the bend read; an open hand is kept."""
     from okami_expert.hand_retarget import THUMB_WRAP_BEND_MAX, opposed_thumb
 
     c = np.array(
@@ -83,7 +83,7 @@ def test_the_thumb_opposes_as_the_fingers_wrap():
             [0.9, 0.9, 0.9, 0.9, 0.0, 1.0],  # wrapping, the thumb's bend read 0 (a noisy frame)
         ]
     )
-    out = opposed_thumb(c)
+    out = opposed_thumb(c, bend="swing")
     np.testing.assert_allclose(out[:, :4], c[:, :4])  # the fingers are the person's
     np.testing.assert_allclose(out[0, 4:], [THUMB_WRAP_BEND_MAX, 1.0])
     np.testing.assert_allclose(out[1], c[1])

@@ -1,4 +1,4 @@
-"""benchmarks/thumb_rule.py: its cells' order and the table of successes per rule."""
+"""benchmarks/expert_options.py: its cells' order and names, and the tables of successes per value."""
 
 from __future__ import annotations
 
@@ -7,14 +7,14 @@ import pytest
 
 @pytest.fixture(scope="module")
 def tr(load_benchmark):
-    return load_benchmark("thumb_rule")
+    return load_benchmark("expert_options")
 
 
 def test_cells_run_row_by_row_with_each_rows_rules_together(tr):
-    cells = tr.planned_cells(["toy", "snacks"], ["swing", "read"], [1, 2], [1], 5, 11)
+    cells = tr.planned_cells(["toy", "snacks"], "thumb_bend", ["swing", "read"], [1, 2], [1], 5, 11)
     assert len(cells) == 2 * 2 * 3
     assert [(c["localisation"], c["demonstrator"]) for c in cells[:4]] == [("ground-truth", 1)] * 4
-    assert [(c["task"], c["rule"]) for c in cells[:4]] == [
+    assert [(c["task"], c["value"]) for c in cells[:4]] == [
         ("toy", "swing"),
         ("toy", "read"),
         ("snacks", "swing"),
@@ -24,14 +24,14 @@ def test_cells_run_row_by_row_with_each_rows_rules_together(tr):
 
 
 def test_the_table_totals_each_rule_and_marks_cells_not_run(tr):
-    cells = tr.planned_cells(["toy"], ["swing", "read"], [2], [1], 2, 11)
+    cells = tr.planned_cells(["toy"], "thumb_bend", ["swing", "read"], [2], [1], 2, 11)
     ep = lambda *ok: {"episodes": [{"success": s} for s in ok]}  # noqa: E731
     results = {
-        "toy_ground-truth_dem1_swing": ep(True, True),
-        "toy_ground-truth_dem1_read": ep(True, False),
-        "toy_vision_dem2_swing": ep(False, True),
+        "toy_ground-truth_dem1_thumb_bend=swing": ep(True, True),
+        "toy_ground-truth_dem1_thumb_bend=read": ep(True, False),
+        "toy_vision_dem2_thumb_bend=swing": ep(False, True),
     }
-    md = tr.table(cells, results, ["swing", "read"]).splitlines()
+    md = tr.table(cells, results).splitlines()
     assert md[2] == "| toy | ground truth, demonstrator 1 | 2/2 | 1/2 |"
     assert md[3] == "| toy | vision, demonstrator 2 | 1/2 | — |"
     assert md[4] == "| toy | **total** | **3/4** | **1/2** |"
@@ -39,12 +39,18 @@ def test_the_table_totals_each_rule_and_marks_cells_not_run(tr):
 
 
 def test_the_paired_table_counts_layouts_won_and_lost_against_the_first_rule(tr):
-    cells = tr.planned_cells(["toy"], ["swing", "read"], [], [1], 3, 11)
+    cells = tr.planned_cells(["toy"], "thumb_bend", ["swing", "read"], [], [1], 3, 11)
     ep = lambda *ok: {"episodes": [{"seed": 11 + i, "success": s} for i, s in enumerate(ok)]}  # noqa: E731
     results = {
-        "toy_ground-truth_dem1_swing": ep(True, False, True),
-        "toy_ground-truth_dem1_read": ep(False, True, True),
+        "toy_ground-truth_dem1_thumb_bend=swing": ep(True, False, True),
+        "toy_ground-truth_dem1_thumb_bend=read": ep(False, True, True),
     }
-    md = tr.paired(cells, results, ["swing", "read"]).splitlines()
+    md = tr.paired(cells, results).splitlines()
     assert md[0] == "| task | row | read vs swing |"
     assert md[2] == "| toy | ground truth, demonstrator 1 | +1 / −1 |"
+
+
+def test_a_float_value_is_named_in_its_shortest_form(tr):
+    (c,) = tr.planned_cells(["salt"], "release_open_per_step", [0.040], [], [1], 2, 11)
+    assert tr.cell_name(c) == "salt_ground-truth_dem1_release_open_per_step=0.04"
+    assert tr.value_name(1.0) == "1"

@@ -1,18 +1,22 @@
-"""The thumb's bend while a hand wraps an object, rule against rule: the OKAMI expert's success on dev layouts
-under each of ``okami_expert.hand_retarget.THUMB_BEND_RULES``, the same code otherwise.
+"""One OKAMI expert option, value against value: the expert's success on dev layouts under each value of one
+keyword argument of ``okami_expert.expert.OkamiExpert``, the same code otherwise.
 
-    .venv/bin/python benchmarks/thumb_rule.py --workers 2                                 # toy and snacks
-    .venv/bin/python benchmarks/thumb_rule.py --tasks toy --rules swing read --episodes 4 --out /tmp/t
+    .venv/bin/python benchmarks/expert_options.py --workers 2     # thumb_bend: swing, read, held; toy and snacks
+    .venv/bin/python benchmarks/expert_options.py --option release_open_per_step --values 1 0.04 --tasks toy salt
+    .venv/bin/python benchmarks/expert_options.py --tasks toy --values swing read --episodes 4 --out /tmp/t
 
-Cells: every task in ``--tasks`` × rule in ``--rules`` × (OKAMI with vision from each of ``--demonstrators``,
+Options (``--option``, values ``--values``, the first the one the others are compared with): ``thumb_bend``
+(``okami_expert.hand_retarget.THUMB_BEND_RULES``, the thumb's bend while a hand wraps an object) and
+``release_open_per_step`` (closure per control step as a hand lets go of what it carried). Cells: every task
+in ``--tasks`` × value × (OKAMI with vision from each of ``--demonstrators``,
 and OKAMI with ground-truth localisation from each of ``--ground-truth-demonstrators``). Each plans from the
 bundled demo of layout 0 recorded with ``--noise 1 --mask-noise 1`` (as ``benchmarks/paper_table.py``) and
 runs ``--episodes`` layouts from ``--seed`` (default 11: dev layouts, never the tables' held-out 5000+ and
 6000+). Vision reads the head camera's RGB-D and the robot's own model; ground truth reads the simulator's
 object state. Cells run in ``--workers`` processes, are written to ``--out/cells/<cell>.json`` as they finish
 (stamped with ``paper_table.code_hash``), and a rerun skips a cell whose settings and code match. Prints and
-writes ``--out/table.md`` and ``table.json``: per task and row, successes under each rule, the totals, and
-each rule against the first layout by layout (``--no-run``: only the tables, from the cells there).
+writes ``--out/<option>.md`` and ``<option>.json``: per task and row, successes under each value, the totals,
+and each value against the first layout by layout (``--no-run``: only the tables, from the cells there).
 """
 
 from __future__ import annotations
@@ -33,23 +37,27 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 NOISE: float = 1.0
 """The demo's track and mask noise, as in the paper table."""
+OPTIONS: dict[str, type] = {"thumb_bend": str, "release_open_per_step": float}
+"""The options this compares, with the type their values are read as."""
 
 
 def planned_cells(
     tasks: list[str],
-    rules: list[str],
+    option: str,
+    values: list[Any],
     demonstrators: list[int],
     gt_demonstrators: list[int],
     episodes: int,
     seed: int,
 ) -> list[dict[str, Any]]:
     """Cells in run order: row by row (ground truth first, then vision by demonstrator), each row's tasks and
-    rules together, so an interrupted run has whole comparisons."""
+    values together, so an interrupted run has whole comparisons."""
     rows = [("ground-truth", d) for d in gt_demonstrators] + [("vision", d) for d in demonstrators]
     return [
         {
             "task": t,
-            "rule": r,
+            "option": option,
+            "value": v,
             "localisation": loc,
             "demonstrator": d,
             "episodes": episodes,
@@ -57,12 +65,17 @@ def planned_cells(
         }
         for loc, d in rows
         for t in tasks
-        for r in rules
+        for v in values
     ]
 
 
+def value_name(v: Any) -> str:
+    """A value as it appears in cell names and table heads: a float in its shortest form."""
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
 def cell_name(c: dict[str, Any]) -> str:
-    return f"{c['task']}_{c['localisation']}_dem{c['demonstrator']}_{c['rule']}"
+    return f"{c['task']}_{c['localisation']}_dem{c['demonstrator']}_{c['option']}={value_name(c['value'])}"
 
 
 def row_name(c: dict[str, Any]) -> str:
@@ -70,7 +83,7 @@ def row_name(c: dict[str, Any]) -> str:
 
 
 def run_cell(c: dict[str, Any]) -> dict[str, Any]:
-    """Plan from the cell's demo and run its episodes under its rule (in a worker process)."""
+    """Plan from the cell's demo and run its episodes with its option set (in a worker process)."""
     from okami_table import demo_path
 
     from okami_expert.cli_imitate import run_episodes
@@ -87,67 +100,68 @@ def run_cell(c: dict[str, Any]) -> dict[str, Any]:
         "okami",
         None,
         show_progress=False,
-        thumb_bend=c["rule"],
+        expert_options={c["option"]: c["value"]},
     )
     return {"cell": c, "demo": str(demo), **res}
 
 
-def table(cells: list[dict[str, Any]], results: dict[str, dict[str, Any]], rules: list[str]) -> str:
-    """Markdown: a row per task and (localisation, demonstrator), a column per rule (successes / episodes),
+def table(cells: list[dict[str, Any]], results: dict[str, dict[str, Any]]) -> str:
+    """Markdown: a row per task and (localisation, demonstrator), a column per value (successes / episodes),
     and per task and over all a total row; a cell not run yet shows "—"."""
+    values = [value_name(v) for v in dict.fromkeys(c["value"] for c in cells)]
 
     def k(c: dict[str, Any]) -> tuple[int, int] | None:
         r = results.get(cell_name(c))
         return None if r is None else (sum(e["success"] for e in r["episodes"]), len(r["episodes"]))
 
-    out = ["| task | row | " + " | ".join(rules) + " |", "| --- | --- | " + " | ".join("---" for _ in rules) + " |"]
-    grand: dict[str, list[int]] = {r: [0, 0] for r in rules}
+    out = ["| task | row | " + " | ".join(values) + " |", "| --- | --- | " + " | ".join("---" for _ in values) + " |"]
+    grand: dict[str, list[int]] = {v: [0, 0] for v in values}
     for t in dict.fromkeys(c["task"] for c in cells):
-        tot: dict[str, list[int]] = {r: [0, 0] for r in rules}
+        tot: dict[str, list[int]] = {v: [0, 0] for v in values}
         for rn in dict.fromkeys(row_name(c) for c in cells if c["task"] == t):
-            by_rule = {c["rule"]: k(c) for c in cells if c["task"] == t and row_name(c) == rn}
-            vals = []
-            for r in rules:
-                v = by_rule.get(r)
-                vals.append("—" if v is None else f"{v[0]}/{v[1]}")
-                if v is not None:
-                    tot[r][0] += v[0]
-                    tot[r][1] += v[1]
-            out.append(f"| {t} | {rn} | " + " | ".join(vals) + " |")
+            by_value = {value_name(c["value"]): k(c) for c in cells if c["task"] == t and row_name(c) == rn}
+            shown = []
+            for v in values:
+                kn = by_value.get(v)
+                shown.append("—" if kn is None else f"{kn[0]}/{kn[1]}")
+                if kn is not None:
+                    tot[v][0] += kn[0]
+                    tot[v][1] += kn[1]
+            out.append(f"| {t} | {rn} | " + " | ".join(shown) + " |")
         out.append(f"| {t} | **total** | " + " | ".join(f"**{a}/{b}**" for a, b in tot.values()) + " |")
-        for r in rules:
-            grand[r][0] += tot[r][0]
-            grand[r][1] += tot[r][1]
+        for v in values:
+            grand[v][0] += tot[v][0]
+            grand[v][1] += tot[v][1]
     out.append("| all | **total** | " + " | ".join(f"**{a}/{b}**" for a, b in grand.values()) + " |")
     return "\n".join(out)
 
 
-def paired(cells: list[dict[str, Any]], results: dict[str, dict[str, Any]], rules: list[str]) -> str:
-    """Markdown: per task and row, each rule against the first, layout by layout — how many layouts only it
+def paired(cells: list[dict[str, Any]], results: dict[str, dict[str, Any]]) -> str:
+    """Markdown: per task and row, each value against the first, layout by layout — how many layouts only it
     succeeds on (+) and only the first does (−): a difference in totals that is noise shows as both."""
-    base, others = rules[0], rules[1:]
+    values = [value_name(v) for v in dict.fromkeys(c["value"] for c in cells)]
+    base, others = values[0], values[1:]
     out = [
-        "| task | row | " + " | ".join(f"{r} vs {base}" for r in others) + " |",
+        "| task | row | " + " | ".join(f"{v} vs {base}" for v in others) + " |",
         "| --- | --- | " + " | ".join("---" for _ in others) + " |",
     ]
     for t in dict.fromkeys(c["task"] for c in cells):
         for rn in dict.fromkeys(row_name(c) for c in cells if c["task"] == t):
             ok = {
-                c["rule"]: {e["seed"]: e["success"] for e in results[cell_name(c)]["episodes"]}
+                value_name(c["value"]): {e["seed"]: e["success"] for e in results[cell_name(c)]["episodes"]}
                 for c in cells
                 if c["task"] == t and row_name(c) == rn and cell_name(c) in results
             }
-            vals = []
-            for r in others:
-                if base not in ok or r not in ok:
-                    vals.append("—")
+            shown = []
+            for v in others:
+                if base not in ok or v not in ok:
+                    shown.append("—")
                     continue
-                seeds = ok[base].keys() & ok[r].keys()
-                vals.append(
-                    f"+{sum(ok[r][s] and not ok[base][s] for s in seeds)} / "
-                    f"−{sum(ok[base][s] and not ok[r][s] for s in seeds)}"
-                )
-            out.append(f"| {t} | {rn} | " + " | ".join(vals) + " |")
+                seeds = ok[base].keys() & ok[v].keys()
+                won = sum(ok[v][s] and not ok[base][s] for s in seeds)
+                lost = sum(ok[base][s] and not ok[v][s] for s in seeds)
+                shown.append(f"+{won} / −{lost}")
+            out.append(f"| {t} | {rn} | " + " | ".join(shown) + " |")
     return "\n".join(out)
 
 
@@ -160,13 +174,14 @@ def main(argv: list[str] | None = None) -> int:
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--tasks", nargs="+", choices=sorted(TASKS), default=["toy", "snacks"])
-    p.add_argument("--rules", nargs="+", choices=THUMB_BEND_RULES, default=list(THUMB_BEND_RULES))
+    p.add_argument("--option", choices=sorted(OPTIONS), default="thumb_bend")
+    p.add_argument("--values", nargs="+", default=None, help="default: every thumb_bend rule")
     p.add_argument("--demonstrators", type=int, nargs="*", choices=[1, 2, 3], default=[1, 2, 3])
     p.add_argument("--ground-truth-demonstrators", type=int, nargs="*", choices=[1, 2, 3], default=[1])
     p.add_argument("--episodes", type=int, default=50)
     p.add_argument("--seed", type=int, default=11, help="first dev layout (default 11)")
     p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--out", type=Path, default=REPO / "results" / "thumb_rule")
+    p.add_argument("--out", type=Path, default=REPO / "results" / "expert_options")
     p.add_argument(
         "--no-run",
         action="store_true",
@@ -175,8 +190,20 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.episodes < 1 or args.workers < 1:
         p.error("--episodes and --workers must be at least 1")
+    if args.values is None:
+        if args.option != "thumb_bend":
+            p.error(f"--values is needed for --option {args.option}")
+        args.values = list(THUMB_BEND_RULES)
+    try:
+        values = [OPTIONS[args.option](v) for v in args.values]
+    except ValueError as e:
+        p.error(f"--values for {args.option}: {e}")
+    if args.option == "thumb_bend" and not set(values) <= set(THUMB_BEND_RULES):
+        p.error(f"--values for thumb_bend must be among {THUMB_BEND_RULES}")
+    if args.option == "release_open_per_step" and not all(0.0 < v <= 1.0 for v in values):
+        p.error("--values for release_open_per_step must be in (0, 1]")
     cells = planned_cells(
-        args.tasks, args.rules, args.demonstrators, args.ground_truth_demonstrators, args.episodes, args.seed
+        args.tasks, args.option, values, args.demonstrators, args.ground_truth_demonstrators, args.episodes, args.seed
     )
     codes = {t: code_hash(REPO, t) for t in args.tasks}
     results: dict[str, dict[str, Any]] = {}
@@ -188,7 +215,10 @@ def main(argv: list[str] | None = None) -> int:
             if r.get("cell") == c and same_code and not r.get("interrupted"):
                 results[cell_name(c)] = r
     todo = [] if args.no_run else [c for c in cells if cell_name(c) not in results]
-    print(f"thumb_rule: code {codes}; {len(cells)} cells, {len(cells) - len(todo)} reused, {len(todo)} to run")
+    print(
+        f"expert_options: {args.option}; code {codes}; {len(cells)} cells, "
+        f"{len(cells) - len(todo)} reused, {len(todo)} to run"
+    )
     if todo:
         from okami_table import demo_path
 
@@ -205,16 +235,16 @@ def main(argv: list[str] | None = None) -> int:
                 results[cell_name(c)] = r
                 k = sum(e["success"] for e in r["episodes"])
                 print(f"[{time.perf_counter() - t0:7.0f} s] {cell_name(c)}: {k}/{len(r['episodes'])}", flush=True)
-    md = table(cells, results, args.rules)
-    if len(args.rules) > 1:
-        md += "\n\nLayout by layout, against the first rule:\n\n" + paired(cells, results, args.rules)
+    md = table(cells, results)
+    if len(values) > 1:
+        md += "\n\nLayout by layout, against the first value:\n\n" + paired(cells, results)
     layouts = f"layouts {args.seed}–{args.seed + args.episodes - 1}"
     stamps = sorted({f"{r['cell']['task']} {r['code']}" for r in results.values()})
-    head = f"Thumb-bend rules, OKAMI expert, {layouts}, demos at noise {NOISE:g}; cells of code {', '.join(stamps)}."
+    head = f"`{args.option}`, OKAMI expert, {layouts}, demos at noise {NOISE:g}; cells of code {', '.join(stamps)}."
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "table.md").write_text(head + "\n\n" + md + "\n")
+    (args.out / f"{args.option}.md").write_text(head + "\n\n" + md + "\n")
     write_json(
-        args.out / "table.json",
+        args.out / f"{args.option}.json",
         {
             "code": codes,
             "cell_codes": stamps,
@@ -226,7 +256,7 @@ def main(argv: list[str] | None = None) -> int:
         },
     )
     print(head + "\n\n" + md)
-    print(f"wrote {args.out / 'table.md'}, table.json")
+    print(f"wrote {args.out / args.option}.md, .json")
     return 0
 
 
