@@ -7,7 +7,8 @@ keyword argument of ``okami_expert.expert.OkamiExpert``, the same code otherwise
 
 Options (``--option``, values ``--values``, the first the one the others are compared with): ``thumb_bend``
 (``okami_expert.hand_retarget.THUMB_BEND_RULES``, the thumb's bend while a hand wraps an object) and
-``release_open_per_step`` (closure per control step as a hand lets go of what it carried). Cells: every task
+``release_open_per_step`` (closure per control step as a hand lets go of what it carried) and
+``release_only_opens`` (0 / 1: that hand's joints never close again on the way). Cells: every task
 in ``--tasks`` × value × (OKAMI with vision from each of ``--demonstrators``,
 and OKAMI with ground-truth localisation from each of ``--ground-truth-demonstrators``). Each plans from the
 bundled demo of layout 0 recorded with ``--noise 1 --mask-noise 1`` (as ``benchmarks/paper_table.py``) and
@@ -37,8 +38,18 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 NOISE: float = 1.0
 """The demo's track and mask noise, as in the paper table."""
-OPTIONS: dict[str, type] = {"thumb_bend": str, "release_open_per_step": float}
-"""The options this compares, with the type their values are read as."""
+
+
+def _bool(text: str) -> bool:
+    """``1``/``true``/``yes`` or ``0``/``false``/``no``."""
+    t = text.strip().lower()
+    if t not in ("1", "true", "yes", "0", "false", "no"):
+        raise ValueError(f"not a yes/no value: {text!r}")
+    return t in ("1", "true", "yes")
+
+
+OPTIONS: dict[str, Any] = {"thumb_bend": str, "release_open_per_step": float, "release_only_opens": _bool}
+"""The options this compares, with how their values are read."""
 
 
 def planned_cells(
@@ -70,7 +81,9 @@ def planned_cells(
 
 
 def value_name(v: Any) -> str:
-    """A value as it appears in cell names and table heads: a float in its shortest form."""
+    """A value as it appears in cell names and table heads: a float in its shortest form, a bool as 0 / 1."""
+    if isinstance(v, bool):
+        return str(int(v))
     return f"{v:g}" if isinstance(v, float) else str(v)
 
 

@@ -237,6 +237,12 @@ def main(argv: list[str] | None = None) -> int:
         help="how fast a hand opens to let go of what it carried, closure per control step, in (0, 1] (default: "
         "okami_expert.expert.RELEASE_OPEN_PER_STEP; 1 opens at once)",
     )
+    p.add_argument(
+        "--release-only-opens",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="a hand letting go of what it carried never closes a joint again on the way (default: the expert's)",
+    )
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
     args = p.parse_args(argv)
@@ -275,7 +281,14 @@ def main(argv: list[str] | None = None) -> int:
         distractors=args.distractors,
         mirror=not args.no_mirror,
         expert_options={"thumb_bend": args.thumb_bend}
-        | ({} if args.release_open_per_step is None else {"release_open_per_step": args.release_open_per_step}),
+        | {
+            k: v
+            for k, v in (
+                ("release_open_per_step", args.release_open_per_step),
+                ("release_only_opens", args.release_only_opens),
+            )
+            if v is not None
+        },
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])

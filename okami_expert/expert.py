@@ -56,6 +56,7 @@ from okami_expert.hand_retarget import (
     THUMB_BEND_RULES,
     hand_frame,
     inspire_closures,
+    only_opening,
     open_hand_closures,
     opposed_thumb,
 )
@@ -297,8 +298,9 @@ class OkamiExpert:
     serve a layout the demo's arm cannot with the mirror-image plan (False: the paper's protocol);
     ``thumb_bend``: the thumb's bend while a hand wraps an object, one of
     :data:`~okami_expert.hand_retarget.THUMB_BEND_RULES`; ``release_open_per_step``: how fast (closure per
-    control step) a hand opens to let go of what it carried (``benchmarks/expert_options.py`` compares
-    settings of both)."""
+    control step) a hand opens to let go of what it carried; ``release_only_opens``: that hand's joints
+    never close again on the way (the demo's thumb bend rises as the person's hand opens)
+    (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
         self,
@@ -312,6 +314,7 @@ class OkamiExpert:
         mirror: bool = True,
         thumb_bend: str = "held",
         release_open_per_step: float = RELEASE_OPEN_PER_STEP,
+        release_only_opens: bool = False,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -328,6 +331,7 @@ class OkamiExpert:
         if not 0.0 < release_open_per_step <= 1.0:
             raise ValueError(f"release_open_per_step must be in (0, 1], got {release_open_per_step}")
         self.release_open_per_step = release_open_per_step
+        self.release_only_opens = release_only_opens
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -724,6 +728,10 @@ class OkamiExpert:
             for s in sides:
                 j = gr1.HAND_CLOSURE_SLICES[s]
                 closures[:, j] = np.maximum(closures[:, j], self.hand_cmd[j])
+        if letting_go and self.release_only_opens:  # no joint of a hand letting go tightens again
+            for s in sides:
+                j = gr1.HAND_CLOSURE_SLICES[s]
+                closures[:, j] = only_opening(closures[:, j], self.hand_cmd[j])
         T_delta = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta)
         # a hand that closes mid-step (a hook) is where the demo's was relative to the object from then on
         k_close = closing_sample(palm, closures, sides)

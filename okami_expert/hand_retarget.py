@@ -142,3 +142,12 @@ def opposed_thumb(closures: np.ndarray, bend: str = "held") -> np.ndarray:
         c[..., 4] = np.where(wrapped, level * want_rot, c[..., 4])
     c[..., 5] = np.maximum(c[..., 5], want_rot)
     return c
+
+
+def only_opening(closures: np.ndarray, start: np.ndarray) -> np.ndarray:
+    """(n, k) closures of a hand letting go, from the hand's command ``start`` (k,): each joint's running
+    minimum, so none closes again on the way. A person's thumb bend rises as their hand opens (a track's
+    toy release read it 0.29, then 0.51); copied, the Inspire thumb pushed the pinched toy and flung it
+    off the basket."""
+    c = np.asarray(closures, dtype=np.float64)
+    return np.minimum.accumulate(np.vstack([np.asarray(start, dtype=np.float64)[None], c]), axis=0)[1:]

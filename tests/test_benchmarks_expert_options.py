@@ -54,3 +54,12 @@ def test_a_float_value_is_named_in_its_shortest_form(tr):
     (c,) = tr.planned_cells(["salt"], "release_open_per_step", [0.040], [], [1], 2, 11)
     assert tr.cell_name(c) == "salt_ground-truth_dem1_release_open_per_step=0.04"
     assert tr.value_name(1.0) == "1"
+
+
+def test_yes_no_values_are_read_and_named_as_0_and_1(tr):
+    assert tr.OPTIONS["release_only_opens"]("true") is True
+    assert tr.OPTIONS["release_only_opens"]("0") is False
+    with pytest.raises(ValueError, match="yes/no"):
+        tr.OPTIONS["release_only_opens"]("maybe")
+    (c,) = tr.planned_cells(["toy"], "release_only_opens", [True], [], [1], 2, 11)
+    assert tr.cell_name(c) == "toy_ground-truth_dem1_release_only_opens=1"

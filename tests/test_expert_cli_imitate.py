@@ -70,6 +70,8 @@ def test_bad_input_exits_2(tmp_path, capsys):
     assert main(["--task", "drawer", "--demo", str(tmp_path / "none.hdf5")]) == 2
     err = capsys.readouterr().err
     assert "unknown task" in err and "none.hdf5" in err
+    assert main(["--task", "drawer", "--release-open-per-step", "0"]) == 2
+    assert "--release-open-per-step must be in (0, 1], got 0.0" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(
@@ -79,6 +81,7 @@ def test_bad_input_exits_2(tmp_path, capsys):
         (["--episodes", "-1"], "argument --episodes: must be at least 1, got -1"),
         (["--seed", "-5"], "argument --seed: must be 0 or more, got -5"),
         (["--method", "dmp"], "argument --method: invalid choice"),
+        (["--thumb-bend", "straight"], "argument --thumb-bend: invalid choice"),
     ],
 )
 def test_bad_numbers_and_choices_exit_2_with_one_line(args, match, capsys):

@@ -194,3 +194,31 @@ def test_orion_lets_go_of_what_it_holds_where_its_hand_is(plans):
     env.close()
     assert e.outcome is not Outcome.POLICY_FAILED, e.reason
     assert expert.step_i == len(expert.plan.steps), e.reason  # every step ran
+
+
+def test_a_hand_letting_go_of_the_toy_opens_gently_and_only_opens(plans):
+    """While the hand lets go of the carried toy, its commanded closures fall by at most
+    ``release_open_per_step`` a control step and no joint closes again (the demo's thumb bend rises as
+    the person's hand opens); every other step is unchanged by the option."""
+    import okami_envs
+    from okami_envs import robot as gr1
+
+    env = okami_envs.make_env("toy", obs_type="state")
+    expert = OkamiExpert(
+        plans("toy"), env, localisation="ground-truth", release_open_per_step=0.05, release_only_opens=True
+    )
+    hands: list[np.ndarray] = []
+
+    def record(t, obs, a, info):
+        if expert.run is not None and expert.run.open_per_step < 1.0:
+            hands.append((expert.run.index, a[14:].copy()))
+
+    rollout(env, expert, 5001, on_step=record)
+    env.close()
+    assert len(hands) > 5, "the hand let go of the toy"
+    for (i0, h0), (i1, h1) in zip(hands, hands[1:], strict=False):
+        if i0 == i1:
+            step = h1 - h0
+            assert np.all(step >= -0.05 - 1e-5) and np.all(step <= 1e-5), step
+    right = gr1.HAND_CLOSURE_SLICES["right"]
+    assert hands[0][1][right].mean() - hands[-1][1][right].mean() > 0.2, "it opened"

@@ -118,3 +118,14 @@ def test_the_thumb_bend_rules_read_the_demo_differently():
     np.testing.assert_allclose(held[1:, 4], level * np.array([0.5, 1.0, 1.0, 1.0]))
     with pytest.raises(ValueError, match="bend must be one of"):
         opposed_thumb(c, bend="straight")
+
+
+def test_a_hand_letting_go_only_opens():
+    """Each joint keeps its running minimum from the hand's command: the demo's thumb bend rising as the
+    fingers open is not copied, and a joint already more open than the demo's first frame stays so."""
+    from okami_expert.hand_retarget import only_opening
+
+    demo = np.array([[0.9, 0.5], [0.6, 0.3], [0.4, 0.5], [0.1, 0.2]])
+    out = only_opening(demo, np.array([0.95, 0.4]))
+    np.testing.assert_allclose(out, [[0.9, 0.4], [0.6, 0.3], [0.4, 0.3], [0.1, 0.2]])
+    assert np.all(np.diff(out, axis=0) <= 0)
