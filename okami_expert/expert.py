@@ -84,9 +84,10 @@ fingers close there rather than never."""
 MAX_CLOSE_PER_STEP: float = 0.04
 """Closure rises at most this much per control step (closed in 1.25 s): fingers that wrap slowly press the
 light bottle against the palm; at 0.1 per step the first finger to touch it tipped it over in most layouts."""
-RELEASE_OPEN_PER_STEP: float = 1.0
+RELEASE_OPEN_PER_STEP: float = 0.04
 """Closure falls at most this much per control step while a hand lets go of an object it carried (any
-other hand opens at once)."""
+other hand opens at once): fingers snapping open fling a light toy pinched between thumb and index off the
+basket (``benchmarks/expert_options.py --option release_open_per_step``)."""
 MOVE_CLOSED_M: float = 0.05
 """A step whose hand closes and then travels this far (palm path, metres) closes where the demo did."""
 MIDDLE_SHARE: float = 0.4
