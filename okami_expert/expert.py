@@ -315,7 +315,7 @@ class OkamiExpert:
         mirror: bool = True,
         thumb_bend: str = "held",
         release_open_per_step: float = RELEASE_OPEN_PER_STEP,
-        release_only_opens: bool = False,
+        release_only_opens: bool = True,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
