@@ -96,26 +96,26 @@ def row_name(c: dict[str, Any]) -> str:
 
 
 def run_cell(c: dict[str, Any]) -> dict[str, Any]:
-    """Plan from the cell's demo and run its episodes with its option set (in a worker process)."""
-    from okami_table import demo_path
+    """Plan from the cell's demo and run its episodes with its option set (in a worker process), through
+    ``okami_table.run_cell``: the paper table's demo, OKAMI, no distractors, mirror allowed."""
+    from okami_table import run_cell as run_table_cell
 
-    from okami_expert.cli_imitate import run_episodes
-    from okami_expert.planner import Planner
-
-    demo = demo_path(c["task"], NOISE, c["demonstrator"])
-    plan = Planner().plan_file(demo)
-    res = run_episodes(
-        c["task"],
-        plan,
-        c["episodes"],
-        c["seed"],
-        c["localisation"],
-        "okami",
-        None,
-        show_progress=False,
-        expert_options={c["option"]: c["value"]},
+    res = run_table_cell(
+        {
+            "task": c["task"],
+            "noise": NOISE,
+            "demonstrator": c["demonstrator"],
+            "episodes": c["episodes"],
+            "seed": c["seed"],
+            "localisation": c["localisation"],
+            "method": "okami",
+            "distractors": 0,
+            "mirror": True,
+            "expert_options": {c["option"]: c["value"]},
+        }
     )
-    return {"cell": c, "demo": str(demo), **res}
+    res.pop("plan_steps", None)
+    return {**res, "cell": c}
 
 
 def table(cells: list[dict[str, Any]], results: dict[str, dict[str, Any]]) -> str:
