@@ -29,6 +29,9 @@ from okami_envs.cli import EXIT_INTERRUPTED, ArgumentParser, non_negative_int, p
 from okami_expert.hand_retarget import THUMB_BEND_RULES
 from okami_expert.methods import METHODS
 
+EXPERT_OPTIONS: tuple[str, ...] = ("thumb_bend", "release_open_per_step", "release_only_opens")
+"""The :class:`~okami_expert.expert.OkamiExpert` options this CLI passes on when given (else the expert's defaults)."""
+
 
 def wilson_ci95(k: int, n: int) -> tuple[float, float]:
     """95% Wilson score interval of a success rate k/n."""
@@ -226,9 +229,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--thumb-bend",
         choices=THUMB_BEND_RULES,
-        default="held",
-        help="the thumb's bend while a hand wraps an object: the grip's median reading (default), the most "
-        "following its swing, or each frame's reading (benchmarks/expert_options.py compares them)",
+        default=None,
+        help="the thumb's bend while a hand wraps an object: the grip's median reading (the expert's default), "
+        "the most following its swing, or each frame's reading (benchmarks/expert_options.py compares them)",
     )
     p.add_argument(
         "--release-open-per-step",
@@ -280,15 +283,7 @@ def main(argv: list[str] | None = None) -> int:
         args.video,
         distractors=args.distractors,
         mirror=not args.no_mirror,
-        expert_options={"thumb_bend": args.thumb_bend}
-        | {
-            k: v
-            for k, v in (
-                ("release_open_per_step", args.release_open_per_step),
-                ("release_only_opens", args.release_only_opens),
-            )
-            if v is not None
-        },
+        expert_options={k: getattr(args, k) for k in EXPERT_OPTIONS if getattr(args, k) is not None},
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])
