@@ -492,6 +492,17 @@ def add_snack_bag(spec: mujoco.MjSpec, name: str, size: SnackBagSize, rgba: Rgba
     return body
 
 
+def snack_bag_footprint(size: SnackBagSize, n: int) -> np.ndarray:
+    """(n, 3) points spread evenly over the inside of a bag's outline (the ellipse of its pillow, its seals
+    left out: flat foil), in its mid-plane, in the bag's frame (m): a sunflower spiral, so that every env
+    scores the same points."""
+    a, b = size.pillow_half_length_m, size.width_m / 2
+    k = np.arange(n) + 0.5
+    r = np.sqrt(k / n)
+    phi = k * np.pi * (3.0 - np.sqrt(5.0))
+    return np.stack([a * r * np.cos(phi), b * r * np.sin(phi), np.full(n, size.thickness_m / 2)], axis=1)
+
+
 @dataclass(frozen=True)
 class PlateSize:
     radius_m: float = 0.105
@@ -532,6 +543,109 @@ def add_plate(
         density=0.0,
     )
     _set_mass(body, mass_kg)
+    return body
+
+
+@dataclass(frozen=True)
+class ShoppingBagSize:
+    depth_m: float = 0.20  # along its x (towards the robot when placed facing it); the flap is as long
+    width_m: float = 0.26  # along its y
+    height_m: float = 0.15
+    wall_m: float = 0.006
+    handle_width_m: float = 0.11  # the handle's bar, along y
+    handle_height_m: float = 0.06  # the bar's axis above the flap
+    handle_at: float = 0.65  # where the handle stands on the flap: this share of its length from the hinge
+
+
+FLAP_STIFFNESS_NM_PER_RAD: float = 0.2
+"""The flap's spring towards closed (N·m per radian, rest angle 0): like a folded paper bag's mouth, it
+falls shut when let go. At the 75° a hand holds it open the spring gives 0.26 N·m, 1.6 N at the handle,
+about what the hand carries when it lifts a snack bag."""
+FLAP_OPEN_MAX_DEG: float = 110.0
+HANDLE_STIFFNESS_NM_PER_RAD: float = 0.05
+"""The handle's spring towards standing square to the flap: stiff enough to keep its 15 g upright (it sags
+< 0.1 rad), soft enough to turn in a hand that lifts the flap without turning (0.07 N·m at 80°)."""
+
+
+def add_shopping_bag(
+    spec: mujoco.MjSpec,
+    name: str,
+    size: ShoppingBagSize,
+    rgba: Rgba,
+    flap_rgba: Rgba,
+    handle_rgba: Rgba,
+    flap_mass_kg: float = 0.06,
+) -> mujoco.MjsBody:
+    """A fixed shopping bag standing on the table: a floor and four walls, its mouth closed by a flap on a
+    hinge ``{name}_flap_hinge`` along the back wall's top edge (radians, 0 = lying on the mouth, positive
+    lifts its front edge), sprung shut (``FLAP_STIFFNESS_NM_PER_RAD``). A U-shaped handle (a bar across the
+    bag on two posts, body ``{name}_handle``) stands on the flap (``size.handle_at``) on a hinge of its own
+    (``{name}_handle_hinge``, sprung square to the flap), so a hand lifting it need not turn as the flap
+    swings. Sites: ``{name}_hinge`` on the flap's hinge axis (centre), ``{name}_handle_pivot`` on the
+    handle's hinge axis (centre), ``{name}_handle`` at the bar's centre."""
+    d, w, h, t = size.depth_m / 2, size.width_m / 2, size.height_m, size.wall_m
+    body = spec.worldbody.add_body(name=name)
+    body.add_geom(name=f"{name}_floor", type=BOX, size=[d, w, t / 2], pos=[0, 0, t / 2], rgba=list(rgba))
+    for s, side in ((1, "front"), (-1, "back")):
+        body.add_geom(
+            name=f"{name}_{side}", type=BOX, size=[t / 2, w, h / 2], pos=[s * (d - t / 2), 0, h / 2], rgba=list(rgba)
+        )
+    for s, side in ((1, "left"), (-1, "right")):
+        body.add_geom(
+            name=f"{name}_{side}",
+            type=BOX,
+            size=[d - t, t / 2, h / 2],
+            pos=[0, s * (w - t / 2), h / 2],
+            rgba=list(rgba),
+        )
+    body.add_site(name=f"{name}_hinge", pos=[-d, 0, h], size=[0.005, 0, 0], group=3)
+    flap = body.add_body(name=f"{name}_flap", pos=[-d, 0, h])
+    flap.add_joint(
+        name=f"{name}_flap_hinge",
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=[0, -1, 0],  # positive angles lift the front edge (+x when closed) up
+        range=[0.0, np.deg2rad(FLAP_OPEN_MAX_DEG)],
+        stiffness=FLAP_STIFFNESS_NM_PER_RAD,
+        springref=0.0,
+        damping=0.03,
+        armature=0.002,
+        solref_limit=[0.005, 1.0],
+    )
+    tf = 0.004
+    flap.add_geom(name=f"{name}_flap", type=BOX, size=[d, w, tf / 2], pos=[d, 0, tf / 2], rgba=list(flap_rgba))
+    pivot_x = size.handle_at * 2 * d
+    flap.add_site(name=f"{name}_handle_pivot", pos=[pivot_x, 0, tf], size=[0.004, 0, 0], group=3)
+    _set_mass(flap, flap_mass_kg)
+    handle = flap.add_body(name=f"{name}_handle", pos=[pivot_x, 0, tf])
+    handle.add_joint(
+        name=f"{name}_handle_hinge",
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=[0, -1, 0],
+        range=[-np.deg2rad(120.0), np.deg2rad(30.0)],
+        stiffness=HANDLE_STIFFNESS_NM_PER_RAD,
+        springref=0.0,
+        damping=0.005,
+        armature=0.0005,
+    )
+    bar_r, post_r, hw, arm = 0.01, 0.005, size.handle_width_m / 2, size.handle_height_m
+    handle.add_geom(
+        name=f"{name}_handle_bar",
+        type=CAPSULE,
+        size=[bar_r, 0, 0],
+        fromto=[0, -hw, arm, 0, hw, arm],
+        rgba=list(handle_rgba),
+    )
+    for k in (-1, 1):
+        handle.add_geom(
+            name=f"{name}_handle_post_{'left' if k > 0 else 'right'}",
+            type=CAPSULE,
+            size=[post_r, 0, 0],
+            fromto=[0, k * hw, 0, 0, k * hw, arm],
+            rgba=list(handle_rgba),
+        )
+    handle.add_site(name=f"{name}_handle", pos=[0, 0, arm], size=[0.005, 0, 0], group=3)
+    _set_mass(handle, 0.015)
+    spec.add_exclude(bodyname1=name, bodyname2=f"{name}_flap")  # the hinge's lower limit keeps it on the mouth
     return body
 
 

@@ -28,7 +28,9 @@ OPEN: np.ndarray = np.zeros(6)
 class Segment:
     """Move hand sites from where they are to ``targets_m`` in ``steps`` control steps, with the hand
     closure ramped to ``closure``. With ``path`` (progress s ∈ [0, 1] → site targets) the sites follow
-    that path instead of a straight line (e.g. a rotation about a fixed point)."""
+    that path instead of a straight line (e.g. a rotation about a fixed point). With neither targets nor a
+    path the arm holds still (its commanded joints unchanged) while the closure ramps: a hand waiting for
+    the other."""
 
     targets_m: dict[str, np.ndarray]
     steps: int
@@ -77,9 +79,12 @@ class WaypointScript:
                 targets = seg.path(float(s))
             else:
                 targets = {n: (1 - s) * self._start[n] + s * seg.targets_m[n] for n in seg.targets_m}
-            res = ik.solve_points_ik(m, d, self.side, targets, q_init_rad=self._q[arm], iters=30, scratch=self._scratch)
-            self.max_ik_err_m = max(self.max_ik_err_m, res.err_m)
-            self._q[arm] = res.qpos_arm_rad
+            if targets:
+                res = ik.solve_points_ik(
+                    m, d, self.side, targets, q_init_rad=self._q[arm], iters=30, scratch=self._scratch
+                )
+                self.max_ik_err_m = max(self.max_ik_err_m, res.err_m)
+                self._q[arm] = res.qpos_arm_rad
             self._closure[hand] = (1 - s) * self._start_closure + s * seg.closure
             if self._t >= seg.steps:
                 self._seg += 1
@@ -363,6 +368,102 @@ def snacks_script(env, lift_m: float = 0.12) -> WaypointScript:
     return _from_above(env, side, fingers, pts["snacks/grasp"], pts["plate/place"], lift_m, 0.05, 25)
 
 
+class BimanualScript:
+    """Two :class:`WaypointScript`, one per arm, played at once step for step: each arm's joints and hand
+    come from its own script (pad a script with hold segments, ``Segment({}, n, closure)``, to make one
+    hand wait for the other). ``done`` when both have played out."""
+
+    def __init__(self, right: WaypointScript, left: WaypointScript) -> None:
+        if right.side != "right" or left.side != "left":
+            raise ValueError(
+                f"BimanualScript takes the right arm's script, then the left's; got {right.side}, {left.side}"
+            )
+        self.right, self.left = right, left
+
+    @property
+    def done(self) -> bool:
+        return self.right.done and self.left.done
+
+    @property
+    def max_ik_err_m(self) -> float:
+        return max(self.right.max_ik_err_m, self.left.max_ik_err_m)
+
+    def act(self, env) -> np.ndarray:
+        a_right, a_left = self.right.act(env), self.left.act(env)
+        out = a_left.copy()
+        out[0:7], out[14:20] = a_right[0:7], a_right[14:20]  # the right arm's joints and hand
+        return out
+
+
+HANDLE_GRASP_AT_FN_M: tuple[float, float] = (0.12, 0.04)
+"""Where the flap handle's bar sits in the hand for the power grasp from above: 10 cm along the fingers from
+the wrist, 3.5 cm out of the palm plane."""
+
+
+def bagging_script(env, lift_m: float = 0.12) -> BimanualScript:
+    """Put the chips in the shopping bag: the hand on the bag's side takes the flap's handle from above (palm
+    down, fingers towards the hinge, a power grasp round the bar) and lifts it, without turning, on the arc
+    that swings the flap open about its hinge, while the other hand comes over the chips; that hand takes
+    them from above (fingers across them), lifts them, carries them over the mouth's free part turned to lie
+    across it, opens and goes up; then the holding hand lets go and goes up (the flap falls shut)."""
+    from okami_envs.tasks.bagging import HOLD_OPEN_DEG, MAX_SKEW_RAD
+
+    task = env.task
+    m, d = env.model, env.data
+    pts = task.interaction_points(m, d)
+    sides = task.interaction_sides(pts)
+    hold_side, carry_side = sides["bag/handle"], sides["chips/grasp"]
+    up = np.array([0.0, 0.0, 1.0])
+    holder = HandFrame(env, hold_side)
+    grip = task.handle_fingers(d, hold_side)
+    th0, th1 = task.flap_angle_rad(d), np.deg2rad(HOLD_OPEN_DEG)
+
+    def hold_at(th: float, lift: float = 0.0) -> dict[str, np.ndarray]:
+        return holder.targets(task.handle_point(d, th) + lift * up, grip, -up, HANDLE_GRASP_AT_FN_M)
+
+    let_go = {n: p - 0.05 * grip + 0.06 * up for n, p in hold_at(th1).items()}  # up and back along the forearm
+    carrier = HandFrame(env, carry_side)
+    take = across_body(d.xmat[m.body("chips").id].reshape(3, 3), carry_side, MAX_SKEW_RAD)
+    across = task.drop_fingers(d, carry_side)
+    T_take = lambda p: carrier.targets(p, take, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
+    T_drop = lambda p: carrier.targets(p, across, -up, TOP_GRASP_AT_FN_M)  # noqa: E731
+    grasp, drop = pts["chips/grasp"], pts["bag/drop"]
+    lift = grasp + lift_m * up
+    carry = drop + np.array([0.0, 0.0, max(lift[2] - drop[2], 0.0)])
+    opening = 40
+    hold = WaypointScript(
+        hold_side,
+        [
+            Segment(hold_at(th0, 0.10), 30, OPEN),
+            Segment(hold_at(th0, 0.0), 20, OPEN),  # the thumb not yet across: it would land on the bar
+            Segment(hold_at(th0, 0.0), 8, POWER_PRESHAPE),
+            Segment(hold_at(th0, 0.0), 20, POWER_GRASP),
+            Segment({}, opening, POWER_GRASP, path=lambda s: hold_at((1 - s) * th0 + s * th1)),
+        ],
+    )
+    reach = [Segment({}, 78, OPEN), Segment(T_take(grasp + 0.12 * up), opening, POWER_PRESHAPE)]
+    carry_segments = [
+        Segment(T_take(grasp + 0.03 * up), 15, POWER_PRESHAPE),
+        Segment(T_take(grasp), 15, POWER_PRESHAPE),
+        Segment(T_take(grasp), 25, POWER_GRASP),
+        Segment(T_take(lift), 25, POWER_GRASP),
+        Segment(T_drop(carry), 35, POWER_GRASP),
+        Segment(T_drop(drop), 15, POWER_GRASP),
+        Segment(T_drop(drop), 12, POWER_PRESHAPE),
+        Segment(T_drop(drop + 0.12 * up), 20, OPEN),
+    ]
+    carry_script = WaypointScript(carry_side, reach + carry_segments)
+    wait = sum(sg.steps for sg in carry_segments)
+    hold.segments += [
+        Segment({}, wait, POWER_GRASP),
+        Segment({}, 12, OPEN),
+        Segment(let_go, 20, OPEN),
+    ]
+    carry_script.segments.append(Segment({}, 32, OPEN))
+    scripts = {hold_side: hold, carry_side: carry_script}
+    return BimanualScript(scripts["right"], scripts["left"])
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
@@ -372,12 +473,13 @@ class ScriptedPolicy:
     builds the task's script from the true layout (fist push for the drawer, power grasp and pour for
     the salt), then plays it; ``status`` is ``DONE`` once the script has played out."""
 
-    SCRIPTS: dict[str, Callable[[Any], WaypointScript]] = {
+    SCRIPTS: dict[str, Callable[[Any], WaypointScript | BimanualScript]] = {
         "drawer": drawer_script,
         "salt": SaltScript,
         "laptop": laptop_script,
         "toy": toy_script,
         "snacks": snacks_script,
+        "bagging": bagging_script,
     }
 
     def __init__(self, env) -> None:
@@ -386,7 +488,7 @@ class ScriptedPolicy:
         if name not in self.SCRIPTS:
             raise ValueError(f"no scripted policy for task {name!r}; scripted: {sorted(self.SCRIPTS)}")
         self._make = self.SCRIPTS[name]
-        self.script: WaypointScript | None = None
+        self.script: WaypointScript | BimanualScript | None = None
 
     def reset(self, seed: int | None = None) -> None:
         self.script = self._make(self.env)

@@ -44,6 +44,11 @@ def snacks_env():
 
 
 @pytest.fixture(scope="session")
+def bagging_env():
+    yield from _env("bagging", "state")
+
+
+@pytest.fixture(scope="session")
 def salt_rgbd():
     """RGB-D + segmentation observations at the default 224×224: for camera tests."""
     yield from _env("salt", "rgbd")
@@ -70,13 +75,32 @@ def snacks_rgbd():
 
 
 @pytest.fixture(scope="session")
-def envs(salt_env, drawer_env, laptop_env, toy_env, snacks_env):
-    return {"salt": salt_env, "drawer": drawer_env, "laptop": laptop_env, "toy": toy_env, "snacks": snacks_env}
+def bagging_rgbd():
+    yield from _env("bagging", "rgbd")
 
 
 @pytest.fixture(scope="session")
-def rgbd_envs(salt_rgbd, drawer_rgbd, laptop_rgbd, toy_rgbd, snacks_rgbd):
-    return {"salt": salt_rgbd, "drawer": drawer_rgbd, "laptop": laptop_rgbd, "toy": toy_rgbd, "snacks": snacks_rgbd}
+def envs(salt_env, drawer_env, laptop_env, toy_env, snacks_env, bagging_env):
+    return {
+        "salt": salt_env,
+        "drawer": drawer_env,
+        "laptop": laptop_env,
+        "toy": toy_env,
+        "snacks": snacks_env,
+        "bagging": bagging_env,
+    }
+
+
+@pytest.fixture(scope="session")
+def rgbd_envs(salt_rgbd, drawer_rgbd, laptop_rgbd, toy_rgbd, snacks_rgbd, bagging_rgbd):
+    return {
+        "salt": salt_rgbd,
+        "drawer": drawer_rgbd,
+        "laptop": laptop_rgbd,
+        "toy": toy_rgbd,
+        "snacks": snacks_rgbd,
+        "bagging": bagging_rgbd,
+    }
 
 
 @pytest.fixture(scope="session")

@@ -9,7 +9,7 @@ import pytest
 from okami_envs.env import HEAD_CAMERA_KEY
 
 
-@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks"])
+@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks", "bagging"])
 def test_object_point_projects_onto_its_segment(rgbd_envs, task):
     env = rgbd_envs[task]
     for seed in range(3):
@@ -32,7 +32,7 @@ def test_object_point_projects_onto_its_segment(rgbd_envs, task):
             assert (patch == inst).any(), f"{name} (id {inst}) not at its projected pixel {(u, v)}: {np.unique(patch)}"
 
 
-@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks"])
+@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks", "bagging"])
 def test_backprojected_depth_lands_on_the_true_surface(rgbd_envs, task):
     """Back-project depth at 400 random pixels and compare with the surface point that a ray cast
     through the same pixel hits (``mj_ray`` against the rendered geoms)."""

@@ -15,7 +15,7 @@ from okami_envs import robot as gr1
 from okami_envs.env import OBS_TYPES
 from okami_envs.tasks import TASKS
 
-ENV_IDS = ("OkamiSalt-v0", "OkamiDrawer-v0", "OkamiLaptop-v0", "OkamiToy-v0", "OkamiSnacks-v0")
+ENV_IDS = ("OkamiSalt-v0", "OkamiDrawer-v0", "OkamiLaptop-v0", "OkamiToy-v0", "OkamiSnacks-v0", "OkamiBagging-v0")
 
 
 def _check_env_cases() -> list:
@@ -81,7 +81,7 @@ def test_time_limit_truncates():
     env.close()
 
 
-@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks"])
+@pytest.mark.parametrize("task", ["salt", "drawer", "laptop", "toy", "snacks", "bagging"])
 def test_same_seed_same_first_obs_and_rollout(rgbd_envs, task):
     env = rgbd_envs[task]
     rng = np.random.default_rng(0)

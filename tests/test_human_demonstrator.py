@@ -185,3 +185,54 @@ def test_snacks_demo_picks_the_bag_up_and_lays_it_on_the_plate(performed):
 @pytest.mark.parametrize("preset, seed", [(2, 1), (3, 2)])
 def test_snacks_demo_other_presets_and_layouts(performed, preset, seed):
     _check_snacks_demo(*_record(performed, "snacks", preset, seed))
+
+
+def _check_bagging_demo(scene, script, demo, gt):
+    """Both hands at once: the bag's hand lifts the handle (opening the flap) over the same frames as the
+    other reaches over the chips; the flap stays open until the chips are in; the chips end in the bag."""
+    t = scene.task
+    assert scene.task.success(scene.model, scene.data), f"only {t.in_bag_share(scene.data):.0%} of the chips in"
+    steps = gt["steps"]
+    assert len(steps) == len(script)
+    opening = next(i for i, g in enumerate(script) if g.with_next)
+    a, b = steps[opening], steps[opening + 1]
+    assert {a["side"], b["side"]} == {"left", "right"} and (a["start_frame"], a["end_frame"]) == (
+        b["start_frame"],
+        b["end_frame"],
+    )
+    assert a["segment"] == "manipulation" and a["target"] == "bag" and b["segment"] == "reach"
+    wrist = {s: demo.joint(f"{s}_wrist")[:, :3, 3] for s in ("left", "right")}
+    frames = slice(a["start_frame"], a["end_frame"] + 1)
+    for s in ("left", "right"):
+        assert np.linalg.norm(wrist[s][frames][-1] - wrist[s][frames][0]) > 0.1, f"the {s} hand moves too"
+    for g, s in zip(script, steps, strict=True):
+        np.testing.assert_allclose(wrist[g.side][s["end_frame"]], g.wrist_pos_m, atol=2e-3)
+    # the flap's handle rose with the hand and stayed up while the chips went in
+    handle = gt["traj_bag_handle"]
+    dropped = next(s for g, s in zip(script, steps, strict=True) if g.detach == "chips")["end_frame"]
+    assert handle[a["end_frame"], 2] - handle[0, 2] > 0.1 and handle[dropped, 2] - handle[0, 2] > 0.1
+    _person_in_frame_throughout(demo)
+
+
+def test_bagging_demo_holds_the_bag_open_with_one_hand_and_puts_the_chips_in_with_the_other(performed):
+    _check_bagging_demo(*_record(performed, "bagging", 1, seed=0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset, seed", [(2, 1), (3, 2)])
+def test_bagging_demo_other_presets_and_layouts(performed, preset, seed):
+    _check_bagging_demo(*_record(performed, "bagging", preset, seed))
+
+
+def test_subgoals_run_together_only_for_different_hands():
+    from okami_envs.tasks.subgoals import Subgoal, together
+
+    def g(side, with_next=False):
+        return Subgoal("reach", side, np.zeros(3), np.eye(3), "open", 1.0, "reach", "x", with_next=with_next)
+
+    groups = together([g("left"), g("left", True), g("right"), g("right")])
+    assert [[s.side for s in grp] for grp in groups] == [["left"], ["left", "right"], ["right"]]
+    with pytest.raises(ValueError, match="same hand"):
+        together([g("left", True), g("left")])
+    with pytest.raises(ValueError, match="nothing follows"):
+        together([g("left"), g("right", True)])

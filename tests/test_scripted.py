@@ -105,3 +105,28 @@ def test_scripted_snacks_over_many_layouts():
     results = [rollout(env, ScriptedPolicy(env), seed).success for seed in range(100, 120)]
     env.close()
     assert sum(results) >= 11, results  # 13/20 measured: bags near the midline slip out as the hand closes
+
+
+@pytest.mark.parametrize("seed", [0, 7])
+def test_scripted_bagging_holds_the_mouth_open_and_puts_the_chips_in(bagging_env, seed):
+    """One hand lifts the flap's handle and holds the mouth open while the other drops the chips in (success
+    ends the episode there)."""
+    env = bagging_env
+    flap, held_open_while_dropping = [], []
+
+    def on_step(t, obs, a, info):
+        flap.append(info["flap_angle_deg"])
+        if info["chips_in_bag_share"] > 0 and not held_open_while_dropping:
+            held_open_while_dropping.append(info["flap_angle_deg"])
+
+    e = rollout(env, ScriptedPolicy(env), seed, on_step=on_step)
+    assert max(flap) > 50.0 and held_open_while_dropping[0] > 45.0
+    assert e.outcome is Outcome.SUCCESS and e.final_info["chips_in_bag_share"] > 0.9
+
+
+@pytest.mark.slow
+def test_scripted_bagging_over_many_layouts():
+    env = okami_envs.make_env("bagging", obs_type="state")
+    results = [rollout(env, ScriptedPolicy(env), seed).success for seed in range(100, 120)]
+    env.close()
+    assert sum(results) >= 14, results  # 16/20 measured: the misses drop the chips on the flap or the rim

@@ -8,6 +8,7 @@ import pytest
 
 from okami_envs import objects
 from okami_envs import robot as gr1
+from okami_envs.tasks import bagging as bagging_task
 from okami_envs.tasks import drawer as drawer_task
 from okami_envs.tasks import laptop as laptop_task
 from okami_envs.tasks import salt as salt_task
@@ -236,10 +237,76 @@ def test_snacks_success_both_ways(snacks_env):
 
 def test_snacks_footprint_fills_the_outline_evenly():
     size = objects.SnackBagSize()
-    pts = snacks_task.footprint_points(size, snacks_task.N_FOOTPRINT_POINTS)
+    pts = objects.snack_bag_footprint(size, snacks_task.N_FOOTPRINT_POINTS)
     a, b = size.pillow_half_length_m, size.width_m / 2
     inside = (pts[:, 0] / a) ** 2 + (pts[:, 1] / b) ** 2
     assert pts.shape == (snacks_task.N_FOOTPRINT_POINTS, 3) and inside.max() < 1.0
     assert np.mean(pts[:, 0] > 0) == pytest.approx(0.5, abs=0.05), "front half as full as the back half"
     assert np.mean(inside < 0.5) == pytest.approx(0.5, abs=0.05), "even over the area, not bunched at the middle"
     np.testing.assert_allclose(pts[:, 2], size.thickness_m / 2)
+
+
+def test_bagging_success_both_ways(bagging_env):
+    env = bagging_env
+    _, info = env.reset(seed=0)
+    assert not info["is_success"] and info["chips_in_bag_share"] == 0.0 and abs(info["flap_angle_deg"]) < 1.0
+    info = _put(env, "chips", "bag", np.array([0.0, 0.0, 0.02]))  # dropped in: lies on the bag's floor, inside
+    assert info["is_success"] and info["chips_in_bag_share"] > 0.95 and not info["chips_held"]
+    env.reset(seed=0)
+    b = env.task.params.bag
+    info = _put(env, "chips", "bag", np.array([0.0, 0.0, b.height_m + 0.03]), settle=0)  # above the mouth: out
+    assert not info["is_success"] and info["chips_in_bag_share"] == 0.0
+    env.reset(seed=0)
+    info = _put(env, "chips", "bag", np.array([0.0, -(b.width_m / 2 + 0.09), 0.0]))  # on the table beside it
+    assert not info["is_success"] and info["chips_in_bag_share"] == 0.0
+
+
+def _set_flap(env, deg):
+    env.data.qpos[env.model.jnt_qposadr[env.model.joint("bag_flap_hinge").id]] = np.deg2rad(deg)
+    mujoco.mj_forward(env.model, env.data)
+
+
+def test_bagging_flap_falls_shut_when_let_go(bagging_env):
+    """The flap is sprung: let go of anywhere it closes the mouth again (a bag a hand must hold open). (Layout
+    2: the bag stands clear of the hand resting at the ready pose, which the flap swings into on some.)"""
+    env = bagging_env
+    for deg in (30.0, 80.0):
+        env.reset(seed=2)
+        _set_flap(env, deg)
+        for _ in range(30):
+            env.step(gr1.READY_ACTION)
+        assert env.task.flap_angle_rad(env.data) < np.deg2rad(3.0), deg
+
+
+def test_bagging_handle_point_follows_the_flap(bagging_env):
+    """``handle_point(θ)`` is the bar's centre with the handle upright on its pivot, the pivot on its circle
+    about the flap's hinge; at the flap's own angle the modelled bar is where the sim's is."""
+    env = bagging_env
+    env.reset(seed=2)
+    d = env.data
+    centre, axis = env.task.hinge(d)
+    h = env.task.params.bag.handle_height_m
+    np.testing.assert_allclose(env.task.handle_point(d, 0.0), env.task.handle_point(d), atol=2e-3)
+    pivots = [env.task.handle_point(d, np.deg2rad(deg)) - [0.0, 0.0, h] for deg in (0.0, 40.0, 80.0)]
+    radii = [np.linalg.norm(np.cross(p - centre, axis)) for p in pivots]
+    np.testing.assert_allclose(radii, radii[0], atol=1e-9)
+    assert pivots[2][2] > pivots[1][2] > pivots[0][2] + 0.05, "opening lifts it"
+    _set_flap(env, 50.0)
+    env.data.qpos[env.model.jnt_qposadr[env.model.joint("bag_handle_hinge").id]] = -np.deg2rad(50.0)  # upright
+    mujoco.mj_forward(env.model, env.data)
+    np.testing.assert_allclose(env.task.handle_point(d, np.deg2rad(50.0)), env.task.handle_point(d), atol=1e-6)
+
+
+def test_bagging_drop_point_is_over_the_free_part_of_the_mouth(bagging_env):
+    env = bagging_env
+    for seed in range(5):
+        env.reset(seed=seed)
+        pts = env.task.interaction_points(env.model, env.data)
+        b = env.task.params.bag
+        T = env.object_pose("bag")
+        local = T[:3, :3].T @ (pts["bag/drop"] - T[:3, 3])
+        flap_edge = -b.depth_m / 2 + b.depth_m * np.cos(np.deg2rad(bagging_task.DROP_CLEAR_OF_DEG))
+        assert flap_edge < local[0] < b.depth_m / 2 - b.wall_m and abs(local[1]) < b.width_m / 2 - b.wall_m
+        assert local[2] > b.height_m, "above the rim"
+        sides = env.task.interaction_sides(pts)
+        assert sides["bag/handle"] != sides["chips/grasp"] == sides["bag/drop"]

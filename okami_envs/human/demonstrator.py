@@ -21,7 +21,7 @@ from okami_envs.human import body_model, skeleton
 from okami_envs.human.demo_file import HumanDemo
 from okami_envs.human.okami_release import hand_keypoints_from_joints
 from okami_envs.human.pose import HumanPoser
-from okami_envs.tasks.subgoals import Subgoal
+from okami_envs.tasks.subgoals import Subgoal, together
 
 REST_WRIST_M = {"left": np.array([-0.44, 0.26, 1.22]), "right": np.array([-0.44, -0.26, 1.22])}
 """Where the idle hands rest: in front of the body, just above the table's front edge."""
@@ -186,6 +186,24 @@ class Recorder:
         self.joints.append(self.scene.human_joint_poses())
         self.object_pos.append(self.scene.data.xpos[self._tracked].copy())
 
+    def _move(self, g: Subgoal, prog: float, w0: np.ndarray, R0: np.ndarray, shape0: tuple[str, float]) -> None:
+        """Put ``g``'s hand ``prog`` (0–1, already eased) of the way from (``w0``, ``R0``, ``shape0``) to the
+        subgoal: the wrist on a line or on the subgoal's arc, the orientation slerped, the hand shape
+        closing (or, for a new shape, opening the old one first)."""
+        self.R[g.side] = _slerp_R(R0, g.R_world_hand, prog)
+        if g.pivot_m is not None and g.axis is not None:
+            off = np.zeros(3) if g.arc_point_in_hand_m is None else g.arc_point_in_hand_m
+            p = arc_between(w0 + R0 @ off, g.wrist_pos_m + g.R_world_hand @ off, g.pivot_m, g.axis, prog)
+            self.wrist[g.side] = p - self.R[g.side] @ off
+        else:
+            self.wrist[g.side] = (1 - prog) * w0 + prog * g.wrist_pos_m
+        if g.hand_shape == shape0[0]:
+            self.shape[g.side] = (g.hand_shape, shape0[1] + prog * (1.0 - shape0[1]))
+        else:  # open the old shape, then close into the new one
+            self.shape[g.side] = (
+                (shape0[0], shape0[1] * (1 - min(1.0, 2 * prog))) if prog < 0.5 else (g.hand_shape, 2 * prog - 1)
+            )
+
     def run(self, script: list[Subgoal], settle_s: float = 0.3) -> tuple[HumanDemo, dict]:
         fps = self.scene.fps
         dt = 1.0 / fps
@@ -194,7 +212,10 @@ class Recorder:
             mid = self.scene.model.body_mocapid[self.scene.collider_body[s]]
             self.scene.data.mocap_pos[mid], self.scene.data.mocap_quat[mid] = self._collider_pose(s)
         steps: list[dict] = []
-        total = int(sum((g.duration_s / self.dem.speed + g.pause_s) * fps for g in script) + 2 * settle_s * fps)
+        total = int(
+            sum(max(g.duration_s / self.dem.speed + g.pause_s for g in grp) * fps for grp in together(script))
+            + 2 * settle_s * fps
+        )
         bar = tqdm(
             total=total,
             desc=f"demonstrator {self.dem.name}",
@@ -207,56 +228,48 @@ class Recorder:
             self._advance(dt, start)
             self._record_frame()
             bar.update()
-        for g in script:
+        for group in together(script):
             first = len(self.frames)
-            w0, R0, lean0 = self.wrist[g.side].copy(), self.R[g.side].copy(), self.lean
-            lean1 = max(self._lean_for(g.side, g.wrist_pos_m, g.R_world_hand), 0.0)
+            w0 = {g.side: self.wrist[g.side].copy() for g in group}
+            R0 = {g.side: self.R[g.side].copy() for g in group}
+            shape0 = {g.side: self.shape[g.side] for g in group}
+            lean0 = self.lean
+            lean1 = max(max(self._lean_for(g.side, g.wrist_pos_m, g.R_world_hand) for g in group), 0.0)
             self._pose()  # restore after the lean search
-            shape0 = self.shape[g.side]
-            n = max(1, int(round(g.duration_s / self.dem.speed * fps)))
+            n_of = {g.side: max(1, int(round(g.duration_s / self.dem.speed * fps))) for g in group}
+            n = max(n_of.values())
             for k in range(1, n + 1):
-                prog = float(min_jerk(k / n))
                 start = {sd: self._collider_pose(sd) for sd in ("left", "right")}
-                self.R[g.side] = _slerp_R(R0, g.R_world_hand, prog)
-                if g.pivot_m is not None and g.axis is not None:
-                    off = np.zeros(3) if g.arc_point_in_hand_m is None else g.arc_point_in_hand_m
-                    p = arc_between(w0 + R0 @ off, g.wrist_pos_m + g.R_world_hand @ off, g.pivot_m, g.axis, prog)
-                    self.wrist[g.side] = p - self.R[g.side] @ off
-                else:
-                    self.wrist[g.side] = (1 - prog) * w0 + prog * g.wrist_pos_m
+                for g in group:
+                    self._move(g, float(min_jerk(min(1.0, k / n_of[g.side]))), w0[g.side], R0[g.side], shape0[g.side])
+                prog = float(min_jerk(k / n))
                 self.lean = (1 - prog) * lean0 + prog * lean1
-                if g.hand_shape == shape0[0]:
-                    self.shape[g.side] = (g.hand_shape, shape0[1] + prog * (1.0 - shape0[1]))
-                else:  # open the old shape, then close into the new one
-                    self.shape[g.side] = (
-                        (shape0[0], shape0[1] * (1 - min(1.0, 2 * prog)))
-                        if prog < 0.5
-                        else (g.hand_shape, 2 * prog - 1)
-                    )
                 self._pose()
                 self._advance(dt, start)
                 self._record_frame()
                 bar.update()
-            if g.attach:
-                self._attach(g.side, g.attach)
-            if g.detach:
-                self._detach(g.side, g.detach)
-            for _ in range(int(round(g.pause_s * fps))):
+            for g in group:
+                if g.attach:
+                    self._attach(g.side, g.attach)
+                if g.detach:
+                    self._detach(g.side, g.detach)
+            for _ in range(int(round(max(g.pause_s for g in group) * fps))):
                 start = {sd: self._collider_pose(sd) for sd in ("left", "right")}
                 self._advance(dt, start)
                 self._record_frame()
                 bar.update()
-            steps.append(
-                {
-                    "kind": g.kind,
-                    "segment": g.segment,
-                    "side": g.side,
-                    "target": g.target,
-                    "reference": g.reference,
-                    "start_frame": first,
-                    "end_frame": len(self.frames) - 1,
-                }
-            )
+            for g in group:
+                steps.append(
+                    {
+                        "kind": g.kind,
+                        "segment": g.segment,
+                        "side": g.side,
+                        "target": g.target,
+                        "reference": g.reference,
+                        "start_frame": first,
+                        "end_frame": len(self.frames) - 1,
+                    }
+                )
         for _ in range(int(settle_s * fps)):
             start = {s: self._collider_pose(s) for s in ("left", "right")}
             self._advance(dt, start)

@@ -1,5 +1,6 @@
 """The Okami tasks, one file each. ``TASKS`` maps the short task name to its class."""
 
+from okami_envs.tasks.bagging import BaggingTask
 from okami_envs.tasks.base import Placement, Task
 from okami_envs.tasks.drawer import DrawerTask
 from okami_envs.tasks.laptop import LaptopTask
@@ -13,6 +14,7 @@ TASKS: dict[str, type[Task]] = {
     "laptop": LaptopTask,
     "toy": ToyTask,
     "snacks": SnacksTask,
+    "bagging": BaggingTask,
 }
 
-__all__ = ["TASKS", "DrawerTask", "LaptopTask", "Placement", "SaltTask", "SnacksTask", "Task", "ToyTask"]
+__all__ = ["TASKS", "BaggingTask", "DrawerTask", "LaptopTask", "Placement", "SaltTask", "SnacksTask", "Task", "ToyTask"]

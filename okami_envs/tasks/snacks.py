@@ -110,7 +110,7 @@ class SnacksTask(Task):
         self._bag = model.body("snacks").id
         self._plate = model.body("plate").id
         self._pillow = model.geom("snacks_pillow").id
-        self._footprint_bag = footprint_points(self.params.bag, N_FOOTPRINT_POINTS)
+        self._footprint_bag = objects.snack_bag_footprint(self.params.bag, N_FOOTPRINT_POINTS)
         self._robot_bodies = np.array(
             [b for b in range(model.nbody) if model.body(b).name.startswith(ROBOT_BODY_PREFIXES)], dtype=int
         )
@@ -219,14 +219,3 @@ class SnacksTask(Task):
             ),
             Subgoal("release", side, above + 0.08 * up, R, "open", 0.9, "release", "snacks"),
         ]
-
-
-def footprint_points(size: objects.SnackBagSize, n: int) -> np.ndarray:
-    """(n, 3) points spread evenly over the inside of a bag's outline (the ellipse of its pillow, its seals
-    left out: flat foil), in its mid-plane, in the bag's frame (m): a sunflower spiral, so that every env
-    scores the same points."""
-    a, b = size.pillow_half_length_m, size.width_m / 2
-    k = np.arange(n) + 0.5
-    r = np.sqrt(k / n)
-    phi = k * np.pi * (3.0 - np.sqrt(5.0))
-    return np.stack([a * r * np.cos(phi), b * r * np.sin(phi), np.full(n, size.thickness_m / 2)], axis=1)

@@ -27,7 +27,9 @@ class Subgoal:
     ``attach`` / ``detach`` name an object that starts / stops following the hand at the end of this
     subgoal (a grasp closing / a release opening). With ``pivot_m`` and ``axis`` the hand moves so that its
     point ``arc_point_in_hand_m`` (hand frame, metres; the wrist when None) travels on the arc about that
-    line (a hinge, :func:`okami_envs.geometry.arc_between`) instead of a straight line."""
+    line (a hinge, :func:`okami_envs.geometry.arc_between`) instead of a straight line. With ``with_next`` the
+    next subgoal, for the other hand, runs over the same frames (both hands move at once: the longer of the
+    two sets the pace)."""
 
     kind: str
     side: str
@@ -44,6 +46,7 @@ class Subgoal:
     pivot_m: np.ndarray | None = None
     axis: np.ndarray | None = None
     arc_point_in_hand_m: np.ndarray | None = None
+    with_next: bool = False
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -54,3 +57,19 @@ class Subgoal:
             raise ValueError("an arc subgoal needs both pivot_m and axis")
         if self.side not in ("left", "right"):
             raise ValueError(f"side must be 'left' or 'right', got {self.side!r}")
+
+
+def together(script: list[Subgoal]) -> list[list[Subgoal]]:
+    """``script`` cut into the groups of subgoals that run at once (chained by ``with_next``), each group's
+    hands all different."""
+    groups: list[list[Subgoal]] = []
+    for i, g in enumerate(script):
+        if i > 0 and script[i - 1].with_next:
+            if g.side in {h.side for h in groups[-1]}:
+                raise ValueError(f"subgoal {i} ({g.kind}, {g.side}) runs with the one before it but uses the same hand")
+            groups[-1].append(g)
+        else:
+            groups.append([g])
+    if script and script[-1].with_next:
+        raise ValueError("the last subgoal has with_next but nothing follows it")
+    return groups
