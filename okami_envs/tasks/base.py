@@ -78,7 +78,8 @@ class Task(ABC):
     """The OKAMI release's own (looser) success check in words, reported as the ``okami_*_criterion``
     metric; None where the release has none."""
     graspable_objects: ClassVar[tuple[str, ...]] = ()
-    """Free objects a human demonstrator may pick up (they follow the hand through a weld)."""
+    """Bodies a human demonstrator's hand may hold: free objects it picks up, or an articulated part's handle
+    (they follow the hand through a weld while it holds them)."""
     demo_revision: ClassVar[int] = 0
     """Raised when a change to this task (its scene's physics, its demo script) changes what a recorded demo
     of it shows, so that cached demos of the task are recorded anew (see ``okami_envs.human.bundled``)."""
