@@ -14,7 +14,10 @@ A plan is a directory::
 
 Each ``steps`` entry of plan.json carries ``start_frame``, ``end_frame`` (inclusive), ``segment_type``
 (reach / manipulation / release), ``moving_arm`` (left / right / both), ``target_object``,
-``reference_object`` (null when none) and ``relation`` (contact / non-contact / null).
+``reference_object`` (null when none) and ``relation`` (contact / non-contact / null). A step in which the two
+hands do different things at once (one holds a bag open while the other reaches for the chips) also carries
+``arm_roles``: per arm its own ``segment_type``, ``target_object``, ``reference_object`` and ``relation``, with
+that arm's clouds in arrays.npz as step{i}_<arm>_<cloud> (the cloud names of :data:`ROLE_ARRAYS`).
 """
 
 from __future__ import annotations
@@ -40,10 +43,27 @@ STEP_ARRAYS: tuple[str, ...] = (
     "joints_T_world",
     "hand_keypoints",
 )
+ROLE_ARRAYS: tuple[str, ...] = STEP_ARRAYS[:6]
+"""The clouds an arm role carries, stored as ``<arm>_<name>`` among its step's arrays."""
 
 
 class PlanError(ValueError):
     """A plan directory that cannot be read; the message names the file and the field."""
+
+
+@dataclass
+class ArmRole:
+    """What one arm does in a step whose two hands act differently: its segment, the object it acts on and
+    the object that one ends related to (as a one-arm step's fields)."""
+
+    segment_type: str
+    target_object: str
+    reference_object: str | None = None
+    relation: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.segment_type not in SEGMENT_TYPES:
+            raise ValueError(f"segment_type must be one of {SEGMENT_TYPES}, got {self.segment_type!r}")
 
 
 @dataclass
@@ -58,8 +78,12 @@ class PlanStep:
     reference_object: str | None = None
     relation: str | None = None
     arrays: dict[str, np.ndarray] = field(default_factory=dict, repr=False)
+    arm_roles: dict[str, ArmRole] = field(default_factory=dict)
+    """Empty unless the two hands act differently in the step (``moving_arm`` 'both'): then each arm's role."""
 
     def __post_init__(self) -> None:
+        if self.arm_roles and (self.moving_arm != "both" or set(self.arm_roles) != {"left", "right"}):
+            raise ValueError(f"arm_roles need moving_arm 'both' and one role per arm, got {sorted(self.arm_roles)}")
         if self.segment_type not in SEGMENT_TYPES:
             raise ValueError(f"segment_type must be one of {SEGMENT_TYPES}, got {self.segment_type!r}")
         if self.moving_arm not in ARMS:
@@ -71,9 +95,17 @@ class PlanStep:
     def n_frames(self) -> int:
         return self.end_frame - self.start_frame + 1
 
+    def role(self, side: str) -> ArmRole:
+        """What arm ``side`` does in this step: its own role where the hands differ, else the step's."""
+        return self.arm_roles.get(side) or ArmRole(
+            self.segment_type, self.target_object, self.reference_object, self.relation
+        )
+
     def summary(self) -> dict[str, Any]:
         d = asdict(self)
         d.pop("arrays")
+        if not self.arm_roles:
+            d.pop("arm_roles")
         return d
 
 
@@ -166,10 +198,12 @@ def load_plan(plan_dir: str | Path) -> Plan:
                 **{k: s[k] for k in ("start_frame", "end_frame", "segment_type", "moving_arm", "target_object")},
                 reference_object=s.get("reference_object"),
                 relation=s.get("relation"),
+                arm_roles={side: ArmRole(**r) for side, r in (s.get("arm_roles") or {}).items()},
             )
         except (KeyError, TypeError, ValueError, AttributeError) as e:
             raise PlanError(f"{pj}: steps[{i}] is malformed: {e!r}") from e
-        step.arrays = {k: arrays.pop(f"step{i}_{k}") for k in STEP_ARRAYS if f"step{i}_{k}" in arrays}
+        names = list(STEP_ARRAYS) + [f"{side}_{k}" for side in step.arm_roles for k in ROLE_ARRAYS]
+        step.arrays = {k: arrays.pop(f"step{i}_{k}") for k in names if f"step{i}_{k}" in arrays}
         _check_step_arrays(step, i, npz)
         steps.append(step)
     return Plan(steps=steps, demo=demo, objects=objects, info=doc.get("info", {}), arrays=arrays)
@@ -218,9 +252,14 @@ def _check_step_arrays(step: PlanStep, i: int, npz: Path) -> None:
     }
     if step.reference_object:
         need["reference_cloud_start"] = (-1, 3)
+    for side, role in step.arm_roles.items():
+        need[f"{side}_target_cloud_start"] = need[f"{side}_target_cloud_end"] = (-1, 3)
+        if role.reference_object:
+            need[f"{side}_reference_cloud_start"] = (-1, 3)
     for k in ("target_static_start", "reference_static_start", "reference_cloud_end"):
-        if k in step.arrays:
-            need.setdefault(k, (-1, 3))
+        for key in [k] + [f"{side}_{k}" for side in step.arm_roles]:
+            if key in step.arrays:
+                need.setdefault(key, (-1, 3))
     for k, shape in need.items():
         if k not in step.arrays:
             raise PlanError(
@@ -258,8 +297,12 @@ def mirror_plan(plan: Plan) -> Plan:
             s.target_object,
             s.reference_object,
             s.relation,
+            arm_roles={arm_swap[side]: r for side, r in s.arm_roles.items()},
         )
         for k, v in s.arrays.items():
+            side = k.split("_", 1)[0]
+            if side in ("left", "right"):  # an arm's clouds go with its role to the other arm
+                k = f"{arm_swap[side]}_{k.split('_', 1)[1]}"
             v = np.asarray(v, dtype=np.float64)
             if k == "joints_T_world":
                 v = v[:, swap].copy()

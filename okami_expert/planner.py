@@ -38,7 +38,7 @@ from okami_expert import human_motion, temporal
 from okami_expert.appearance import Appearance, describe
 from okami_expert.identify import Evidence, MotionObjectIdentifier, ObjectIdentifier
 from okami_expert.object_clouds import DemoClouds
-from okami_expert.plan import Plan, PlanStep
+from okami_expert.plan import ArmRole, Plan, PlanStep
 from okami_expert.relations import relation
 from okami_expert.scene_segmentation import NoTable, TablePlane, fit_table_plane, trim_mask
 from okami_expert.tracking import LucasKanadeTracker, PointTracker, keypoint_speeds_m_s
@@ -113,6 +113,13 @@ class _RawStep:
     target: str | None
     reference: str | None
     movers: list[str]
+    arm: str | None = None  # set where the two-hand timeline decided it (else: from the hands' speeds)
+    roles: dict[str, _RawStep] | None = None  # each hand's own step, where the two act differently
+
+
+TWO_HAND_MIN_TRAVEL_M: float = 0.03
+"""How far a hand must get in a piece of a two-hand demo to count as moving in it (its keypoints' centroid,
+piece start to end)."""
 
 
 @dataclass
@@ -196,6 +203,9 @@ class Planner:
         )
         steps_raw = self._group(pieces, clouds, list(candidates))
         steps_raw = self._start_with_stroke(steps_raw, motion.hand_speed, motion.hand_pos, valleys, motion.rest_m_s)
+        per_hand = self._per_hand_steps(cuts, valleys, motion, obj_speed, obj_names, clouds, list(candidates), T)
+        if all(any(st.segment == "manipulation" for st in steps) for steps, _ in per_hand.values()):
+            steps_raw = self._two_hand_timeline(per_hand, motion, fps)  # each hand manipulates something
         lap("labelling")
 
         evidence = Evidence(
@@ -209,7 +219,7 @@ class Planner:
         )
         cloud_frames: list[dict[str, int]] = []
         steps = [self._plan_step(s, evidence, clouds, motion, cloud_frames) for s in steps_raw]
-        moved = {n for s in steps_raw for n in s.movers}
+        moved = {n for s in steps_raw for r in [s, *(s.roles or {}).values()] for n in r.movers}
         refs = {s.reference_object for s in steps if s.reference_object}
         relevant = self.identifier.task_relevant(evidence, sorted(moved), sorted(refs))
         if not steps or not relevant:
@@ -314,40 +324,145 @@ class Planner:
     ) -> PlanStep:
         """A labelled piece of the demo as a plan step: its arm, target and reference (the identifier's
         say for manipulations), relation, clouds and the human motion over it; appends to ``cloud_frames``
-        the frames its start clouds come from."""
-        arm = _moving_arm(motion.hand_speed[s.start : s.end + 1], self.cfg.hand_moving_m_s)
-        target, ref = s.target, s.reference
+        the frames its start clouds come from. A two-hand step's roles get theirs too, each arm's clouds
+        under its name."""
+        arm = s.arm or _moving_arm(motion.hand_speed[s.start : s.end + 1], self.cfg.hand_moving_m_s)
+        target, ref, rel, arrays, frames = self._role(s, s.start, s.end, evidence, clouds)
+        step = PlanStep(s.start, s.end, s.segment, arm, target, ref, rel)
+        step.arrays = {
+            **arrays,
+            "joints_T_world": motion.joints[s.start : s.end + 1].astype(np.float32),
+            "hand_keypoints": motion.keypoints[s.start : s.end + 1].astype(np.float32),
+        }
+        for side, r in (s.roles or {}).items():
+            r_target, r_ref, r_rel, r_arrays, r_frames = self._role(r, s.start, s.end, evidence, clouds)
+            step.arm_roles[side] = ArmRole(r.segment, r_target, r_ref, r_rel)
+            step.arrays.update({f"{side}_{k}": v for k, v in r_arrays.items()})
+            frames.update({f"{side}_{k}": v for k, v in r_frames.items()})
+        cloud_frames.append(frames)
+        return step
+
+    def _role(
+        self, r: _RawStep, start: int, end: int, evidence: Evidence, clouds: DemoClouds
+    ) -> tuple[str, str | None, str | None, dict[str, np.ndarray], dict[str, int]]:
+        """Target, reference (the identifier names them for a manipulation over ``r``'s own frames), relation
+        at ``end``, and the target's and reference's clouds at ``start`` and ``end`` (with the frames the
+        start clouds come from) of what a hand does in frames ``start``…``end``."""
+        target, ref = r.target, r.reference
         assert target is not None, "grouping gives every step a target"
-        if s.segment == "manipulation":
-            target = self.identifier.target(evidence, s.start, s.end, s.movers) or target
-            ref = self.identifier.reference(evidence, s.start, s.end, target, ref)
+        if r.segment == "manipulation":
+            target = self.identifier.target(evidence, r.start, r.end, r.movers) or target
+            ref = self.identifier.reference(evidence, r.start, r.end, target, ref)
         rel = None
         if ref is not None:
-            contact = relation(clouds.get(target, s.end), clouds.get(ref, s.end)).contact
+            contact = relation(clouds.get(target, end), clouds.get(ref, end)).contact
             rel = "contact" if contact else "non-contact"
         none = np.zeros((0, 3))
-        step = PlanStep(s.start, s.end, s.segment, arm, target, ref, rel)
-        # the step's start clouds from the fullest view of each object in its place then (a hand or arm
-        # in front of it at the cut, or its mask cut short there, leaves the robot too little to register)
-        t_target = clouds.fullest_view(target, s.start)
-        t_ref = clouds.fullest_view(ref, s.start) if ref else s.start
-        cloud_frames.append({"target": t_target, **({"reference": t_ref} if ref else {})})
-        step.arrays = {
+        # the start clouds from the fullest view of each object in its place then (a hand or arm in front of
+        # it at the cut, or its mask cut short there, leaves the robot too little to register)
+        t_target = clouds.fullest_view(target, start)
+        t_ref = clouds.fullest_view(ref, start) if ref else start
+        arrays = {
             "target_cloud_start": clouds.get(target, t_target).astype(np.float32),
-            "target_cloud_end": clouds.get(target, s.end).astype(np.float32),
+            "target_cloud_end": clouds.get(target, end).astype(np.float32),
             "reference_cloud_start": (clouds.get(ref, t_ref) if ref else none).astype(np.float32),
-            "reference_cloud_end": (clouds.get(ref, s.end) if ref else none).astype(np.float32),
+            "reference_cloud_end": (clouds.get(ref, end) if ref else none).astype(np.float32),
             "target_static_start": clouds.static_part(target, t_target, min_share=STATIC_MIN_SHARE).astype(np.float32),
             "reference_static_start": (
                 clouds.static_part(ref, t_ref, min_share=STATIC_MIN_SHARE) if ref else none
             ).astype(np.float32),
-            "joints_T_world": motion.joints[s.start : s.end + 1].astype(np.float32),
-            "hand_keypoints": motion.keypoints[s.start : s.end + 1].astype(np.float32),
         }
-        return step
+        return target, ref, rel, arrays, {"target": t_target, **({"reference": t_ref} if ref else {})}
+
+    # --- two hands --------------------------------------------------------------------------------
+    def _per_hand_steps(
+        self, cuts, valleys, motion: _Motion, obj_speed: np.ndarray, obj_names, clouds, candidates: list[str], T
+    ) -> dict[str, tuple[list[_RawStep], list[int]]]:
+        """Each hand's own steps (with the keyframes they were cut at): the demo's keyframes labelled and
+        grouped from that hand's motion alone, an object that moved counted as that hand's only when it is
+        nearer to it than the other hand."""
+        out = {}
+        for h, side in enumerate(skeleton.HANDS):
+            sub = _Motion(
+                motion.joints,
+                motion.keypoints[:, h : h + 1],
+                motion.hand_pos[:, h : h + 1],
+                motion.hand_speed[:, h : h + 1],
+                motion.rest_m_s,
+                motion.jitter_m,
+                0,
+            )
+            other = motion.keypoints[:, 1 - h : 2 - h]
+            pieces = self._label(
+                cuts, T, sub.hand_speed, obj_speed, obj_names, clouds, motion.rest_m_s, sub.keypoints, other
+            )
+            steps = self._group(pieces, clouds, candidates)
+            out[side] = (
+                self._start_with_stroke(steps, sub.hand_speed, sub.hand_pos, valleys, motion.rest_m_s),
+                list(cuts),
+            )
+        return out
+
+    def _two_hand_timeline(
+        self, per_hand: dict[str, tuple[list[_RawStep], list[int]]], motion: _Motion, fps: float
+    ) -> list[_RawStep]:
+        """One timeline from the two hands' steps: cut wherever either hand's step changes or either hand's
+        keyframes fall (a hand that opens a bag and then holds it still); in each piece the
+        hands that move (faster than a free piece's threshold, and ``TWO_HAND_MIN_TRAVEL_M`` from where they
+        were: a noisy track's jitter is not a motion) are its arms, and where both move while doing
+        different things each keeps its own role. Pieces where neither moves, or shorter than PELT's minimum,
+        join the piece before (the first, the piece after)."""
+        cfg = self.cfg
+        moving_m_s = max(cfg.hand_moving_m_s, 2 * motion.rest_m_s)
+        T = motion.hand_speed.shape[0]
+        starts = {st.start for steps, _ in per_hand.values() for st in steps}
+        bounds = sorted(starts | {c for _, cuts in per_hand.values() for c in cuts} | {0}) + [T]
+        pieces: list[tuple[int, int, dict[str, _RawStep], tuple[str, ...]]] = []
+        for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+            roles = {side: next(st for st in per_hand[side][0] if st.start <= a <= st.end) for side in skeleton.HANDS}
+            speed = motion.hand_speed[a:b].mean(axis=0)
+            moved = np.linalg.norm(motion.hand_pos[b - 1] - motion.hand_pos[a], axis=-1)
+            active = tuple(
+                side
+                for h, side in enumerate(skeleton.HANDS)
+                if speed[h] > moving_m_s and moved[h] > TWO_HAND_MIN_TRAVEL_M
+            )
+            same = pieces and pieces[-1][2] == roles and pieces[-1][3] == active
+            if pieces and (same or not active or b - a < max(2, int(round(cfg.min_segment_s * fps)))):
+                pa, _, proles, pactive = pieces[-1]
+                pieces[-1] = (pa, b - 1, proles, pactive or active)
+            else:
+                pieces.append((a, b - 1, roles, active))
+        first_short = pieces[0][1] - pieces[0][0] + 1 < max(2, int(round(cfg.min_segment_s * fps)))
+        if len(pieces) > 1 and (first_short or not pieces[0][3]):  # the first piece: still, or too short
+            _, e1, roles1, active1 = pieces[1]
+            pieces[:2] = [(0, e1, roles1, active1)]
+        rank = {"manipulation": 0, "release": 1, "reach": 2}
+        out = []
+        for a, e, roles, active in pieces:
+            arms = active or tuple(skeleton.HANDS)
+            lead = min(arms, key=lambda side: (rank[roles[side].segment], skeleton.HANDS.index(side)))
+            r = roles[lead]
+            both = len(arms) == 2
+            differ = both and len({(x.segment, x.target, x.reference) for x in roles.values()}) == 2
+            out.append(
+                _RawStep(
+                    a,
+                    e,
+                    r.segment,
+                    r.target,
+                    r.reference,
+                    r.movers,
+                    arm="both" if both else lead,
+                    roles=dict(roles) if differ else None,
+                )
+            )
+        return out
 
     # --- labelling --------------------------------------------------------------------------------
-    def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds, rest, kps) -> list[_Piece]:
+    def _label(self, cuts, T, hand_speed, obj_speed, obj_names, clouds, rest, kps, other_kps=None) -> list[_Piece]:
+        """Label the pieces between ``cuts``; with ``other_kps`` (the other hand's keypoints) an object that
+        moved counts only where it is nearer to these hands' keypoints than to the other's."""
         cfg = self.cfg
         bounds = [0] + list(cuts) + [T]
         pieces = []
@@ -363,7 +478,8 @@ class Planner:
                     np.isnan(share) and obj_speed[a:b, k].mean() > cfg.hand_moving_m_s
                 )
                 if moved and self._in_hand(n, a, e, clouds, kps):
-                    movers.append(n)
+                    if other_kps is None or self._nearer(n, a, e, clouds, kps, other_kps):
+                        movers.append(n)
             if movers:
                 cols = [obj_names.index(n) for n in movers]
                 target = movers[int(np.argmax(obj_speed[a:b, cols].mean(axis=0)))]
@@ -397,6 +513,18 @@ class Planner:
             if len(pts) and cKDTree(pts).query(kps[t].reshape(-1, 3), k=1)[0].min() < self.cfg.hand_contact_m:
                 near += 1
         return near >= max(1, int(np.ceil(self.cfg.in_hand_share * len(frames))))
+
+    def _nearer(self, name: str, a: int, e: int, clouds, kps: np.ndarray, other_kps: np.ndarray, n: int = 6) -> bool:
+        """Is ``name`` nearer to the ``kps`` hand than to the ``other_kps`` one over frames a…e (mean of each
+        hand's closest keypoint distance, over frames that see it)?"""
+        mine, theirs = [], []
+        for t in np.unique(np.linspace(a, e, n).round().astype(int)):
+            pts = clouds.get(name, int(t), clean=False)
+            if len(pts):
+                tree = cKDTree(pts)
+                mine.append(tree.query(kps[t].reshape(-1, 3), k=1)[0].min())
+                theirs.append(tree.query(other_kps[t].reshape(-1, 3), k=1)[0].min())
+        return bool(mine) and float(np.mean(mine)) <= float(np.mean(theirs))
 
     def _end_relation(self, target, start, end, clouds, obj_names) -> str | None:
         """The object the target is related to (contact, over or inside) at ``end`` and was not at ``start``:

@@ -148,3 +148,20 @@ def _reshape(key, shape):
 def test_a_plan_missing_or_misshaping_an_array_is_refused_at_load(tmp_path, edit_arrays, match):
     with pytest.raises(PlanError, match=match):
         load_plan(_broken(tmp_path, edit_arrays=edit_arrays))
+
+
+def test_arm_roles_need_both_arms():
+    from okami_expert.plan import ArmRole, PlanStep
+
+    reach = ArmRole("reach", "chips")
+    with pytest.raises(ValueError, match="arm_roles need moving_arm 'both'"):
+        PlanStep(0, 5, "manipulation", "left", "bag", arm_roles={"left": reach, "right": reach})
+    with pytest.raises(ValueError, match="one role per arm"):
+        PlanStep(0, 5, "manipulation", "both", "bag", arm_roles={"right": reach})
+    with pytest.raises(ValueError, match="segment_type"):
+        ArmRole("wave", "bag")
+    s = PlanStep(
+        0, 5, "manipulation", "both", "bag", arm_roles={"left": ArmRole("manipulation", "bag"), "right": reach}
+    )
+    assert s.role("right") == reach and s.role("left").target_object == "bag"
+    assert "arm_roles" not in PlanStep(0, 5, "reach", "left", "bag").summary()  # one-arm plans read as before

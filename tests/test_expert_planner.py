@@ -222,3 +222,44 @@ def test_the_plan_records_how_each_object_looks(plans):
     bottle = Appearance.from_json(plan.objects["bottle"]["appearance"])
     assert 0.03 < bowl.height_m < 0.07 and bowl.width_m > 0.1, "a wide, low bowl"
     assert bottle.height_m > 0.09 and bottle.width_m < 0.07, "a tall, narrow bottle"
+
+
+@pytest.mark.parametrize("noise", [0.0, 1.0])
+def test_a_two_hand_demo_gives_each_hand_its_role(record_demo, tmp_path, noise):
+    """Bagging: one hand opens the bag while the other reaches for the chips (the same frames), then holds it
+    while the other carries the chips in. The plan has one step with both arms, each with its own role and
+    clouds, and one-arm steps around it; the holding arm's steps frame the other's."""
+    path = record_demo("bagging", 1, 0, noise=noise, mask_noise=noise)
+    plan = Planner().plan_file(path)
+    got = [(s.segment_type, s.moving_arm, s.target_object, s.reference_object) for s in plan.steps]
+    assert got == [
+        ("reach", "left", "bag", None),
+        ("manipulation", "both", "bag", None),
+        ("reach", "right", "chips", None),
+        ("manipulation", "right", "chips", "bag"),
+        ("release", "right", "chips", None),
+        ("release", "left", "bag", None),
+    ], got
+    both = plan.steps[1]
+    assert {k: (r.segment_type, r.target_object) for k, r in both.arm_roles.items()} == {
+        "left": ("manipulation", "bag"),
+        "right": ("reach", "chips"),
+    }
+    assert len(both.arrays["right_target_cloud_start"]) > 20 and len(both.arrays["left_target_cloud_start"]) > 100
+    # the two-hand step is where the demo had both hands at once
+    truth = [s for s in read_ground_truth(path)["steps"] if s["kind"] == "push"][0]
+    overlap = min(both.end_frame, truth["end_frame"]) - max(both.start_frame, truth["start_frame"])
+    assert overlap > 0.7 * (truth["end_frame"] - truth["start_frame"])
+    # the roles and their clouds survive saving, and mirroring swaps them
+    back = load_plan(save_plan(plan, tmp_path / "plan"))
+    assert [s.summary() for s in back.steps] == [s.summary() for s in plan.steps]
+    np.testing.assert_array_equal(
+        back.steps[1].arrays["right_target_cloud_start"], both.arrays["right_target_cloud_start"]
+    )
+    from okami_expert.plan import mirror_plan
+
+    m = mirror_plan(plan).steps[1]
+    assert m.arm_roles["right"].target_object == "bag" and m.arm_roles["left"].target_object == "chips"
+    np.testing.assert_allclose(
+        m.arrays["left_target_cloud_start"][:, 1], -both.arrays["right_target_cloud_start"][:, 1], atol=1e-6
+    )
