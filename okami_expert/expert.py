@@ -63,7 +63,7 @@ from okami_expert.hand_retarget import (
 from okami_expert.kinematics import ArmKinematics, distal_in_palm
 from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
-from okami_expert.plan import Plan, PlanStep, mirror_plan
+from okami_expert.plan import ROLE_ARRAYS, Plan, PlanStep, mirror_plan
 from okami_expert.registration import footprint_centre, least_turn_across, long_axis, vertical_axis
 from okami_expert.retarget import human_arm_targets
 from okami_expert.scene_segmentation import ObjectSegmenter
@@ -439,24 +439,26 @@ class OkamiExpert:
         if not self.strategy.checks_later_reach:
             return None
         for i in range(1, len(self.plan.steps)):
-            step = self.plan.steps[i]
-            sides = SIDES if step.moving_arm == "both" else (step.moving_arm,)
-            KP = step.arrays["hand_keypoints"].astype(np.float64)
-            if _starts_closed(KP, sides[0], self.open_closures[sides[0]]):
-                break  # from here on the hand holds something: its ends follow the grasp, not known yet
-            name, role, cloud = self._anchor(step)
-            try:
-                parts = hinged_parts(step, role) if name in self.hinges else None
-                T_delta = self._delta(name, cloud, reuse=True, parts=parts, at_step=i)
-            except NotVisible:
-                return None
-            demo_ends = {
-                s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"]) for s in sides
-            }
-            ends = {s: self._on_object(i, name, demo_ends[s], T_delta)[-1] for s in sides}
-            miss = self._end_miss(ends, sides, (self.ik.q_ready, self.q_cmd))
-            if miss > UNREACHABLE_M:
-                return i, f"step {i}: the {'/'.join(sides)} palm would miss its warped end pose by {miss:.3f} m"
+            whole = self.plan.steps[i]
+            for step in [role_step(whole, s) for s in SIDES] if whole.arm_roles else [whole]:
+                sides = SIDES if step.moving_arm == "both" else (step.moving_arm,)
+                KP = step.arrays["hand_keypoints"].astype(np.float64)
+                if _starts_closed(KP, sides[0], self.open_closures[sides[0]]):
+                    return None  # from here on the hand holds something: its ends follow the grasp, not known yet
+                name, role, cloud = self._anchor(step)
+                try:
+                    parts = hinged_parts(step, role) if name in self.hinges else None
+                    T_delta = self._delta(name, cloud, reuse=True, parts=parts, at_step=i)
+                except NotVisible:
+                    return None
+                demo_ends = {
+                    s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"])
+                    for s in sides
+                }
+                ends = {s: self._on_object(i, name, demo_ends[s], T_delta)[-1] for s in sides}
+                miss = self._end_miss(ends, sides, (self.ik.q_ready, self.q_cmd))
+                if miss > UNREACHABLE_M:
+                    return i, f"step {i}: the {'/'.join(sides)} palm would miss its warped end pose by {miss:.3f} m"
         return None
 
     def _demo_palm(self, kps: np.ndarray, side: str, target_cloud_m: np.ndarray | None = None) -> np.ndarray:
@@ -680,8 +682,13 @@ class OkamiExpert:
             return step.reference_object, "reference", localisation_cloud(step, "reference")
         return step.target_object, "target", localisation_cloud(step, "target")
 
-    def _begin(self, i: int) -> _StepRun:
-        step = self.plan.steps[i]
+    def _begin(self, i: int, step: PlanStep | None = None) -> _StepRun:
+        """Plan step ``i`` (or ``step``, a view of it) prepared for the control loop: each moving arm's
+        warped palm path, its posture and the hands' closures at the control rate. A step whose two hands
+        act differently runs each arm's role as its own step and plays the two at once."""
+        step = self.plan.steps[i] if step is None else step
+        if step.arm_roles:
+            return _together([self._begin(i, role_step(step, s)) for s in SIDES])
         sides = SIDES if step.moving_arm == "both" else (step.moving_arm,)
         J, KP = step.arrays["joints_T_world"].astype(np.float64), step.arrays["hand_keypoints"].astype(np.float64)
         n = J.shape[0]
@@ -782,7 +789,8 @@ class OkamiExpert:
         )
         warped = {s: _resample_poses(warped[s], at) for s in sides}
         if letting_go:
-            self.grasp_G.clear()
+            for s in sides:
+                self.grasp_G.pop(s, None)
         return _StepRun(
             i,
             sides,
@@ -793,6 +801,49 @@ class OkamiExpert:
             warp,
             open_per_step=self.release_open_per_step if letting_go else 1.0,
         )
+
+
+ARM_SLICES: dict[str, slice] = {"right": slice(0, 7), "left": slice(7, 14)}
+"""Each arm's joints in the expert's 14-joint arm vector (and the action's first 14)."""
+
+
+def role_step(step: PlanStep, side: str) -> PlanStep:
+    """Plan step ``step`` as arm ``side`` does it where the two hands act differently (its role, its role's
+    clouds, the step's frames and human motion); ``step`` itself where they do not."""
+    if not step.arm_roles:
+        return step
+    r = step.arm_roles[side]
+    view = PlanStep(
+        step.start_frame, step.end_frame, r.segment_type, side, r.target_object, r.reference_object, r.relation
+    )
+    view.arrays = {k: step.arrays[f"{side}_{k}"] for k in ROLE_ARRAYS if f"{side}_{k}" in step.arrays}
+    view.arrays.update({k: step.arrays[k] for k in ("joints_T_world", "hand_keypoints")})
+    return view
+
+
+def _together(runs: list[_StepRun]) -> _StepRun:
+    """One-arm runs of the same plan step played at once: each arm's palm path, posture and hand closures
+    from its own run, the shorter run stretched to the longer's length; the anchor and warp of the first
+    (for the log); the gentler release rate."""
+    n = max(len(r.q_posture) for r in runs)
+    palm, q, closures = {}, np.zeros((n, 14)), np.zeros((n, 12))
+    for r in runs:
+        at = np.linspace(0.0, len(r.q_posture) - 1, n)
+        (side,) = r.sides
+        palm[side] = _resample_poses(r.palm[side], at)
+        q[:, ARM_SLICES[side]] = _resample(r.q_posture, at)[:, ARM_SLICES[side]]
+        h = gr1.HAND_CLOSURE_SLICES[side]
+        closures[:, h] = _resample(r.closures, at)[:, h]
+    return _StepRun(
+        runs[0].index,
+        tuple(SIDES),
+        palm,
+        q,
+        closures,
+        "+".join(r.anchor for r in runs),
+        "+".join(r.warp for r in runs),
+        open_per_step=min(r.open_per_step for r in runs),
+    )
 
 
 class _Unreachable(RuntimeError):

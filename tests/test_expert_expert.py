@@ -222,3 +222,67 @@ def test_a_hand_letting_go_of_the_toy_opens_gently_and_only_opens(plans):
             assert np.all(step >= -0.05 - 1e-5) and np.all(step <= 1e-5), step
     right = gr1.HAND_CLOSURE_SLICES["right"]
     assert hands[0][1][right].mean() - hands[-1][1][right].mean() > 0.2, "it opened"
+
+
+def test_a_two_hand_step_moves_both_arms_at_once_each_with_its_own_object(plans, bagging_env):
+    """Bagging: in the step where the person's left hand lifts the bag's handle while the right reaches over
+    the chips, the robot's two palms move at once, each warped with its own object; in the right hand's
+    steps after it the left hand stays closed on the handle (holding the mouth open)."""
+    from okami_envs import robot as gr1
+
+    plan = plans("bagging")
+    both = next(i for i, s in enumerate(plan.steps) if s.arm_roles)
+    expert = OkamiExpert(plan, bagging_env, localisation="ground-truth")
+    palms: list[dict[str, np.ndarray]] = []
+    anchors: set[str] = set()
+    held: list[float] = []
+
+    def record(t, obs, a, info):
+        r = expert.run
+        if r is None:
+            return
+        if r.index == both:
+            palms.append({s: expert.kin.pose(f"{s}_palm")[:3, 3].copy() for s in ("left", "right")})
+            anchors.add(r.anchor)
+        elif both < r.index <= both + 2:
+            held.append(float(a[14:][gr1.HAND_CLOSURE_SLICES["left"]][:4].mean()))
+
+    rollout(bagging_env, expert, 12, on_step=record)
+    assert anchors and all("bag" in x and "chips" in x for x in anchors), anchors
+    for s in ("left", "right"):
+        assert np.linalg.norm(palms[-1][s] - palms[0][s]) > 0.05, f"the {s} palm moves in the two-hand step"
+    assert len(held) > 20 and min(held) > 0.4, "the left hand keeps holding while the right works"
+
+
+def test_role_steps_and_runs_played_together():
+    from okami_expert.expert import _StepRun, _together, role_step
+    from okami_expert.plan import ArmRole, PlanStep
+
+    n = 4
+    step = PlanStep(
+        0,
+        n - 1,
+        "manipulation",
+        "both",
+        "bag",
+        arm_roles={"left": ArmRole("manipulation", "bag"), "right": ArmRole("reach", "chips")},
+    )
+    cloud = {side: np.full((5, 3), k, dtype=np.float32) for k, side in enumerate(("left", "right"))}
+    step.arrays = {"joints_T_world": np.zeros((n, 52, 4, 4)), "hand_keypoints": np.zeros((n, 2, 21, 3))}
+    for side in ("left", "right"):
+        step.arrays[f"{side}_target_cloud_start"] = step.arrays[f"{side}_target_cloud_end"] = cloud[side]
+    view = role_step(step, "right")
+    assert (view.segment_type, view.moving_arm, view.target_object, view.arm_roles) == ("reach", "right", "chips", {})
+    np.testing.assert_array_equal(view.arrays["target_cloud_start"], cloud["right"])
+    assert role_step(PlanStep(0, 1, "reach", "left", "bag"), "right").moving_arm == "left"
+
+    def run(side, m, value):
+        palm = {side: np.tile(np.eye(4), (m, 1, 1))}
+        palm[side][:, 0, 3] = np.linspace(0, 1, m)
+        return _StepRun(3, (side,), palm, np.full((m, 14), value), np.full((m, 12), value), side, "target")
+
+    r = _together([run("right", 3, 1.0), run("left", 5, 2.0)])
+    assert r.sides == ("right", "left") and len(r.q_posture) == 5 and r.index == 3
+    np.testing.assert_allclose(r.palm["right"][:, 0, 3], np.linspace(0, 1, 5))  # stretched to the longer run
+    assert np.all(r.q_posture[:, :7] == 1.0) and np.all(r.q_posture[:, 7:] == 2.0)
+    assert np.all(r.closures[:, :6] == 1.0) and np.all(r.closures[:, 6:] == 2.0)
