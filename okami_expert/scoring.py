@@ -15,23 +15,44 @@ from typing import Any
 
 from okami_expert.plan import Plan
 
+LEAD_RANK: dict[str, int] = {"manipulation": 0, "release": 1, "reach": 2}
+"""Which of two hands acting at once a step is named after (as the planner names it): the one manipulating,
+else the one letting go."""
+
 
 def true_steps(gt: dict[str, Any]) -> list[dict[str, Any]]:
-    """The ground-truth plan steps: consecutive subgoals merged by (segment, target, reference)."""
-    out: list[dict[str, Any]] = []
+    """The ground-truth plan steps: subgoals of the two hands over the same frames as one step (arm 'both',
+    named after the leading hand, ``arm_roles`` each hand's (segment, target, reference)), then consecutive
+    steps merged by (segment, target, reference, arm)."""
+    groups: list[list[dict[str, Any]]] = []
     for s in gt["steps"]:
-        key = (s["segment"], s["target"], s["reference"])
-        if out and (out[-1]["segment_type"], out[-1]["target_object"], out[-1]["reference_object"]) == key:
-            out[-1]["end_frame"] = s["end_frame"]
+        if groups and (groups[-1][0]["start_frame"], groups[-1][0]["end_frame"]) == (s["start_frame"], s["end_frame"]):
+            groups[-1].append(s)
+        else:
+            groups.append([s])
+    out: list[dict[str, Any]] = []
+    for g in groups:
+        lead = min(g, key=lambda s: LEAD_RANK[s["segment"]])
+        arm = "both" if len(g) > 1 else lead["side"]
+        key = (lead["segment"], lead["target"], lead["reference"], arm)
+        roles = {s["side"]: (s["segment"], s["target"], s["reference"]) for s in g} if len(g) > 1 else {}
+        last = out[-1] if out else None
+        if (
+            last
+            and (last["segment_type"], last["target_object"], last["reference_object"], last["moving_arm"]) == key
+            and not roles
+        ):
+            last["end_frame"] = g[0]["end_frame"]
         else:
             out.append(
                 {
                     "segment_type": key[0],
                     "target_object": key[1],
                     "reference_object": key[2],
-                    "start_frame": s["start_frame"],
-                    "end_frame": s["end_frame"],
-                    "moving_arm": s["side"],
+                    "start_frame": g[0]["start_frame"],
+                    "end_frame": g[0]["end_frame"],
+                    "moving_arm": arm,
+                    "arm_roles": roles,
                 }
             )
     return out
@@ -75,4 +96,7 @@ def score_plan(plan: Plan, gt: dict[str, Any], tolerance: int = 5) -> PlanScore:
             for f in ("segment_type", "target_object", "reference_object", "moving_arm"):
                 if getattr(p, f) != t[f]:
                     errors.append(f"step {k} {f}: {getattr(p, f)!r}, expected {t[f]!r}")
+            roles = {side: (r.segment_type, r.target_object, r.reference_object) for side, r in p.arm_roles.items()}
+            if t["arm_roles"] and roles != t["arm_roles"]:
+                errors.append(f"step {k} arm_roles: {roles}, expected {t['arm_roles']}")
     return PlanScore(len(tb), len(used_t), len(pk) - len(used_p), offsets, not errors, errors)
