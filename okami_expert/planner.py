@@ -13,7 +13,9 @@ The pipeline, each stage behind a small interface with an offline default:
    idle pieces join the step before, free pieces become the reach to the next manipulation or the
    release of the last one, and manipulation pieces of one target are grouped by the relation the
    target ends in (a piece ending unrelated leads into the next piece; pieces ending on the same
-   reference merge);
+   reference merge). A demo in which each hand manipulates something is labelled once per hand and cut
+   into one timeline of both hands' steps; a step where both move while doing different things keeps
+   each arm's role (:class:`~okami_expert.plan.ArmRole`);
 5. the :class:`~okami_expert.identify.ObjectIdentifier` names each step's target and reference
    (offline: fastest keypoints; closest related object by geometry) and the task-relevant objects;
 6. point clouds of target and reference at each step's start and end, and the cleaned human motion
