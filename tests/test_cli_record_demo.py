@@ -25,7 +25,7 @@ def test_record_cli_writes_demo_preview_and_contact_sheet(tmp_path, capsys, monk
 @pytest.mark.parametrize(
     ("args", "match"),
     [
-        (["--task", "cook"], "unknown task 'cook'; valid: ['drawer', 'laptop', 'salt', 'snacks', 'toy']"),
+        (["--task", "cook"], "unknown task 'cook'; valid: ['bagging', 'drawer', 'laptop', 'salt', 'snacks', 'toy']"),
         (["--task", "drawer", "--demonstrator", "7"], "unknown demonstrator 7; valid: [1, 2, 3]"),
         (["--task", "drawer", "--distractors", "9", "--out", "x.hdf5"], "--distractors 9 must be in [0, 8]"),
     ],
