@@ -21,7 +21,7 @@ import numpy as np
 from okami_envs import objects
 from okami_envs.geometry import across_body, hand_frame, rotation_about
 from okami_envs.robot import side_of
-from okami_envs.tasks.base import DemoSceneView, Placement, Task
+from okami_envs.tasks.base import DemoSceneView, Placement, Task, robot_body_ids, touching
 from okami_envs.tasks.subgoals import Subgoal
 
 IN_BAG_SHARE: float = 0.5
@@ -46,8 +46,6 @@ snack bag)."""
 HANDLE_MAX_SKEW_RAD: float = np.deg2rad(35.0)
 """How far from square across the handle's bar a hand taking it may point its fingers: a power grasp round
 a bar holds it obliquely too, and square across it the hand on the bag's side twists its wrist in."""
-ROBOT_BODY_PREFIXES: tuple[str, ...] = ("robot0_", "gripper0_")
-"""Name prefixes of robosuite's robot and hand bodies: chips they touch are held."""
 
 
 @dataclass(frozen=True)
@@ -146,9 +144,7 @@ class BaggingTask(Task):
         self._handle_qpos = int(model.jnt_qposadr[j])
         self._handle_dof = int(model.jnt_dofadr[j])
         self._footprint_chips = objects.snack_bag_footprint(self.params.chips, N_FOOTPRINT_POINTS)
-        self._robot_bodies = np.array(
-            [b for b in range(model.nbody) if model.body(b).name.startswith(ROBOT_BODY_PREFIXES)], dtype=int
-        )
+        self._robot_bodies = robot_body_ids(model)
 
     def reset(self, model: mujoco.MjModel, data: mujoco.MjData, rng: np.random.Generator) -> None:
         data.qpos[self._hinge_qpos] = data.qpos[self._handle_qpos] = 0.0
@@ -202,27 +198,14 @@ class BaggingTask(Task):
     def in_bag_share(self, data: mujoco.MjData) -> float:
         return float(np.mean(self.in_bag(data, self.footprint(data))))
 
-    def _touching(self, data: mujoco.MjData) -> tuple[bool, bool]:
-        """Whether the chip bag touches (the shopping bag, the robot) in the current contacts."""
-        bodies = self.model.geom_bodyid
-        on_bag = held = False
-        for c in data.contact[: data.ncon]:
-            b1, b2 = int(bodies[c.geom1]), int(bodies[c.geom2])
-            if self._chips not in (b1, b2):
-                continue
-            other = b2 if b1 == self._chips else b1
-            on_bag |= other == self._bag
-            held |= bool(np.isin(other, self._robot_bodies))
-        return on_bag, held
-
     def chips_held(self, data: mujoco.MjData) -> bool:
         """Whether the chip bag touches any part of the robot now."""
-        return self._touching(data)[1]
+        return touching(self.model, data, self._chips, self._bag, self._robot_bodies)[1]
 
     def success(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
         if self.in_bag_share(data) <= IN_BAG_SHARE:
             return False
-        on_bag, held = self._touching(data)
+        on_bag, held = touching(self.model, data, self._chips, self._bag, self._robot_bodies)
         return on_bag and not held
 
     def metrics(self, model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:

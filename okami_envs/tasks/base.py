@@ -18,6 +18,30 @@ import numpy as np
 from okami_envs.robot import side_of
 from okami_envs.tasks.subgoals import Subgoal
 
+ROBOT_BODY_PREFIXES: tuple[str, ...] = ("robot0_", "gripper0_")
+"""Name prefixes of robosuite's robot and hand bodies: an object they touch is held, not resting."""
+
+
+def robot_body_ids(model: mujoco.MjModel) -> np.ndarray:
+    """Ids of the robot's and hands' bodies (:data:`ROBOT_BODY_PREFIXES`)."""
+    return np.array([b for b in range(model.nbody) if model.body(b).name.startswith(ROBOT_BODY_PREFIXES)], dtype=int)
+
+
+def touching(
+    model: mujoco.MjModel, data: mujoco.MjData, body: int, support: int, robot_bodies: np.ndarray
+) -> tuple[bool, bool]:
+    """Whether body ``body`` touches (body ``support``, any of ``robot_bodies``) in the current contacts."""
+    bodies = model.geom_bodyid
+    on_support = held = False
+    for c in data.contact[: data.ncon]:
+        b1, b2 = int(bodies[c.geom1]), int(bodies[c.geom2])
+        if body not in (b1, b2):
+            continue
+        other = b2 if b1 == body else b1
+        on_support |= other == support
+        held |= bool(np.isin(other, robot_bodies))
+    return on_support, held
+
 
 @dataclass(frozen=True)
 class Placement:

@@ -19,7 +19,7 @@ import numpy as np
 from okami_envs import objects
 from okami_envs.geometry import across_body, hand_frame
 from okami_envs.robot import side_of
-from okami_envs.tasks.base import DemoSceneView, Placement, Task
+from okami_envs.tasks.base import DemoSceneView, Placement, Task, robot_body_ids, touching
 from okami_envs.tasks.subgoals import Subgoal
 
 ON_PLATE_SHARE: float = 0.5
@@ -29,8 +29,6 @@ PLACE_ABOVE_M: float = 0.015
 MAX_SKEW_RAD: float = np.deg2rad(10.0)
 """How far from square across the bag a hand taking it from above may point its fingers: a bag held 35°
 off square (the toy's allowance) is pushed away by the closing fingers."""
-ROBOT_BODY_PREFIXES: tuple[str, ...] = ("robot0_", "gripper0_")
-"""Name prefixes of robosuite's robot and hand bodies: a bag they touch is held, not resting."""
 
 
 @dataclass(frozen=True)
@@ -111,9 +109,7 @@ class SnacksTask(Task):
         self._plate = model.body("plate").id
         self._pillow = model.geom("snacks_pillow").id
         self._footprint_bag = objects.snack_bag_footprint(self.params.bag, N_FOOTPRINT_POINTS)
-        self._robot_bodies = np.array(
-            [b for b in range(model.nbody) if model.body(b).name.startswith(ROBOT_BODY_PREFIXES)], dtype=int
-        )
+        self._robot_bodies = robot_body_ids(model)
 
     # --- scoring ---
     def footprint(self, data: mujoco.MjData) -> np.ndarray:
@@ -129,21 +125,8 @@ class SnacksTask(Task):
         local = (self.footprint(data) - data.xpos[self._plate]) @ R
         return float(np.mean(np.hypot(local[:, 0], local[:, 1]) < self.params.plate.radius_m))
 
-    def _touching(self, data: mujoco.MjData) -> tuple[bool, bool]:
-        """Whether the bag touches (the plate, the robot) in the current contacts."""
-        bodies = self.model.geom_bodyid
-        on_plate = held = False
-        for c in data.contact[: data.ncon]:
-            b1, b2 = int(bodies[c.geom1]), int(bodies[c.geom2])
-            if self._bag not in (b1, b2):
-                continue
-            other = b2 if b1 == self._bag else b1
-            on_plate |= other == self._plate
-            held |= bool(np.isin(other, self._robot_bodies))
-        return on_plate, held
-
     def resting_on_plate(self, data: mujoco.MjData) -> bool:
-        on_plate, held = self._touching(data)
+        on_plate, held = touching(self.model, data, self._bag, self._plate, self._robot_bodies)
         return on_plate and not held
 
     def lowest_point_z(self, data: mujoco.MjData) -> float:
