@@ -391,46 +391,51 @@ class BasketSize:
     wall_m: float = 0.008
 
 
+def _open_box(
+    body: mujoco.MjsBody,
+    name: str,
+    depth_m: float,
+    width_m: float,
+    height_m: float,
+    wall_m: float,
+    rgba: Rgba,
+    rim_rgba: Rgba | None = None,
+) -> None:
+    """An open box's geoms on ``body``, its frame at the floor's centre: a floor and four walls (front/back
+    across its x ends, left/right along it), each wall followed by a visual rim band along its top when
+    ``rim_rgba`` is given."""
+    d, w, h, t = depth_m / 2, width_m / 2, height_m, wall_m
+    body.add_geom(name=f"{name}_floor", type=BOX, size=[d, w, t / 2], pos=[0, 0, t / 2], rgba=list(rgba))
+    walls = [  # side, half size, centre; the rim thickens the wall's thin axis
+        ("front", [t / 2, w], [d - t / 2, 0], 0),
+        ("back", [t / 2, w], [-(d - t / 2), 0], 0),
+        ("left", [d - t, t / 2], [0, w - t / 2], 1),
+        ("right", [d - t, t / 2], [0, -(w - t / 2)], 1),
+    ]
+    for side, half, (x, y), thin in walls:
+        body.add_geom(name=f"{name}_{side}", type=BOX, size=[*half, h / 2], pos=[x, y, h / 2], rgba=list(rgba))
+        if rim_rgba is not None:
+            rim = list(half)
+            rim[thin] += 0.002
+            body.add_geom(
+                name=f"{name}_{side}_rim",
+                type=BOX,
+                size=[*rim, 0.008],
+                pos=[x, y, h - 0.008],
+                rgba=list(rim_rgba),
+                contype=0,
+                conaffinity=0,
+                density=0.0,
+            )
+
+
 def add_basket(
     spec: mujoco.MjSpec, name: str, size: BasketSize, rgba: Rgba, rim_rgba: Rgba, mass_kg: float = 0.5
 ) -> mujoco.MjsBody:
     """An open rectangular basket on a free joint: a floor, four walls and a rim band along their tops."""
-    d, w, h, t = size.depth_m / 2, size.width_m / 2, size.height_m, size.wall_m
     body = spec.worldbody.add_body(name=name)
     body.add_freejoint(name=f"{name}_joint")
-    body.add_geom(name=f"{name}_floor", type=BOX, size=[d, w, t / 2], pos=[0, 0, t / 2], rgba=list(rgba))
-    for s, side in ((1, "front"), (-1, "back")):
-        body.add_geom(
-            name=f"{name}_{side}", type=BOX, size=[t / 2, w, h / 2], pos=[s * (d - t / 2), 0, h / 2], rgba=list(rgba)
-        )
-        body.add_geom(
-            name=f"{name}_{side}_rim",
-            type=BOX,
-            size=[t / 2 + 0.002, w, 0.008],
-            pos=[s * (d - t / 2), 0, h - 0.008],
-            rgba=list(rim_rgba),
-            contype=0,
-            conaffinity=0,
-            density=0.0,
-        )
-    for s, side in ((1, "left"), (-1, "right")):
-        body.add_geom(
-            name=f"{name}_{side}",
-            type=BOX,
-            size=[d - t, t / 2, h / 2],
-            pos=[0, s * (w - t / 2), h / 2],
-            rgba=list(rgba),
-        )
-        body.add_geom(
-            name=f"{name}_{side}_rim",
-            type=BOX,
-            size=[d - t, t / 2 + 0.002, 0.008],
-            pos=[0, s * (w - t / 2), h - 0.008],
-            rgba=list(rim_rgba),
-            contype=0,
-            conaffinity=0,
-            density=0.0,
-        )
+    _open_box(body, name, size.depth_m, size.width_m, size.height_m, size.wall_m, rgba, rim_rgba)
     _set_mass(body, mass_kg)
     return body
 
@@ -583,21 +588,9 @@ def add_shopping_bag(
     (``{name}_handle_hinge``, sprung square to the flap), so a hand lifting it need not turn as the flap
     swings. Sites: ``{name}_hinge`` on the flap's hinge axis (centre), ``{name}_handle_pivot`` on the
     handle's hinge axis (centre), ``{name}_handle`` at the bar's centre."""
-    d, w, h, t = size.depth_m / 2, size.width_m / 2, size.height_m, size.wall_m
+    d, w, h = size.depth_m / 2, size.width_m / 2, size.height_m
     body = spec.worldbody.add_body(name=name)
-    body.add_geom(name=f"{name}_floor", type=BOX, size=[d, w, t / 2], pos=[0, 0, t / 2], rgba=list(rgba))
-    for s, side in ((1, "front"), (-1, "back")):
-        body.add_geom(
-            name=f"{name}_{side}", type=BOX, size=[t / 2, w, h / 2], pos=[s * (d - t / 2), 0, h / 2], rgba=list(rgba)
-        )
-    for s, side in ((1, "left"), (-1, "right")):
-        body.add_geom(
-            name=f"{name}_{side}",
-            type=BOX,
-            size=[d - t, t / 2, h / 2],
-            pos=[0, s * (w - t / 2), h / 2],
-            rgba=list(rgba),
-        )
+    _open_box(body, name, size.depth_m, size.width_m, size.height_m, size.wall_m, rgba)
     body.add_site(name=f"{name}_hinge", pos=[-d, 0, h], size=[0.005, 0, 0], group=3)
     flap = body.add_body(name=f"{name}_flap", pos=[-d, 0, h])
     flap.add_joint(
