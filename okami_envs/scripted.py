@@ -431,17 +431,12 @@ def bagging_script(env, lift_m: float = 0.12) -> BimanualScript:
     lift = grasp + lift_m * up
     carry = drop + np.array([0.0, 0.0, max(lift[2] - drop[2], 0.0)])
     opening = 40
-    hold = WaypointScript(
-        hold_side,
-        [
-            Segment(hold_at(th0, 0.10), 30, OPEN),
-            Segment(hold_at(th0, 0.0), 20, OPEN),  # the thumb not yet across: it would land on the bar
-            Segment(hold_at(th0, 0.0), 8, POWER_PRESHAPE),
-            Segment(hold_at(th0, 0.0), 20, POWER_GRASP),
-            Segment({}, opening, POWER_GRASP, path=lambda s: hold_at((1 - s) * th0 + s * th1)),
-        ],
-    )
-    reach = [Segment({}, 78, OPEN), Segment(T_take(grasp + 0.12 * up), opening, POWER_PRESHAPE)]
+    take_handle = [
+        Segment(hold_at(th0, 0.10), 30, OPEN),
+        Segment(hold_at(th0, 0.0), 20, OPEN),  # the thumb not yet across: it would land on the bar
+        Segment(hold_at(th0, 0.0), 8, POWER_PRESHAPE),
+        Segment(hold_at(th0, 0.0), 20, POWER_GRASP),
+    ]
     carry_segments = [
         Segment(T_take(grasp + 0.03 * up), 15, POWER_PRESHAPE),
         Segment(T_take(grasp), 15, POWER_PRESHAPE),
@@ -452,14 +447,21 @@ def bagging_script(env, lift_m: float = 0.12) -> BimanualScript:
         Segment(T_drop(drop), 12, POWER_PRESHAPE),
         Segment(T_drop(drop + 0.12 * up), 20, OPEN),
     ]
-    carry_script = WaypointScript(carry_side, reach + carry_segments)
-    wait = sum(sg.steps for sg in carry_segments)
-    hold.segments += [
-        Segment({}, wait, POWER_GRASP),
-        Segment({}, 12, OPEN),
-        Segment(let_go, 20, OPEN),
-    ]
-    carry_script.segments.append(Segment({}, 32, OPEN))
+    let_go_segments = [Segment({}, 12, OPEN), Segment(let_go, 20, OPEN)]
+    steps = lambda segments: sum(sg.steps for sg in segments)  # noqa: E731
+    hold = WaypointScript(
+        hold_side,
+        take_handle
+        + [Segment({}, opening, POWER_GRASP, path=lambda s: hold_at((1 - s) * th0 + s * th1))]
+        + [Segment({}, steps(carry_segments), POWER_GRASP)]  # holding the mouth open while the chips go in
+        + let_go_segments,
+    )
+    carry_script = WaypointScript(
+        carry_side,
+        [Segment({}, steps(take_handle), OPEN), Segment(T_take(grasp + 0.12 * up), opening, POWER_PRESHAPE)]
+        + carry_segments
+        + [Segment({}, steps(let_go_segments), OPEN)],
+    )
     scripts = {hold_side: hold, carry_side: carry_script}
     return BimanualScript(scripts["right"], scripts["left"])
 
