@@ -206,8 +206,8 @@ class Planner:
         steps_raw = self._group(pieces, clouds, list(candidates))
         steps_raw = self._start_with_stroke(steps_raw, motion.hand_speed, motion.hand_pos, valleys, motion.rest_m_s)
         per_hand = self._per_hand_steps(cuts, valleys, motion, obj_speed, obj_names, clouds, list(candidates), T)
-        if all(any(st.segment == "manipulation" for st in steps) for steps, _ in per_hand.values()):
-            steps_raw = self._two_hand_timeline(per_hand, motion, fps)  # each hand manipulates something
+        if all(any(st.segment == "manipulation" for st in steps) for steps in per_hand.values()):
+            steps_raw = self._two_hand_timeline(per_hand, cuts, motion, fps)  # each hand manipulates something
         lap("labelling")
 
         evidence = Evidence(
@@ -379,10 +379,9 @@ class Planner:
     # --- two hands --------------------------------------------------------------------------------
     def _per_hand_steps(
         self, cuts, valleys, motion: _Motion, obj_speed: np.ndarray, obj_names, clouds, candidates: list[str], T
-    ) -> dict[str, tuple[list[_RawStep], list[int]]]:
-        """Each hand's own steps (with the keyframes they were cut at): the demo's keyframes labelled and
-        grouped from that hand's motion alone, an object that moved counted as that hand's only when it is
-        nearer to it than the other hand."""
+    ) -> dict[str, list[_RawStep]]:
+        """Each hand's own steps: the demo's keyframes labelled and grouped from that hand's motion alone, an
+        object that moved counted as that hand's only when it is nearer to it than the other hand."""
         out = {}
         for h, side in enumerate(skeleton.HANDS):
             sub = _Motion(
@@ -399,17 +398,14 @@ class Planner:
                 cuts, T, sub.hand_speed, obj_speed, obj_names, clouds, motion.rest_m_s, sub.keypoints, other
             )
             steps = self._group(pieces, clouds, candidates)
-            out[side] = (
-                self._start_with_stroke(steps, sub.hand_speed, sub.hand_pos, valleys, motion.rest_m_s),
-                list(cuts),
-            )
+            out[side] = self._start_with_stroke(steps, sub.hand_speed, sub.hand_pos, valleys, motion.rest_m_s)
         return out
 
     def _two_hand_timeline(
-        self, per_hand: dict[str, tuple[list[_RawStep], list[int]]], motion: _Motion, fps: float
+        self, per_hand: dict[str, list[_RawStep]], cuts: list[int], motion: _Motion, fps: float
     ) -> list[_RawStep]:
-        """One timeline from the two hands' steps: cut wherever either hand's step changes or either hand's
-        keyframes fall (a hand that opens a bag and then holds it still); in each piece the
+        """One timeline from the two hands' steps: cut wherever either hand's step changes or a keyframe
+        (``cuts``) falls (a hand that opens a bag and then holds it still); in each piece the
         hands that move (faster than a free piece's threshold, and ``TWO_HAND_MIN_TRAVEL_M`` from where they
         were: a noisy track's jitter is not a motion) are its arms, and where both move while doing
         different things each keeps its own role. Pieces where neither moves, or shorter than PELT's minimum,
@@ -417,11 +413,10 @@ class Planner:
         cfg = self.cfg
         moving_m_s = max(cfg.hand_moving_m_s, 2 * motion.rest_m_s)
         T = motion.hand_speed.shape[0]
-        starts = {st.start for steps, _ in per_hand.values() for st in steps}
-        bounds = sorted(starts | {c for _, cuts in per_hand.values() for c in cuts} | {0}) + [T]
+        bounds = sorted({st.start for steps in per_hand.values() for st in steps} | set(cuts) | {0}) + [T]
         pieces: list[tuple[int, int, dict[str, _RawStep], tuple[str, ...]]] = []
         for a, b in zip(bounds[:-1], bounds[1:], strict=True):
-            roles = {side: next(st for st in per_hand[side][0] if st.start <= a <= st.end) for side in skeleton.HANDS}
+            roles = {side: next(st for st in per_hand[side] if st.start <= a <= st.end) for side in skeleton.HANDS}
             speed = motion.hand_speed[a:b].mean(axis=0)
             moved = np.linalg.norm(motion.hand_pos[b - 1] - motion.hand_pos[a], axis=-1)
             active = tuple(
