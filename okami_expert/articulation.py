@@ -13,7 +13,13 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from okami_envs.geometry import rotation_about, yaw_matrix
-from okami_expert.registration import icp_yaw, yaw_inits
+from okami_expert.registration import (
+    FOOTPRINT_MAX_DISAGREEMENT_RAD,
+    footprint_register,
+    half_turn_gap,
+    icp_yaw,
+    yaw_inits,
+)
 
 MIN_SWEEP_RAD: float = np.deg2rad(20.0)
 """The least turn of a held hand's bearing point about a fitted axis taken as a hinged part's swing (a
@@ -134,7 +140,11 @@ def register_hinged(
     stayed and that the hand turned. First the object whole, its part at the demo's angle, from each yaw
     hypothesis (the full circle, or near ``around_yaw``; centroids aligned); then, from the best of
     those, each turn of :data:`PART_TURNS_RAD` and half a step either side of the best; then yaws near
-    the best again at the best turn. Every fit is a coarse then a fine ICP round."""
+    the best again at the best turn. Every fit is a coarse then a fine ICP round. When the object's
+    footprint at that turn and the test cloud's are the same oblong and that fit's yaw is far from theirs
+    (:func:`~okami_expert.registration.footprint_register`: ICP superposed faces that are not the same face,
+    as two cameras that see a closed box from its side and from above make it), the footprint's pose
+    stands and the part's turn is the one whose points it fits best."""
     # work about the target's centroid: ICP's tilt, dropped when its result is projected to translation +
     # yaw, then moves nothing far (about the world origin, 1 m off, 8° of tilt moved the fit by 15 cm)
     c = target_m.mean(axis=0)
@@ -159,7 +169,7 @@ def register_hinged(
     T, score = from_yaws(source(0.0), around_yaw)
     T_start, turn = T, 0.0
     half = 0.5 * float(PART_TURNS_RAD[1] - PART_TURNS_RAD[0])
-    candidates = [float(a) for a in PART_TURNS_RAD if a != 0.0]
+    candidates = candidates_all = [float(a) for a in PART_TURNS_RAD if a != 0.0]
     for refining in (False, True):
         if refining:  # half a step either side of the best of the grid
             candidates = [turn - half, turn + half]
@@ -171,6 +181,12 @@ def register_hinged(
     T_y, s_y = from_yaws(src, float(np.arctan2(T[1, 0], T[0, 0])))
     if s_y > score:
         T = T_y
+    F = footprint_register(src, tgt, 0.0 if around_yaw is None else around_yaw)
+    if F is not None and half_turn_gap(T, F) > FOOTPRINT_MAX_DISAGREEMENT_RAD:
+        turns = [0.0, *candidates_all]
+        share = [float(np.mean(tree.query(source(a) @ F[:3, :3].T + F[:3, 3], k=1)[0] < FINE_CORR_M)) for a in turns]
+        T, turn = F, turns[int(np.argmax(share))]
+        src = source(turn)
     d, _ = tree.query(src @ T[:3, :3].T + T[:3, 3], k=1)
     shift = np.eye(4)
     shift[:3, 3] = c

@@ -606,7 +606,8 @@ class OkamiExpert:
         An object with a hinged part (:attr:`hinges`) is registered from ``parts`` (its static and
         moving points at plan step ``at_step``'s start, :func:`hinged_parts`) over the part's turn too,
         kept in ``_turns``; registered again later, a fit under ``REFIT_SHARE`` of its last one, or none
-        at all (the hand hides it), keeps the last one."""
+        at all (the hand hides it), keeps the last one. Any object the head camera cannot see now (a
+        hand over it) keeps the last ``T_Δ`` found for it this episode."""
         if reuse and name in self._deltas:
             return self._deltas[name]
         if name in self.hinges and parts is not None:
@@ -622,7 +623,12 @@ class OkamiExpert:
                 return self._deltas[name]  # a worse view (the hand now hides the part) keeps the last fit
             self._turns[name] = (turn, fit, float(self.hinges[name].step_progress(at_step, 1)[0]))
         else:
-            T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
+            try:
+                T = self.localiser.delta(name, np.asarray(cloud, dtype=np.float64))
+            except NotVisible:
+                if name in self._deltas:
+                    return self._deltas[name]  # hidden now (a hand over it): where it was last seen
+                raise
         self._deltas[name] = T
         return T
 

@@ -4,7 +4,9 @@ localisers that take the clouds from cameras live in :mod:`okami_expert.localiza
 
 Centroid alignment, a yaw search and point-to-point ICP limited to translation + yaw (:func:`icp_yaw`); each
 yaw hypothesis refit and, given both cameras' positions, scored on the surfaces both see. A box-like
-object takes its yaw from its vertical faces' directions (:func:`face_yaw`). An object symmetric about
+object takes its yaw from its vertical faces' directions (:func:`face_yaw`); and when both views show the same
+oblong footprint but share no face (a closed box seen from its side and from above), from that footprint
+(:func:`footprint_register`). An object symmetric about
 a vertical axis (a bottle, a bowl, a cup: :func:`vertical_axis`) has no observable yaw: registering two
 partial views of it from different viewpoints turns it by the angle between the viewpoints, which
 would swing a warped pour pose round the bowl. Such an object is registered by its axis alone
@@ -13,6 +15,7 @@ would swing a warped pour pose round the bowl. Such an object is registered by i
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import open3d as o3d
 from scipy.optimize import least_squares
@@ -272,6 +275,13 @@ varies by at most this (median absolute deviation per 1 cm height band; a box's 
 over centimetres)."""
 MIN_SIDE_POINTS: int = 20
 
+AXIS_MAX_OVERHANG_M: float = 0.008
+AXIS_MAX_OVERHANG_SHARE: float = 0.1
+"""A surface of revolution's points (its top and lid too) all lie within its radius of its axis: a cloud
+whose points (98th percentile) reach further beyond the side points' radius than the larger of
+``AXIS_MAX_OVERHANG_M`` and this share of that radius is not one (a chip bag's pillowed flank fits an arc
+of 9 cm radius that its top overhangs by 1.4 cm; a bottle's and a bowl's clouds, by 0.1–0.4 cm)."""
+
 
 def vertical_axis(cloud_m: np.ndarray, band_m: float = 0.01) -> np.ndarray | None:
     """(2,) world xy of the vertical axis the object's surface revolves about, or None when the cloud
@@ -279,11 +289,13 @@ def vertical_axis(cloud_m: np.ndarray, band_m: float = 0.01) -> np.ndarray | Non
 
     Only side surfaces count (normals within 45° of horizontal: a top face or a floor is a disc to
     any shape); the axis is the least-squares centre whose distance to the points is constant within
-    each height band. Accepted when that distance varies by ≤ ``AXIS_MAX_SPREAD_M`` and the radius is
-    no larger than the cloud is wide (a flat face fits a huge circle equally well)."""
+    each height band. Accepted when that distance varies by ≤ ``AXIS_MAX_SPREAD_M``, the radius is
+    no larger than the cloud is wide (a flat face fits a huge circle equally well) and no point overhangs
+    the radius (:data:`AXIS_MAX_OVERHANG_SHARE`)."""
     if len(cloud_m) < MIN_SIDE_POINTS:
         return None
-    P = np.asarray(cloud_m)[np.abs(_normals(cloud_m, 0.015, 30)[:, 2]) < np.sqrt(0.5)]
+    every = np.asarray(cloud_m)
+    P = every[np.abs(_normals(cloud_m, 0.015, 30)[:, 2]) < np.sqrt(0.5)]
     if len(P) < MIN_SIDE_POINTS:
         return None
     band = np.unique(np.floor((P[:, 2] - P[:, 2].min()) / band_m).astype(int), return_inverse=True)[1]
@@ -299,6 +311,9 @@ def vertical_axis(cloud_m: np.ndarray, band_m: float = 0.01) -> np.ndarray | Non
     radius = float(np.median(np.hypot(P[:, 0] - c[0], P[:, 1] - c[1])))
     width = float(np.ptp(P[:, :2], axis=0).max())
     if np.median(np.abs(residual(c))) > AXIS_MAX_SPREAD_M or radius > width:
+        return None
+    reach = float(np.percentile(np.hypot(every[:, 0] - c[0], every[:, 1] - c[1]), 98))
+    if reach - radius > max(AXIS_MAX_OVERHANG_M, AXIS_MAX_OVERHANG_SHARE * radius):
         return None
     return c
 
@@ -398,11 +413,95 @@ def register(
         mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
         T, _ = register_yaw(source_m, target_m, around_yaw=around_yaw, mutual=mutual)
         T = _face_refine(source_m, target_m, T, mutual)
+        F = footprint_register(source_m, target_m, 0.0 if around_yaw is None else around_yaw)
+        if F is not None and half_turn_gap(T, F) > FOOTPRINT_MAX_DISAGREEMENT_RAD:
+            T = F  # the fit superposed faces that are not the same face: the footprint outranks it
         return T, fitness(source_m, T, tree), False
     T = np.eye(4)
     T[:2, 3] = a_tgt - a_src
     T[2, 3] = np.percentile(target_m[:, 2], 95) - np.percentile(source_m[:, 2], 95)
     return T, fitness(source_m, T, tree), True
+
+
+FOOTPRINT_MATCH_M: float = 0.015
+"""Two views show one object's whole footprint when the minimum-area rectangles round their horizontal
+footprints agree in both side lengths to this (a closed box seen from its side shows two whole walls,
+from above its whole top: the same 26 × 20 cm to 1 mm; a cabinet's front and top from the head camera
+against its front and side from the tripod differ by 3–10 cm)."""
+
+FOOTPRINT_MIN_OBLONG_M: float = 0.02
+"""A footprint rectangle gives a yaw (modulo a half-turn) only when its sides differ by this: a square's,
+or a disc's (a plate), turns by quarter-turns or freely."""
+
+FOOTPRINT_MAX_DISAGREEMENT_RAD: float = np.deg2rad(3.0)
+"""A registration's yaw further than this (modulo a half-turn) from the footprint's is overruled by it. Where
+both views show the same oblong outline, the footprint's yaw was within 0.3° of the truth on every view
+pair tried (a shopping bag, a laptop, a basket), where ICP left up to 12° (the bag seen on no common face,
+or with the hand over its handle) or a quarter-turn; within it, ICP's finer translation stays."""
+
+FOOTPRINT_CELL_M: float = 0.01
+
+
+def footprint_rectangle(cloud_m: np.ndarray) -> tuple[np.ndarray, tuple[float, float], float]:
+    """The minimum-area rectangle round a cloud's (N, 3) horizontal footprint (OpenCV's
+    ``minAreaRect``): its centre (2,) world xy (m), its (long, short) side lengths (m) and the long
+    side's yaw (rad, modulo π)."""
+    (cx, cy), (w, h), a_deg = cv2.minAreaRect(np.ascontiguousarray(np.asarray(cloud_m, dtype=np.float32)[:, :2]))
+    a = float(np.deg2rad(a_deg))
+    if w < h:
+        w, h, a = h, w, a + np.pi / 2
+    return np.array([cx, cy], dtype=np.float64), (float(w), float(h)), a
+
+
+def footprint_register(source_m: np.ndarray, target_m: np.ndarray, prefer_yaw: float = 0.0) -> np.ndarray | None:
+    """(4, 4) translation + yaw taking ``source`` onto ``target`` by their footprints alone, or None
+    unless both are the same oblong rectangle (:data:`FOOTPRINT_MATCH_M`, :data:`FOOTPRINT_MIN_OBLONG_M`).
+
+    The yaw turns one rectangle's long side onto the other's, by the turn nearest ``prefer_yaw`` (rad) of
+    the two a half-turn apart (a rectangle cannot tell them); the footprint centres coincide; the height
+    is :func:`top_height_offset`'s. For two views that see different faces of an object (no face to
+    superpose), yet each its whole outline from above or across two walls."""
+    if min(len(source_m), len(target_m)) < MIN_SIDE_POINTS:
+        return None
+    c_s, (l_s, w_s), a_s = footprint_rectangle(source_m)
+    c_t, (l_t, w_t), a_t = footprint_rectangle(target_m)
+    if abs(l_s - l_t) > FOOTPRINT_MATCH_M or abs(w_s - w_t) > FOOTPRINT_MATCH_M:
+        return None
+    if min(l_s - w_s, l_t - w_t) < FOOTPRINT_MIN_OBLONG_M:
+        return None
+    turn = a_t - a_s
+    turn = turn + np.pi * np.round((prefer_yaw - turn) / np.pi)
+    R = yaw_matrix(turn)
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:2, 3] = c_t - (R @ np.array([*c_s, 0.0]))[:2]
+    T[2, 3] = top_height_offset(np.asarray(source_m) @ R.T + T[:3, 3], np.asarray(target_m))
+    return T
+
+
+def top_height_offset(source_m: np.ndarray, target_m: np.ndarray, cell_m: float = FOOTPRINT_CELL_M) -> float:
+    """The height (m) that lifts ``source`` (N, 3) onto ``target`` (M, 3), already superposed in xy: the
+    median, over the ``cell_m`` grid cells both footprints cover, of the two clouds' highest points'
+    difference. Both cameras look down on the object, so each sees the top of what it sees (a wall's rim,
+    a lid's edge); their centroids or lowest points lie on different faces (a side camera sees the walls
+    down to the table, the head camera the top and a handle above it). 0 when no cell is shared."""
+
+    def tops(P: np.ndarray) -> dict[tuple[int, int], float]:
+        ij = np.floor(P[:, :2] / cell_m).astype(np.int64)
+        keys, inv = np.unique(ij, axis=0, return_inverse=True)
+        top = np.full(len(keys), -np.inf)
+        np.maximum.at(top, inv.ravel(), P[:, 2])
+        return {(int(a), int(b)): float(z) for (a, b), z in zip(keys, top, strict=True)}
+
+    ts, tt = tops(source_m), tops(target_m)
+    shared = [tt[k] - ts[k] for k in ts.keys() & tt.keys()]
+    return float(np.median(shared)) if shared else 0.0
+
+
+def half_turn_gap(A: np.ndarray, B: np.ndarray) -> float:
+    """|yaw(A) − yaw(B)| modulo a half-turn (rad, 0 … π/2)."""
+    d = np.arctan2(A[1, 0], A[0, 0]) - np.arctan2(B[1, 0], B[0, 0])
+    return float(abs(np.angle(np.exp(2j * d))) / 2)
 
 
 ELONGATED_RATIO: float = 1.5

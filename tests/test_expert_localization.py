@@ -14,6 +14,7 @@ from okami_expert.planner import Planner
 from okami_expert.registration import (
     face_yaw,
     footprint_centre,
+    footprint_register,
     least_turn_across,
     long_axis,
     register,
@@ -133,6 +134,43 @@ def test_a_box_seen_on_different_faces_gets_its_yaw_from_its_faces():
         np.testing.assert_allclose(
             T[:3, :3] @ centre + T[:3, 3], centre + [shift[0], shift[1], 0.0], atol=0.012
         )  # ~1 cm: the shared faces leave it
+
+
+def test_a_closed_box_seen_on_no_common_face_takes_its_pose_from_its_footprint():
+    """A closed box (a shopping bag, 26 × 20 × 15 cm) seen from the side shows two walls; seen from above, its
+    top and one wall: no face in common, and ICP superposed the walls on the top a quarter-turn off. Both
+    views show the whole footprint, which gives the yaw (modulo a half-turn: the least turn) and the
+    translation; the height from the tops both cameras see."""
+    demo_eye, head_eye = np.array([0.2, -1.3, 1.0]), np.array([-0.75, 0.0, 1.6])
+    size = (0.20, 0.26, 0.15)
+    demo = _box((-0.22, 0.04), size, np.pi + 0.05, demo_eye)  # walls only: the camera is below the top's plane
+    for turn_deg, shift in ((10.0, (0.04, 0.05)), (-20.0, (-0.05, -0.03))):
+        test = _box((-0.22 + shift[0], 0.04 + shift[1]), size, np.pi + 0.05 + np.deg2rad(turn_deg), head_eye, top=True)
+        T, _, symmetric = register(demo, test, source_eye_m=demo_eye, target_eye_m=head_eye)
+        assert not symmetric
+        err = np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - np.deg2rad(turn_deg))))
+        assert abs(err) < np.deg2rad(1.5)
+        centre = np.array([-0.22, 0.04, 1.075])
+        np.testing.assert_allclose(T[:3, :3] @ centre + T[:3, 3], centre + [shift[0], shift[1], 0.0], atol=0.008)
+    # no footprint pose for a square footprint (a quarter-turn looks the same) or for two different outlines
+    square = _box((-0.2, 0.0), (0.2, 0.2, 0.1), 0.0, head_eye, top=True)
+    assert footprint_register(square, _box((-0.2, 0.0), (0.2, 0.2, 0.1), 0.3, head_eye, top=True)) is None
+    assert footprint_register(demo, _box((-0.22, 0.04), (0.20, 0.30, 0.15), np.pi, head_eye, top=True)) is None
+
+
+def test_a_cloud_whose_top_overhangs_its_arc_has_no_vertical_axis():
+    """A chip bag's curved flank fits an arc of a wide circle; its top reaches centimetres past that circle,
+    which no surface of revolution's top does (a bottle's cap, a bowl's rim lie within its radius)."""
+    eye = np.array([0.2, -1.3, 1.3])
+    side = _cylinder((-0.25, -0.2), 0.09, 0.04, eye)
+    assert vertical_axis(side) is not None
+    rng = np.random.default_rng(0)
+    r, a = 0.09 * np.sqrt(rng.uniform(0, 1, 800)), rng.uniform(0, 2 * np.pi, 800)
+    lid = np.column_stack([-0.25 + r * np.cos(a), -0.2 + r * np.sin(a), np.full(800, 1.04)])
+    assert vertical_axis(np.vstack([side, lid])) is not None  # a lid within the radius: still an axis
+    beyond = lid.copy()
+    beyond[:, :2] = (-0.25, -0.2) + (lid[:, :2] - (-0.25, -0.2)) * 1.35  # a top reaching 3 cm past the flank's arc
+    assert vertical_axis(np.vstack([side, beyond])) is None
 
 
 def test_ground_truth_localiser_on_the_demo_layout_and_another(record_demo, drawer_env):
