@@ -141,7 +141,8 @@ def register_hinged(
     hypothesis (the full circle, or near ``around_yaw``; centroids aligned); then, from the best of
     those, each turn of :data:`PART_TURNS_RAD` and half a step either side of the best; then yaws near
     the best again at the best turn. Every fit is a coarse then a fine ICP round. When the object's
-    footprint at that turn and the test cloud's are the same oblong and that fit's yaw is far from theirs
+    footprint at that turn (or at the demo's) and the test cloud's are the same oblong and that fit's yaw is
+    far from theirs
     (:func:`~okami_expert.registration.footprint_register`: ICP superposed faces that are not the same face,
     as two cameras that see a closed box from its side and from above make it), the footprint's pose
     stands and the part's turn is the one whose points it fits best."""
@@ -181,7 +182,10 @@ def register_hinged(
     T_y, s_y = from_yaws(src, float(np.arctan2(T[1, 0], T[0, 0])))
     if s_y > score:
         T = T_y
-    F = footprint_register(src, tgt, 0.0 if around_yaw is None else around_yaw)
+    prefer = 0.0 if around_yaw is None else around_yaw
+    F = footprint_register(src, tgt, prefer)
+    if F is None and turn != 0.0:  # a wrong fit's turn swings the part out of the footprint: the demo's
+        F = footprint_register(source(0.0), tgt, prefer)
     if F is not None and half_turn_gap(T, F) > FOOTPRINT_MAX_DISAGREEMENT_RAD:
         turns = [0.0, *candidates_all]
         share = [float(np.mean(tree.query(source(a) @ F[:3, :3].T + F[:3, 3], k=1)[0] < FINE_CORR_M)) for a in turns]

@@ -75,3 +75,42 @@ def test_register_hinged_finds_the_pose_and_the_lids_turn():
     corner = PIVOT_M + np.array([0.18, 0.14, 0.0])
     assert np.linalg.norm(T[:3, :3] @ corner + T[:3, 3] - (T_true[:3, :3] @ corner + T_true[:3, 3])) < 0.015
     assert fit > 0.9
+
+
+def _grid(origin, u, v, nu: int, nv: int, step_m: float = 0.008) -> np.ndarray:
+    """Points on the rectangle ``origin + a·u + b·v`` (a, b in [0, n·step)), ``step_m`` apart."""
+    a, b = np.meshgrid(np.arange(nu) * step_m, np.arange(nv) * step_m)
+    return np.asarray(origin) + a.ravel()[:, None] * np.asarray(u) + b.ravel()[:, None] * np.asarray(v)
+
+
+def test_register_hinged_takes_a_closed_box_seen_on_no_common_face_by_its_footprint():
+    """A shopping bag (20 × 26 × 15 cm on the table, z = 1) whose flap is hinged along its back wall's top
+    edge: the demo camera saw two walls and a strip of the flap, the head camera the flap and the front
+    wall. ICP laid one view's walls over the other's faces degrees to a quarter-turn off; the footprints
+    agree, and the pose is theirs."""
+    ex, ey, ez = np.eye(3)
+    back, front, left = 0.10, -0.10, -0.13
+    walls = np.vstack(
+        [
+            _grid([back, left, 1.0], ey, ez, 33, 19),  # the back wall (x = +0.10)
+            _grid([front, left, 1.0], ex, ez, 25, 19),  # the right wall (y = -0.13)
+        ]
+    )
+    flap = _grid([front, left, 1.15], ex, ey, 25, 33)
+    hinge = Hinge(np.array([back, 0.0, 1.15]), ey, np.deg2rad(80.0), {1: np.linspace(0.0, 1.0, 5)})
+    static, moving = walls, flap[flap[:, 1] < left + 0.03]  # the demo camera sees the flap's near strip only
+    T_true = np.eye(4)
+    T_true[:3, :3] = yaw_matrix(np.deg2rad(10.0))
+    T_true[:3, 3] = [0.04, 0.05, 0.0]
+    handle = np.vstack(
+        [_grid([-0.03, y, 1.15], ex, ez, 2, 9) for y in (-0.06, 0.05)] + [_grid([-0.03, -0.06, 1.22], ex, ey, 2, 15)]
+    )
+    head_view = np.vstack([flap, _grid([front, left, 1.0], ey, ez, 33, 19), handle])  # flap, front wall, handle
+    test = head_view @ T_true[:3, :3].T + T_true[:3, 3]
+    T, turn, _ = register_hinged(static, moving, test, hinge, around_yaw=np.deg2rad(22.0))  # a last fit 12° off
+    # modulo a half-turn: an oblong footprint cannot tell one (ICP's choice of the two stands)
+    yaw_err = np.angle(np.exp(2j * (np.arctan2(T[1, 0], T[0, 0]) - np.deg2rad(10.0)))) / 2
+    assert abs(yaw_err) < np.deg2rad(1.0), np.degrees(yaw_err)
+    assert abs(turn) < np.deg2rad(5.0)
+    centre = np.array([0.0, 0.0, 1.15])  # the middle of the mouth, which a half-turn leaves in place
+    assert np.linalg.norm(T[:3, :3] @ centre + T[:3, 3] - (T_true[:3, :3] @ centre + T_true[:3, 3])) < 0.01
