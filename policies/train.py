@@ -6,11 +6,11 @@
     okami-train --dataset datasets/okami_salt --out runs/salt --resume          # on from runs/salt's last checkpoint
 
 It builds lerobot-train's arguments from a preset (:data:`PRESETS`), runs it, and keeps its loss log as
-``<out>/loss.csv`` (+ ``loss.png``). By default the dataset's video is first re-encoded once at the
-policy's input side into ``<dataset>/okami/frames_<side>px`` (:mod:`policies.frames`; reused by later
-runs) and lerobot-train reads that; ``--video-frames`` trains on the dataset's own video. Checkpoints,
-optimiser state and resuming are lerobot-train's. Any argument after ``--`` goes to lerobot-train
-unchanged (e.g. ``-- --policy.n_encoder_layers=2``).
+``<out>/loss.csv``, written as it trains (+ ``loss.png`` at the end). By default the dataset's video is
+first re-encoded once at the policy's input side into ``<dataset>/okami/frames_<side>px``
+(:mod:`policies.frames`; reused by later runs) and lerobot-train reads that; ``--video-frames`` trains on
+the dataset's own video. Checkpoints, optimiser state and resuming are lerobot-train's. Any argument after
+``--`` goes to lerobot-train unchanged (e.g. ``-- --policy.n_encoder_layers=2``).
 """
 
 from __future__ import annotations
@@ -174,6 +174,44 @@ def write_loss_log(lines: list[tuple[int, float]], out: Path) -> Path | None:
     return path
 
 
+class LossLog:
+    """``<out>/loss.csv`` written row by row as lerobot-train logs its loss, each row flushed, so that a run
+    stopped any way (its wall-time budget's SIGINT, a kill, a crash) keeps every loss it logged;
+    :meth:`close` rewrites it whole and draws ``loss.png``. Resuming keeps the old rows before the first new
+    step (a run that logged past its last checkpoint trains those steps again)."""
+
+    def __init__(self, out: Path, resume: bool) -> None:
+        self.out = out
+        self.path = out / "loss.csv"
+        self.rows: list[tuple[int, float]] = []
+        self._old: list[tuple[int, float]] = []
+        if resume and self.path.is_file():
+            with open(self.path) as f:
+                self._old = [(int(r["step"]), float(r["loss"])) for r in csv.DictReader(f)]
+        self._file: Any = None
+        self._writer: Any = None
+
+    def add(self, step: int, loss: float) -> None:
+        if self._file is None:
+            self.rows = [r for r in self._old if r[0] < step]
+            self.out.mkdir(parents=True, exist_ok=True)
+            self._file = open(self.path, "w", newline="")
+            self._writer = csv.writer(self._file)
+            self._writer.writerow(["step", "loss"])
+            self._writer.writerows(self.rows)
+        self.rows.append((step, loss))
+        self._writer.writerow([step, loss])
+        self._file.flush()
+
+    def close(self) -> Path | None:
+        """The loss log's path (and ``loss.png`` drawn beside it); None when nothing new was logged (a
+        resumed run's old log is left as it was)."""
+        if self._file is None:
+            return None
+        self._file.close()
+        return write_loss_log(self.rows, self.out)
+
+
 def _parse_step(s: str) -> int:
     mult = {"K": 1_000, "M": 1_000_000, "B": 1_000_000_000}
     return int(float(s[:-1]) * mult[s[-1]]) if s[-1] in mult else int(s)
@@ -253,7 +291,7 @@ def main(argv: list[str] | None = None) -> int:
             args.num_workers,
         )
     full = [sys.executable, "-m", "lerobot.scripts.lerobot_train", *cmd, *extra]
-    losses: list[tuple[int, float]] = []
+    log = LossLog(args.out, args.resume)
     proc = subprocess.Popen(
         full,
         stdout=subprocess.PIPE,
@@ -268,7 +306,7 @@ def main(argv: list[str] | None = None) -> int:
             sys.stdout.write(line)
             m = LOG_LINE.search(line)
             if m:
-                losses.append((_parse_step(m.group(1)), float(m.group(2))))
+                log.add(_parse_step(m.group(1)), float(m.group(2)))
         rc = proc.wait()
     except KeyboardInterrupt:
         # lerobot-train does not stop on SIGINT/SIGTERM while its DataLoader runs (measured: it went on
@@ -277,11 +315,7 @@ def main(argv: list[str] | None = None) -> int:
         proc.wait()
         print(f"okami-train: interrupted; the last saved checkpoint is in {args.out / 'checkpoints' / 'last'}")
         rc = EXIT_INTERRUPTED
-    if args.resume and (args.out / "loss.csv").is_file():
-        with open(args.out / "loss.csv") as f:
-            old = [(int(r["step"]), float(r["loss"])) for r in csv.DictReader(f)]
-        losses = [x for x in old if not losses or x[0] < losses[0][0]] + losses
-    path = write_loss_log(losses, args.out)
+    path = log.close()
     if path:
         print(f"okami-train: loss log {path} (+ loss.png); checkpoints in {args.out / 'checkpoints'}")
     return rc

@@ -78,3 +78,20 @@ def test_presets_name_real_config_fields(config):
     fields = {k.removeprefix("policy.") for k in train.PRESETS[config] if k.startswith("policy.")}
     assert fields <= set(ACTDinov2Config.__dataclass_fields__)
     assert ACTDinov2Config(**{k: train.PRESETS[config][f"policy.{k}"] for k in fields}).backbone in ("vits14", "tiny")
+
+
+def test_the_loss_log_is_on_disk_row_by_row_and_a_resume_keeps_the_rows_before_it(tmp_path):
+    log = train.LossLog(tmp_path, resume=False)
+    log.add(5, 0.5)
+    log.add(10, 0.4)
+    # before close(): a run killed at its wall-time budget keeps what it logged
+    assert (tmp_path / "loss.csv").read_text().splitlines() == ["step,loss", "5,0.5", "10,0.4"]
+    assert log.close() == tmp_path / "loss.csv" and (tmp_path / "loss.png").stat().st_size > 0
+    assert train.LossLog(tmp_path, resume=True).close() is None, "a resume that logs nothing leaves the log"
+    assert (tmp_path / "loss.csv").read_text().splitlines() == ["step,loss", "5,0.5", "10,0.4"]
+    again = train.LossLog(tmp_path, resume=True)  # resumed from a checkpoint at step 5: step 10 trains again
+    again.add(10, 0.3)
+    again.add(15, 0.2)
+    assert (tmp_path / "loss.csv").read_text().splitlines() == ["step,loss", "5,0.5", "10,0.3", "15,0.2"]
+    again.close()
+    assert (tmp_path / "loss.csv").read_text().splitlines() == ["step,loss", "5,0.5", "10,0.3", "15,0.2"]
