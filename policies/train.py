@@ -150,16 +150,8 @@ def _decoded(dataset: Path, config: str, extra: list[str]) -> Path:
     return decoded_copy(dataset, dst, side)
 
 
-def write_loss_log(lines: list[tuple[int, float]], out: Path) -> Path | None:
-    """``<out>/loss.csv`` (step, loss) and a ``loss.png`` plot of it; None when nothing was logged."""
-    if not lines:
-        return None
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / "loss.csv"
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["step", "loss"])
-        w.writerows(lines)
+def plot_loss(lines: list[tuple[int, float]], out: Path) -> None:
+    """``<out>/loss.png``: the (step, loss) rows of a run's loss log, log scale."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -171,13 +163,12 @@ def write_loss_log(lines: list[tuple[int, float]], out: Path) -> Path | None:
     fig.tight_layout()
     fig.savefig(out / "loss.png", dpi=120)
     plt.close(fig)
-    return path
 
 
 class LossLog:
     """``<out>/loss.csv`` written row by row as lerobot-train logs its loss, each row flushed, so that a run
     stopped any way (its wall-time budget's SIGINT, a kill, a crash) keeps every loss it logged;
-    :meth:`close` rewrites it whole and draws ``loss.png``. Resuming keeps the old rows before the first new
+    :meth:`close` draws ``loss.png``. Resuming keeps the old rows before the first new
     step (a run that logged past its last checkpoint trains those steps again)."""
 
     def __init__(self, out: Path, resume: bool) -> None:
@@ -209,7 +200,8 @@ class LossLog:
         if self._file is None:
             return None
         self._file.close()
-        return write_loss_log(self.rows, self.out)
+        plot_loss(self.rows, self.out)
+        return self.path
 
 
 def _parse_step(s: str) -> int:
