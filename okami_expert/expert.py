@@ -60,11 +60,11 @@ from okami_expert.hand_retarget import (
     open_hand_closures,
     opposed_thumb,
 )
-from okami_expert.kinematics import ArmKinematics, distal_in_palm
+from okami_expert.kinematics import ArmKinematics, distal_in_palm, opposition_in_palm
 from okami_expert.localization import LOCALISATIONS, MIN_POINTS, NotVisible, make_localiser
 from okami_expert.methods import METHODS, RetargetingMethod
 from okami_expert.plan import ROLE_ARRAYS, Plan, PlanStep, mirror_plan
-from okami_expert.registration import footprint_centre, least_turn_across, long_axis, vertical_axis
+from okami_expert.registration import crest_centre, least_turn_across, long_axis, vertical_axis
 from okami_expert.retarget import human_arm_targets
 from okami_expert.scene_segmentation import ObjectSegmenter
 from okami_expert.sim_env import SimEnv
@@ -181,6 +181,13 @@ REFIT_SHARE: float = 0.85
 """A hinged object registered again at a later step keeps its earlier pose and turn when the new fit
 scores under this share of the earlier one: the hand that is about to take the part now hides it (under
 vision a laptop's re-fit fell from 0.99 to 0.67 and put the closing pose 23 cm off)."""
+
+OCCLUDED_SHARE: float = 0.7
+"""An object (not hinged) localised again at a later step keeps its earlier ``T_Δ``, and the view it was
+found from, when it now shows under this share of that view's points: the robot's own hand is between
+it and the camera. Under vision the right hand over the chips at Bagging's grasp left 25–62% of their
+points, and their re-fit turned them 21–72° (dev layouts 11 and 6008's kind); an object nothing hides
+shows 90% and more of them again."""
 
 STATIC_REGISTER_SHARE: float = 0.5
 """An object is registered by its static part alone when that is at least this share of its cloud (a
@@ -343,6 +350,7 @@ class OkamiExpert:
         self.env: SimEnv = env.unwrapped
         self.kin = ArmKinematics.from_mujoco(self.env.model)
         self.distal_in_palm = {s: distal_in_palm(self.env.model, s) for s in SIDES}
+        self.opposition_in_palm = {s: opposition_in_palm(self.env.model, s) for s in SIDES}
         self.ik = ArmIK(self.kin)
         self.control_hz = float(self.env.control_freq_hz)
         speed_rad_s = gr1.ARM_MAX_SPEED_RAD_S if max_joint_speed_rad_s is None else max_joint_speed_rad_s
@@ -371,6 +379,8 @@ class OkamiExpert:
         self.localiser = self._localiser(self.plan)
         self.grasp_G: dict[str, np.ndarray] = {}
         self._deltas: dict[str, np.ndarray] = {}
+        self._views: dict[str, np.ndarray] = {}
+        """The cloud (world, m) each object's ``T_Δ`` in ``_deltas`` was found from, when not hinged."""
         self._turns: dict[str, tuple[float, float, float]] = {}
         """A hinged object's part's turn from the demo's (rad), the fit it was found with and the share of
         the demo's turn done at the step it was found in, as last localised."""
@@ -606,8 +616,9 @@ class OkamiExpert:
         An object with a hinged part (:attr:`hinges`) is registered from ``parts`` (its static and
         moving points at plan step ``at_step``'s start, :func:`hinged_parts`) over the part's turn too,
         kept in ``_turns``; registered again later, a fit under ``REFIT_SHARE`` of its last one, or none
-        at all (the hand hides it), keeps the last one. Any object the head camera cannot see now (a
-        hand over it) keeps the last ``T_Δ`` found for it this episode."""
+        at all (the hand hides it), keeps the last one. Any other object the head camera cannot see now,
+        or sees with under ``OCCLUDED_SHARE`` of its last view's points (a hand over it), keeps the last
+        ``T_Δ`` found for it this episode and that view (``_views``, which :meth:`_middle_grasp` reads)."""
         if reuse and name in self._deltas:
             return self._deltas[name]
         if name in self.hinges and parts is not None:
@@ -629,6 +640,11 @@ class OkamiExpert:
                 if name in self._deltas:
                     return self._deltas[name]  # hidden now (a hand over it): where it was last seen
                 raise
+            now, seen = getattr(self.localiser, "last_cloud", {}).get(name), self._views.get(name)
+            if now is not None and seen is not None and name in self._deltas and len(now) < OCCLUDED_SHARE * len(seen):
+                return self._deltas[name]  # half hidden now (the robot's hand over it): its fuller view's
+            if now is not None:
+                self._views[name] = np.asarray(now, dtype=np.float64)
         self._deltas[name] = T
         return T
 
@@ -647,9 +663,12 @@ class OkamiExpert:
         long axis as seen now (:func:`~okami_expert.registration.least_turn_across`: the Inspire's stiff
         fingers hold such an object only across it, and a small partial cloud's registration may flip it
         end for end, which changes nothing for that grasp), then slid so that the middle of the object's
-        footprint as seen now lies where the hand holds things (:func:`~okami_expert.grasp.grasp_along_m`).
+        footprint as seen now, across it at its crest (:func:`~okami_expert.registration.crest_centre`),
+        lies where the hand holds things: along the fingers, :func:`~okami_expert.grasp.grasp_along_m`;
+        across the palm, where the closed thumb meets the index and middle fingers
+        (:func:`~okami_expert.kinematics.opposition_in_palm`) (:func:`~okami_expert.grasp.grasp_along_m`).
         Any other step's ``T_Δ`` as it is."""
-        now = getattr(self.localiser, "last_cloud", {}).get(anchor)
+        now = self._views.get(anchor)
         if step.segment_type != "reach" or T_delta is None or anchor in self.hinges or now is None:
             return T_delta
         s = sides[0]
@@ -675,10 +694,14 @@ class OkamiExpert:
             return T_delta
         T = turned[0]
         # where the hand holds it, from the robot's own view of it now: the demo camera saw one flank, so
-        # the demo cloud's middle (and the person's palm over it) lean towards that camera
+        # the demo cloud's middle (and the person's palm over it) lean towards that camera; across the
+        # object, its crest (the head camera sees one flank too, and the fingers' reach over it is what
+        # holds it)
         E = T @ P
         f = horizontal_unit(E[:3, 0])[:2]
-        T[:2, 3] += footprint_centre(now, axis_now[0])[:2] - grasp_along_m(E[:3, 1]) * f - E[:2, 3]
+        T[:2, 3] += crest_centre(now, axis_now[0])[:2] - grasp_along_m(E[:3, 1]) * f - E[:2, 3]
+        # and across the palm, where the thumb meets the index and middle fingers (off the palm's centre)
+        T[:2, 3] -= self.opposition_in_palm[s][2] * horizontal_unit(E[:3, 2])[:2]
         self._deltas[anchor] = T
         return T
 

@@ -30,6 +30,8 @@ from okami_envs.geometry import hand_frame, palm_normal, quat_to_mat
 ARM_JOINTS: tuple[str, ...] = tuple(gr1.RIGHT_ARM_JOINTS) + tuple(gr1.LEFT_ARM_JOINTS)
 FINGER_BASE_SITES = ("index_proximal", "middle_proximal", "ring_proximal", "pinky_proximal")
 FINGER_DISTAL_SITES = ("index_distal", "middle_distal", "ring_distal", "pinky_distal")
+OPPOSED_SITES = ("thumb_distal", "index_distal", "middle_distal")
+"""The distal sites of the thumb and the two fingers it closes against (:func:`opposition_in_palm`)."""
 CLOSURE_GRID: np.ndarray = np.linspace(0.0, 1.0, 11)
 """The finger closures (0 open … 1 closed, the action's scale) :func:`distal_in_palm` tabulates."""
 
@@ -177,3 +179,25 @@ def distal_in_palm(m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_
         mujoco.mj_kinematics(m, d)
         out[i] = T[:3, :3].T @ (d.site_xpos[sites].mean(axis=0) - T[:3, 3])
     return out
+
+
+def opposition_in_palm(m: mujoco.MjModel, side: str) -> np.ndarray:
+    """(3,) the mean of the ``side`` Inspire hand's thumb, index and middle distal sites
+    (:data:`OPPOSED_SITES`) with the whole hand closed, in the ``{side}_palm`` frame (m): where the thumb
+    pinches a wrapped object against the fingers. It lies 1.4 cm across the palm from its centre, towards
+    the thumb (the frame's third axis, fingers × palm normal: + on the right hand, − on the left); a lying
+    bag wrapped with its middle under the palm's centre was held by the ring and little fingers' side,
+    and slipped out (Bagging's dev layouts 11–30: 5 of 20 held under vision, 11 of 20 with its middle
+    here)."""
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    kin = ArmKinematics.from_mujoco(m, d)
+    T = kin.fk(kin.q_from_qpos(d.qpos), f"{side}_palm")
+    drives = [a for a in range(m.nu) if m.actuator(a).name.startswith(f"gripper0_{side}_")]
+    if len(drives) != 12:
+        raise ValueError(f"expected 12 {side} hand actuators, found {len(drives)}")
+    adr = np.array([m.jnt_qposadr[m.actuator_trnid[a, 0]] for a in drives])
+    d.qpos[adr] = m.actuator_ctrlrange[drives, 1]
+    mujoco.mj_kinematics(m, d)
+    sites = [m.site(f"gripper0_{side}_site_{side[0]}_{n}").id for n in OPPOSED_SITES]
+    return T[:3, :3].T @ (d.site_xpos[sites].mean(axis=0) - T[:3, 3])

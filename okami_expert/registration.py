@@ -557,3 +557,46 @@ def footprint_centre(cloud_m: np.ndarray, axis_yaw_rad: float) -> np.ndarray:
     v = np.array([-u[1], u[0]])
     mid = [0.5 * float(np.sum(np.percentile(P[:, :2] @ w, [5, 95]))) for w in (u, v)]
     return np.array([*(mid[0] * u + mid[1] * v), float(np.percentile(P[:, 2], 95))])
+
+
+CREST_TOP_SHARE: float = 0.6
+"""The crest of a lying object is fitted to its cloud's points within this share of the cloud's height
+range (5th–95th percentile) of its top: its rounded upper part, not the flanks that meet the support."""
+CREST_MIN_CURVATURE: float = 4.0
+"""The fitted height's second coefficient across the axis (1/m, ``z ≈ c₀ + c₁·v + c₂·v² + …``) must be below
+minus this for the top to count as rounded: a 6 cm wide, 4.5 cm thick pillow fits −15 to −23; a flat top
+fits near 0, and its crest is nowhere in particular."""
+CREST_MAX_RMS_M: float = 0.002
+"""…and the fit must leave at most this RMS height residual (m): the chip and snack bags' tops fit within
+0.4–1.4 mm (head camera, and the demo's cloud moved), a box's top with its flank 2.8–7 mm, the plush toy's
+lumpy back 3.4–5.4 mm (whose grasp keeps the footprint's middle it was tuned on)."""
+
+
+def crest_centre(cloud_m: np.ndarray, axis_yaw_rad: float) -> np.ndarray:
+    """(3,) :func:`footprint_centre`, moved across the axis at ``axis_yaw_rad`` onto the crest of the
+    object's rounded top: the vertex of a quadratic fitted to the top's height across (and along) the
+    axis. A camera sees one flank of a lying pillow or bar and not the other, so even its extent's middle
+    leans 0.7–1.4 cm towards that camera; the crest of a top that is symmetric across its axis is at its
+    middle however unevenly it is seen (under 2 mm on the chips and the snack bag). A top that the fit
+    does not call rounded (:data:`CREST_MIN_CURVATURE`, :data:`CREST_MAX_RMS_M`), or a crest outside the
+    footprint, keeps the extent's middle."""
+    P = np.asarray(cloud_m, dtype=np.float64)
+    centre = footprint_centre(P, axis_yaw_rad)
+    u = np.array([np.cos(axis_yaw_rad), np.sin(axis_yaw_rad)])
+    v = np.array([-u[1], u[0]])
+    lo, hi = np.percentile(P[:, 2], [5, 95])
+    top = P[P[:, 2] > hi - CREST_TOP_SHARE * (hi - lo)]
+    if len(top) < 8:
+        return centre
+    a, b = top[:, :2] @ v, top[:, :2] @ u
+    A = np.stack([np.ones_like(a), a, a * a, b, b * b], axis=1)
+    c = np.linalg.lstsq(A, top[:, 2], rcond=None)[0]
+    rms_m = float(np.sqrt(np.mean((top[:, 2] - A @ c) ** 2)))
+    if c[2] > -CREST_MIN_CURVATURE or rms_m > CREST_MAX_RMS_M:
+        return centre
+    crest = -c[1] / (2.0 * c[2])
+    v_lo, v_hi = np.percentile(P[:, :2] @ v, [5, 95])
+    if not v_lo <= crest <= v_hi:
+        return centre
+    centre[:2] += (crest - float(centre[:2] @ v)) * v
+    return centre

@@ -78,6 +78,40 @@ def test_an_object_out_of_sight_ends_the_episode_cleanly(drawer_env, drawer_plan
     assert a.shape == (26,)
 
 
+def test_an_object_half_hidden_at_a_later_step_keeps_its_fuller_views_pose(drawer_env, drawer_plan):
+    """Localised again with under ``OCCLUDED_SHARE`` of the points it showed (the robot's hand between it
+    and the camera), an object keeps the ``T_Δ`` and the view it had; seen whole again, it takes the new
+    fit and view. What the localiser finds is stubbed: this is the expert's rule, not a registration."""
+    from okami_expert.expert import OCCLUDED_SHARE
+
+    class Stub:
+        def __init__(self) -> None:
+            self.last_cloud: dict[str, np.ndarray] = {}
+            self.next: tuple[np.ndarray, np.ndarray] | None = None
+
+        def delta(self, name: str, demo_cloud_m: np.ndarray) -> np.ndarray:
+            assert self.next is not None
+            T, self.last_cloud[name] = self.next
+            return T
+
+    expert = OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth")
+    drawer_env.reset(seed=0)
+    expert.reset(0)
+    stub = Stub()
+    expert.localiser = stub
+    rng = np.random.default_rng(0)
+    full, T1, T2, T3 = rng.normal(size=(200, 3)), np.eye(4), np.eye(4), np.eye(4)
+    T1[:3, 3], T2[:3, 3], T3[:3, 3] = [0.1, 0, 0], [0.3, 0, 0], [0.12, 0, 0]
+    demo = rng.normal(size=(50, 3))
+    stub.next = (T1, full)
+    assert expert._delta("bowl", demo) is T1
+    stub.next = (T2, full[: int(OCCLUDED_SHARE * 200) - 1])  # the hand hides a third of it
+    assert expert._delta("bowl", demo) is T1 and expert._views["bowl"] is not stub.last_cloud["bowl"]
+    assert len(expert._views["bowl"]) == 200
+    stub.next = (T3, full[:190])  # in sight again
+    assert expert._delta("bowl", demo) is T3 and len(expert._views["bowl"]) == 190
+
+
 def test_replay_keeps_the_human_timing_unless_the_joints_would_outrun_their_limits():
     from okami_expert.expert import control_samples
 

@@ -78,3 +78,29 @@ def test_distal_joints_per_closure_follow_the_fingers(drawer_env):
     T = kin.fk(q, "right_palm")
     got = np.mean([d.site(f"gripper0_right_site_r_{n}").xpos for n in FINGER_DISTAL_SITES], axis=0)
     np.testing.assert_allclose(got, T[:3, :3] @ table[6] + T[:3, 3], atol=1e-6)
+
+
+def test_the_thumb_pinches_across_the_palm_on_its_own_side_mirrored_between_hands(drawer_env):
+    """Where the closed thumb meets the index and middle fingers: out of the palm and towards the fingers,
+    1–2 cm across the palm's centre on the thumb's side (where the open thumb stands), the left hand the
+    right's mirror image; and it is the mean of the three closed distal sites MuJoCo puts there."""
+    from okami_expert.kinematics import OPPOSED_SITES, opposition_in_palm
+
+    m = drawer_env.unwrapped.model
+    got = {side: opposition_in_palm(m, side) for side in ("right", "left")}
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    kin = ArmKinematics.from_mujoco(m, d)
+    for side, p in got.items():
+        T = kin.fk(kin.q_from_qpos(d.qpos), f"{side}_palm")
+        open_thumb = T[:3, :3].T @ (d.site(f"gripper0_{side}_site_{side[0]}_thumb_distal").xpos - T[:3, 3])
+        assert 0.01 < abs(p[2]) < 0.02 and np.sign(p[2]) == np.sign(open_thumb[2])
+        assert p[0] > 0.01 and p[1] > 0.02
+    np.testing.assert_allclose(got["left"] * [1, 1, -1], got["right"], atol=0.002)
+    drives = [a for a in range(m.nu) if m.actuator(a).name.startswith("gripper0_right_")]
+    for a in drives:
+        d.qpos[m.jnt_qposadr[m.actuator_trnid[a, 0]]] = m.actuator_ctrlrange[a, 1]
+    mujoco.mj_kinematics(m, d)
+    T = kin.fk(kin.q_from_qpos(d.qpos), "right_palm")
+    mean = np.mean([d.site(f"gripper0_right_site_r_{n}").xpos for n in OPPOSED_SITES], axis=0)
+    np.testing.assert_allclose(T[:3, :3] @ got["right"] + T[:3, 3], mean, atol=1e-9)

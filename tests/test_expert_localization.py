@@ -12,6 +12,7 @@ from okami_envs.geometry import yaw_matrix
 from okami_expert.localization import GroundTruthLocaliser
 from okami_expert.planner import Planner
 from okami_expert.registration import (
+    crest_centre,
     face_yaw,
     footprint_centre,
     footprint_register,
@@ -332,3 +333,49 @@ def test_footprint_centre_stands_at_the_top_whichever_flank_the_camera_sees():
     assert abs(near[:, 2].mean() - far[:, 2].mean()) > 0.01
     for cloud in (near, far):
         assert abs(footprint_centre(cloud, 0.0)[2] - 1.05) < 0.001
+
+
+def _pillow_seen_from(cam_m: np.ndarray, yaw_rad: float, n: int = 400) -> tuple[np.ndarray, np.ndarray]:
+    """A 11 × 6.2 × 4.5 cm pillow (an ellipsoid's upper half) lying on a table at yaw ``yaw_rad``, as a
+    camera at ``cam_m`` sees it: the points facing the camera, denser where the surface faces it squarely
+    (as pixels are). Returns the cloud and the pillow's centre (world, m)."""
+    rng = np.random.default_rng(11)
+    u = rng.normal(size=(60000, 3))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    u = u[u[:, 2] > 0]
+    semi = np.array([0.055, 0.031, 0.0225])
+    normal = u / semi
+    normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+    R = yaw_matrix(yaw_rad)
+    centre = np.array([0.3, -0.1, 1.0])
+    P = (u * semi) @ R.T + centre
+    view = cam_m - P
+    facing = np.einsum("ij,ij->i", normal @ R.T, view / np.linalg.norm(view, axis=1, keepdims=True))
+    seen = rng.uniform(size=len(P)) < facing  # back faces (facing < 0) never
+    return P[seen][:n], centre
+
+
+@pytest.mark.parametrize("yaw_deg", [0.0, 35.0, -60.0])
+def test_crest_centre_is_a_pillows_middle_across_however_one_sidedly_it_is_seen(yaw_deg: float):
+    """A lying pillow seen from above one flank: its footprint's extent leans 5 mm or more towards the
+    camera across the pillow, its crest's vertex under 1.5 mm from the middle; along it the two agree
+    (only the position across moves)."""
+    yaw = np.deg2rad(yaw_deg)
+    cloud, centre = _pillow_seen_from(np.array([0.3, -0.1, 1.0]) + yaw_matrix(yaw) @ [0.0, -0.45, 0.45], yaw)
+    across = np.array([-np.sin(yaw), np.cos(yaw), 0.0])
+    along = np.array([np.cos(yaw), np.sin(yaw), 0.0])
+    extent, crest = footprint_centre(cloud, yaw), crest_centre(cloud, yaw)
+    assert abs((extent - centre) @ across) > 0.005
+    assert abs((crest - centre) @ across) < 0.0015
+    assert abs((crest - extent) @ along) < 1e-9 and crest[2] == extent[2]
+
+
+def test_crest_centre_of_a_flat_top_or_a_lumpy_one_is_the_footprints_middle():
+    """A box's flat top and its flank fit no rounded crest (2.8 mm RMS and more): the footprint's middle
+    stays, as it does for too few points and for a top that is not rounded at all."""
+    rng = np.random.default_rng(7)
+    top = np.c_[rng.uniform(-0.06, 0.06, 300), rng.uniform(-0.025, 0.025, 300), np.full(300, 0.05)]
+    side = np.c_[rng.uniform(-0.06, 0.06, 900), np.full(900, -0.025), rng.uniform(0.0, 0.05, 900)]
+    for cloud in (np.vstack([top, side]), np.vstack([top, side[:60]]), top, top[:5]):
+        cloud = cloud + [0.3, -0.1, 1.0]
+        np.testing.assert_array_equal(crest_centre(cloud, 0.0), footprint_centre(cloud, 0.0))
