@@ -563,9 +563,12 @@ CREST_TOP_SHARE: float = 0.6
 """The crest of a lying object is fitted to its cloud's points within this share of the cloud's height
 range (5th–95th percentile) of its top: its rounded upper part, not the flanks that meet the support."""
 CREST_MIN_CURVATURE: float = 4.0
-"""The fitted height's second coefficient across the axis (1/m, ``z ≈ c₀ + c₁·v + c₂·v² + …``) must be below
-minus this for the top to count as rounded: a 6 cm wide, 4.5 cm thick pillow fits −15 to −23; a flat top
-fits near 0, and its crest is nowhere in particular."""
+"""The fitted height's coefficient of v² across the axis (1/m, ``z ≈ c₀ + c₁·v + c₂·v² + c₃·u + c₄·u²``)
+must be below minus this for the top to count as rounded across: a 6 cm wide, 4.5 cm thick pillow fits
+−15 to −23; a flat top fits near 0, and its crest is nowhere in particular."""
+CREST_MIN_CURVATURE_ALONG: float = 2.0
+"""The same for u² along the axis, for the crest to give the middle along it too: the chip and snack bags'
+pillows fit −4.5 to −6.3; a bar's straight top fits near 0 and keeps its extent's middle along it."""
 CREST_MAX_RMS_M: float = 0.002
 """…and the fit must leave at most this RMS height residual (m): the chip and snack bags' tops fit within
 0.4–1.4 mm (head camera, and the demo's cloud moved), a box's top with its flank 2.8–7 mm, the plush toy's
@@ -573,13 +576,15 @@ lumpy back 3.4–5.4 mm (whose grasp keeps the footprint's middle it was tuned o
 
 
 def crest_centre(cloud_m: np.ndarray, axis_yaw_rad: float) -> np.ndarray:
-    """(3,) :func:`footprint_centre`, moved across the axis at ``axis_yaw_rad`` onto the crest of the
-    object's rounded top: the vertex of a quadratic fitted to the top's height across (and along) the
-    axis. A camera sees one flank of a lying pillow or bar and not the other, so even its extent's middle
-    leans 0.7–1.4 cm towards that camera; the crest of a top that is symmetric across its axis is at its
-    middle however unevenly it is seen (under 2 mm on the chips and the snack bag). A top that the fit
-    does not call rounded (:data:`CREST_MIN_CURVATURE`, :data:`CREST_MAX_RMS_M`), or a crest outside the
-    footprint, keeps the extent's middle."""
+    """(3,) :func:`footprint_centre`, moved onto the crest of the object's rounded top: the vertex of a
+    quadratic fitted to the top's height across and along the axis at ``axis_yaw_rad``. A camera sees
+    one flank and one end of a lying pillow and not the others, so even its extent's middle leans
+    0.7–1.4 cm towards that camera across it and 1.3–2.4 cm along it; the crest of a top that is
+    symmetric about its middle is there however unevenly it is seen (within 2.5 mm across and 6 mm
+    along on the chips and the snack bag). A top that the fit does not call rounded
+    (:data:`CREST_MIN_CURVATURE`, :data:`CREST_MAX_RMS_M`), or a crest outside the footprint, keeps the
+    extent's middle; so does the position along a top that is not rounded along its axis
+    (:data:`CREST_MIN_CURVATURE_ALONG`)."""
     P = np.asarray(cloud_m, dtype=np.float64)
     centre = footprint_centre(P, axis_yaw_rad)
     u = np.array([np.cos(axis_yaw_rad), np.sin(axis_yaw_rad)])
@@ -594,9 +599,11 @@ def crest_centre(cloud_m: np.ndarray, axis_yaw_rad: float) -> np.ndarray:
     rms_m = float(np.sqrt(np.mean((top[:, 2] - A @ c) ** 2)))
     if c[2] > -CREST_MIN_CURVATURE or rms_m > CREST_MAX_RMS_M:
         return centre
-    crest = -c[1] / (2.0 * c[2])
-    v_lo, v_hi = np.percentile(P[:, :2] @ v, [5, 95])
-    if not v_lo <= crest <= v_hi:
-        return centre
-    centre[:2] += (crest - float(centre[:2] @ v)) * v
+    for w, k, bound in ((v, 1, CREST_MIN_CURVATURE), (u, 3, CREST_MIN_CURVATURE_ALONG)):
+        if c[k + 1] > -bound:
+            continue
+        crest = -c[k] / (2.0 * c[k + 1])
+        w_lo, w_hi = np.percentile(P[:, :2] @ w, [5, 95])
+        if w_lo <= crest <= w_hi:
+            centre[:2] += (crest - float(centre[:2] @ w)) * w
     return centre

@@ -356,18 +356,30 @@ def _pillow_seen_from(cam_m: np.ndarray, yaw_rad: float, n: int = 400) -> tuple[
 
 
 @pytest.mark.parametrize("yaw_deg", [0.0, 35.0, -60.0])
-def test_crest_centre_is_a_pillows_middle_across_however_one_sidedly_it_is_seen(yaw_deg: float):
-    """A lying pillow seen from above one flank: its footprint's extent leans 5 mm or more towards the
-    camera across the pillow, its crest's vertex under 1.5 mm from the middle; along it the two agree
-    (only the position across moves)."""
+def test_crest_centre_is_a_pillows_middle_however_one_sidedly_it_is_seen(yaw_deg: float):
+    """A lying pillow seen from above one flank and towards one end: its footprint's extent leans 7 mm
+    towards the camera across the pillow and 4.5 mm along it, its crest's vertex under 1.5 mm from the
+    middle both ways, at the same height."""
     yaw = np.deg2rad(yaw_deg)
-    cloud, centre = _pillow_seen_from(np.array([0.3, -0.1, 1.0]) + yaw_matrix(yaw) @ [0.0, -0.45, 0.45], yaw)
+    cloud, centre = _pillow_seen_from(np.array([0.3, -0.1, 1.0]) + yaw_matrix(yaw) @ [0.25, -0.4, 0.45], yaw)
     across = np.array([-np.sin(yaw), np.cos(yaw), 0.0])
     along = np.array([np.cos(yaw), np.sin(yaw), 0.0])
     extent, crest = footprint_centre(cloud, yaw), crest_centre(cloud, yaw)
-    assert abs((extent - centre) @ across) > 0.005
-    assert abs((crest - centre) @ across) < 0.0015
-    assert abs((crest - extent) @ along) < 1e-9 and crest[2] == extent[2]
+    assert abs((extent - centre) @ across) > 0.005 and abs((extent - centre) @ along) > 0.003
+    assert abs((crest - centre) @ across) < 0.0015 and abs((crest - centre) @ along) < 0.0015
+    assert crest[2] == extent[2]
+
+
+def test_crest_centre_of_a_lying_bar_moves_only_across_it():
+    """A lying cylinder's top is straight along its axis (no crest there; its fit's u² coefficient is
+    near 0): along the bar the footprint's extent stands, however unevenly its length is seen; across
+    it, the crest is its axis."""
+    rng = np.random.default_rng(5)
+    t = rng.uniform(-0.3 * np.pi, np.pi, 600)
+    x = np.concatenate([rng.uniform(-0.06, 0.0, 450), rng.uniform(0.0, 0.06, 150)])  # one end seen more
+    bar = np.c_[x, 0.02 * np.cos(t), 0.02 + 0.02 * np.sin(t)] + [0.3, -0.1, 1.0]
+    extent, crest = footprint_centre(bar, 0.0), crest_centre(bar, 0.0)
+    assert crest[0] == extent[0] and abs(crest[1] + 0.1) < 0.0015
 
 
 def test_crest_centre_of_a_flat_top_or_a_lumpy_one_is_the_footprints_middle():
