@@ -185,9 +185,9 @@ vision a laptop's re-fit fell from 0.99 to 0.67 and put the closing pose 23 cm o
 OCCLUDED_SHARE: float = 0.7
 """An object (not hinged) localised again at a later step keeps its earlier ``T_Δ``, and the view it was
 found from, when it now shows under this share of that view's points: the robot's own hand is between
-it and the camera. Under vision the right hand over the chips at Bagging's grasp left 25–62% of their
-points, and their re-fit turned them 21–72° (dev layouts 11 and 6008's kind); an object nothing hides
-shows 90% and more of them again."""
+it and the camera. Under vision the right hand over the chips at Bagging's grasp left 62% of their
+points on dev layout 11 and 25% on held-out layout 6008 (replayed to trace its miss), and their re-fits
+turned them 21° and 72°."""
 
 STATIC_REGISTER_SHARE: float = 0.5
 """An object is registered by its static part alone when that is at least this share of its cloud (a
@@ -666,8 +666,7 @@ class OkamiExpert:
         footprint as seen now, across it at its crest (:func:`~okami_expert.registration.crest_centre`),
         lies where the hand holds things: along the fingers, :func:`~okami_expert.grasp.grasp_along_m`;
         across the palm, where the closed thumb meets the index and middle fingers
-        (:func:`~okami_expert.kinematics.opposition_in_palm`) (:func:`~okami_expert.grasp.grasp_along_m`).
-        Any other step's ``T_Δ`` as it is."""
+        (:func:`~okami_expert.kinematics.opposition_in_palm`). Any other step's ``T_Δ`` as it is."""
         now = self._views.get(anchor)
         if step.segment_type != "reach" or T_delta is None or anchor in self.hinges or now is None:
             return T_delta
