@@ -657,10 +657,12 @@ class OkamiExpert:
         sides: tuple[str, ...],
         KP: np.ndarray,
         T_delta: np.ndarray | None,
+        half_turn: bool = False,
     ) -> np.ndarray | None:
         """``T_Δ`` for a reach whose hand closes across the middle of an elongated object it wraps (a toy
-        lying on its belly, a bar): the hand turned the least that puts its fingers across the object's
-        long axis as seen now (:func:`~okami_expert.registration.least_turn_across`: the Inspire's stiff
+        lying on its belly, a bar): the hand turned the least (with ``half_turn``, the other way round,
+        which the caller tries where the least is out of the arm's reach) that puts its fingers across the
+        object's long axis as seen now (:func:`~okami_expert.registration.least_turn_across`: the Inspire's stiff
         fingers hold such an object only across it, and a small partial cloud's registration may flip it
         end for end, which changes nothing for that grasp), then slid so that the middle of the object's
         footprint as seen now, across it at its crest (:func:`~okami_expert.registration.crest_centre`),
@@ -687,7 +689,7 @@ class OkamiExpert:
         if abs(along) > MIDDLE_SHARE * length:
             return T_delta
         fingers = P[:3, 0]
-        turned = least_turn_across(demo, now, float(np.arctan2(fingers[1], fingers[0])))
+        turned = least_turn_across(demo, now, float(np.arctan2(fingers[1], fingers[0])), half_turn=half_turn)
         axis_now = long_axis(now)
         if turned is None or axis_now is None:
             return T_delta
@@ -701,8 +703,52 @@ class OkamiExpert:
         T[:2, 3] += crest_centre(now, axis_now[0])[:2] - grasp_along_m(E[:3, 1]) * f - E[:2, 3]
         # and across the palm, where the thumb meets the index and middle fingers (off the palm's centre)
         T[:2, 3] -= self.opposition_in_palm[s][2] * horizontal_unit(E[:3, 2])[:2]
-        self._deltas[anchor] = T
         return T
+
+    def _warp(
+        self,
+        i: int,
+        step: PlanStep,
+        anchor: str,
+        palm: dict[str, np.ndarray],
+        sides: tuple[str, ...],
+        KP: np.ndarray,
+        T_delta: np.ndarray | None,
+        carried: bool,
+        settle: float,
+        q_now: np.ndarray,
+    ) -> dict[str, np.ndarray]:
+        """Side → (n, 4, 4) step ``i``'s demo palm path (``palm``, in the world) warped from where each palm
+        is at ``q_now`` to its end moved with the anchor (``T_Δ``; None: in-hand, the demo's motion relative
+        to where the hand is), about the hinge for a hinged anchor; a carried object's path follows the
+        hand's grasp ``G``, fixed the first time (it sets :attr:`grasp_G`)."""
+        hinged = T_delta is not None and anchor in self.hinges
+        self.kin.forward(q_now)
+        warped = {}
+        for s in sides:
+            S = self.kin.pose(f"{s}_palm")
+            if carried:
+                # the grasp G = the robot's palm in the human palm's frame, fixed when the object was taken:
+                # X(t) = H(t) · G moves the held object along the demo object's path, in the robot's actual grasp
+                H = _hand_poses(KP[:, skeleton.HANDS.index(s)], s)
+                if s not in self.grasp_G:
+                    T_tgt = self._delta(step.target_object, step.arrays["target_cloud_start"], reuse=True)
+                    self.grasp_G[s] = np.linalg.inv(H[0]) @ np.linalg.inv(T_tgt) @ S
+                palm[s] = H @ self.grasp_G[s]
+            if self.strategy.keeps_robot_palm_orientation:
+                palm[s][:, :3, :3] = S[:3, :3]
+            alpha = warp_weights(len(palm[s]), settle_fraction=settle)
+            if hinged:  # the whole path moves with the object and its part (it is swung about the hinge)
+                assert T_delta is not None
+                on = self._on_object(i, anchor, palm[s], T_delta)
+                warped[s] = warp_trajectory(on, S, np.eye(4), alpha=alpha, T_world_end=on[-1])
+                continue
+            if T_delta is None:  # in-hand: the demo's motion from here on, relative to where the hand is
+                end = S @ np.linalg.inv(palm[s][0]) @ palm[s][-1]
+            else:  # the demo's end pose, moved with the anchor object
+                end = T_delta @ palm[s][-1]
+            warped[s] = warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end)
+        return warped
 
     def _anchor(self, step: PlanStep) -> tuple[str, str, np.ndarray]:
         """The object the step's warp follows, which warp, and the plan's cloud of it to localise with."""
@@ -768,42 +814,26 @@ class OkamiExpert:
             for s in sides:
                 j = gr1.HAND_CLOSURE_SLICES[s]
                 closures[:, j] = only_opening(closures[:, j], self.hand_cmd[j])
-        T_delta = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta)
         # a hand that closes mid-step (a hook) is where the demo's was relative to the object from then on
         k_close = closing_sample(palm, closures, sides)
         settle = SETTLE_FRACTION if k_close >= n - 1 else max(SETTLE_FRACTION, 1.0 - k_close / (n - 1))
-        hinged = T_delta is not None and anchor in self.hinges
-        self.kin.forward(q_now)
-        warped = {}  # side → (n, 4, 4) warped palm path at the demo's frames
-        for s in sides:
-            S = self.kin.pose(f"{s}_palm")
-            if carried:
-                # the grasp G = the robot's palm in the human palm's frame, fixed when the object was taken:
-                # X(t) = H(t) · G moves the held object along the demo object's path, in the robot's actual grasp
-                H = _hand_poses(KP[:, skeleton.HANDS.index(s)], s)
-                if s not in self.grasp_G:
-                    T_tgt = self._delta(step.target_object, step.arrays["target_cloud_start"], reuse=True)
-                    self.grasp_G[s] = np.linalg.inv(H[0]) @ np.linalg.inv(T_tgt) @ S
-                palm[s] = H @ self.grasp_G[s]
-            if self.strategy.keeps_robot_palm_orientation:
-                palm[s][:, :3, :3] = S[:3, :3]
-            alpha = warp_weights(len(palm[s]), settle_fraction=settle)
-            if hinged:  # the whole path moves with the object and its part (it is swung about the hinge)
-                assert T_delta is not None
-                on = self._on_object(i, anchor, palm[s], T_delta)
-                warped[s] = warp_trajectory(on, S, np.eye(4), alpha=alpha, T_world_end=on[-1])
-                continue
-            if T_delta is None:  # in-hand: the demo's motion from here on, relative to where the hand is
-                end = S @ np.linalg.inv(palm[s][0]) @ palm[s][-1]
-            else:  # the demo's end pose, moved with the anchor object
-                end = T_delta @ palm[s][-1]
-            warped[s] = warp_trajectory(palm[s], S, np.eye(4), alpha=alpha, T_world_end=end)
-        # reachability of the step's end, from the retargeted posture, from where the arm is and from the
-        # ready posture (the start the plan's choice checked it from: a step it found reachable is not
-        # refused for an IK local minimum from the other two)
-        miss = self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now, self.ik.q_ready))
-        if miss > UNREACHABLE_M:
-            raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {miss:.3f} m")
+        T_least = T_try = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta)
+        misses: list[float] = []
+        while True:
+            warped = self._warp(i, step, anchor, palm, sides, KP, T_try, carried, settle, q_now)
+            # reachability of the step's end, from the retargeted posture, from where the arm is and from
+            # the ready posture (the start the plan's choice checked it from: a step it found reachable is
+            # not refused for an IK local minimum from the other two)
+            misses.append(self._end_miss({s: warped[s][-1] for s in sides}, sides, (q_ret[-1], q_now, self.ik.q_ready)))
+            if misses[-1] <= UNREACHABLE_M:
+                break
+            if T_least is T_delta or len(misses) == 2:
+                other = f" (turned the other way across it: {misses[1]:.3f} m)" if len(misses) == 2 else ""
+                raise _Unreachable(f"the {'/'.join(sides)} palm misses the warped end pose by {misses[0]:.3f} m{other}")
+            # across a wrapped bar, the other turn across it: the least one's end is out of the arm's reach
+            T_try = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta, half_turn=True)
+        if T_try is not None and T_try is not T_delta:  # the turn this step takes it with
+            self._deltas[anchor] = T_try
         # the human's timing, slowed where the arm following the warped path would outrun its joint speed
         # limits (the warp can ask more of the arm than the human's own motion did)
         q_path = np.empty((n, len(q_now)))

@@ -525,12 +525,13 @@ def long_axis(cloud_m: np.ndarray) -> tuple[float, float] | None:
 
 
 def least_turn_across(
-    source_m: np.ndarray, target_m: np.ndarray, fingers_yaw_rad: float
+    source_m: np.ndarray, target_m: np.ndarray, fingers_yaw_rad: float, half_turn: bool = False
 ) -> tuple[np.ndarray, float] | None:
     """For a hand that wraps an elongated object across its middle: (4, 4) the translation + yaw taking
     the ``source`` cloud's footprint middle (:func:`footprint_centre`) onto the ``target``'s, turned the
     least that brings fingers pointing at ``fingers_yaw_rad`` (world, horizontal) across the target's long
-    axis (:func:`long_axis`), and that turn (rad, |·| ≤ 90°). None when either cloud is not elongated.
+    axis (:func:`long_axis`), and that turn (rad, |·| ≤ 90°); with ``half_turn``, the other turn that does
+    so, π further round the other way (90° ≤ |·| ≤ 180°). None when either cloud is not elongated.
     A power grasp's fingers curl round a bar's axis, so the hand goes across it wherever the person's
     hand pointed (a reconstructed wrist is 8° off, a person's compliant fingers hold at 45° too); the
     least turn keeps the palm's orientation in the arm's reach; and a half-turn of the object changes
@@ -539,6 +540,8 @@ def least_turn_across(
     if a_s is None or a_t is None:
         return None
     turn = float(np.angle(np.exp(2j * (a_t[0] + np.pi / 2 - fingers_yaw_rad))) / 2)  # modulo π, in (-π/2, π/2]
+    if half_turn:
+        turn -= float(np.copysign(np.pi, turn))
     R = yaw_matrix(turn)
     T = np.eye(4)
     T[:3, :3] = R
@@ -599,9 +602,8 @@ def crest_centre(cloud_m: np.ndarray, axis_yaw_rad: float) -> np.ndarray:
     rms_m = float(np.sqrt(np.mean((top[:, 2] - A @ c) ** 2)))
     if c[2] > -CREST_MIN_CURVATURE or rms_m > CREST_MAX_RMS_M:
         return centre
-    for w, k, bound in ((v, 1, CREST_MIN_CURVATURE), (u, 3, CREST_MIN_CURVATURE_ALONG)):
-        if c[k + 1] > -bound:
-            continue
+    rounded = [(v, 1)] + ([(u, 3)] if c[4] <= -CREST_MIN_CURVATURE_ALONG else [])
+    for w, k in rounded:
         crest = -c[k] / (2.0 * c[k + 1])
         w_lo, w_hi = np.percentile(P[:, :2] @ w, [5, 95])
         if w_lo <= crest <= w_hi:

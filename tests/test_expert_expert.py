@@ -216,6 +216,35 @@ def test_okami_puts_the_toy_in_the_basket_with_ground_truth(plans):
     assert e.outcome is Outcome.SUCCESS, (e.final_info["toy_in_basket_share"], e.reason)
 
 
+def test_a_wrapping_reach_out_of_reach_turned_the_least_way_goes_the_other_way_across(plans, toy_env):
+    """The toy's reach closes across its middle. Where the arm cannot reach the end turned the least way
+    (its miss stubbed), the step begins turned half a turn further (the fingers point the opposite way,
+    still across the toy) and that is the toy's ``T_Δ`` from then on; where neither is in reach the
+    episode's reason gives both misses."""
+    from okami_expert.expert import UNREACHABLE_M, _Unreachable
+
+    def begin(misses):
+        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False)
+        toy_env.reset(seed=5000)
+        expert.reset(5000)
+        expert.q_cmd = expert._measured_q()
+        if misses is not None:
+            it = iter(misses)
+            expert._end_miss = lambda ends, sides, q_starts: next(it)
+        return expert, expert._begin(0)
+
+    least, run = begin(None)
+    (side,) = run.sides
+    f_least = run.palm[side][-1][:3, 0]
+    other, run_other = begin([UNREACHABLE_M + 0.05, 0.0])
+    f_other = run_other.palm[side][-1][:3, 0]
+    assert f_least[:2] @ f_other[:2] < -0.5 * np.linalg.norm(f_least[:2]) * np.linalg.norm(f_other[:2])
+    R_least, R_other = least._deltas["toy"][:3, :3], other._deltas["toy"][:3, :3]
+    assert abs(np.degrees(np.arccos(np.clip((np.trace(R_least.T @ R_other) - 1) / 2, -1, 1))) - 180.0) < 1.0
+    with pytest.raises(_Unreachable, match=r"by 0\.150 m \(turned the other way across it: 0\.160 m\)"):
+        begin([0.15, 0.16])
+
+
 def test_orion_lets_go_of_what_it_holds_where_its_hand_is(plans):
     """ORION tracks nothing in the hand: a release whose hand starts closed is the demo's motion from where
     the hand is, not a registration of the plan's cloud of the held toy (the hand hides it: the episode

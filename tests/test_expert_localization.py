@@ -306,6 +306,25 @@ def test_a_hand_wrapping_a_bar_turns_the_least_that_puts_its_fingers_across_it()
     assert long_axis(blob) is None and least_turn_across(bar, blob, 0.0) is None
 
 
+def test_the_other_turn_across_a_bar_is_half_a_turn_further_the_other_way_and_keeps_its_middle():
+    """The half-turn alternative (tried where the least turn is out of reach): −20° becomes +160°, +20°
+    becomes −160°, so the fingers point the opposite way, still across the bar, and the footprint middle
+    still goes onto the turned bar's."""
+    rng = np.random.default_rng(4)
+    bar = rng.uniform([-0.07, -0.025, 0.0], [0.07, 0.025, 0.05], (600, 3)) + [-0.25, -0.2, 1.0]
+    c = bar.mean(axis=0)
+    turned = (bar - c) @ yaw_matrix(np.deg2rad(160.0)).T + c + [0.02, 0.04, 0.0]
+    for fingers_deg, least_deg in ((90.0, -20.0), (50.0, 20.0)):
+        T, turn = least_turn_across(bar, turned, np.deg2rad(fingers_deg), half_turn=True)
+        assert abs(np.degrees(turn) - (least_deg - np.copysign(180.0, least_deg))) < 3.0
+        np.testing.assert_allclose(T[:3, :3], yaw_matrix(turn), atol=1e-12)
+        fingers_now = np.deg2rad(fingers_deg) + turn
+        axis_now = long_axis(turned)[0]
+        assert abs(np.cos(fingers_now - axis_now)) < 0.05  # across the bar's axis
+        mid = footprint_centre(bar, long_axis(bar)[0])
+        np.testing.assert_allclose(T[:3, :3] @ mid + T[:3, 3], footprint_centre(turned, axis_now), atol=1e-9)
+
+
 def test_footprint_centre_of_a_one_sided_view_is_its_extents_middle_not_its_centroid():
     """A 5 cm wide box's top seen whole plus its near side face seen three times as densely: the centroid
     leans 1.9 cm towards the near side, the footprint's middle under 7 mm."""
