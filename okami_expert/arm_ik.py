@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 import pink
 import pinocchio as pin
+from pink.barriers import BodySphericalBarrier
 from pink.limits import ConfigurationLimit
 from pink.tasks import FrameTask, PostureTask
 
@@ -19,6 +20,14 @@ from okami_expert.kinematics import ArmKinematics
 HAND_POSITION_COST, HAND_ORIENTATION_COST = 1.0, 0.08
 SHOULDER_ORIENTATION_COST, ELBOW_ORIENTATION_COST = 0.04, 0.04
 POSTURE_COST: float = 1e-3
+IK_DT: float = 0.05
+"""The integration step of one pink iteration (s): the IK's own scale, not the control period."""
+TORSO_CLEARANCE_M: float = 0.03
+"""The forearm's centre is kept this far beyond the torso's collision box's bounding sphere (m), about
+the forearm box's half width: a hand carrying something across the body to a target near the chest
+otherwise drives its forearm into the torso, which stops the arm and knocks the object out of the hand
+(Bagging's dev layouts 12 and 18). Keeping the palm out too (its box's half thickness) made no more of
+them succeed."""
 
 
 STRAIGHT_SIN: float = 0.5
@@ -68,7 +77,8 @@ class ArmTargets:
 class ArmIK:
     """pink IK on :class:`ArmKinematics`, with the limb frames calibrated at the ready posture."""
 
-    def __init__(self, kin: ArmKinematics, solver: str = "quadprog") -> None:
+    def __init__(self, kin: ArmKinematics, solver: str = "quadprog", torso_barrier: bool = True) -> None:
+        """``torso_barrier``: keep each forearm out of the torso (:data:`TORSO_CLEARANCE_M`)."""
         self.kin = kin
         self.solver = solver
         model = kin.model
@@ -91,6 +101,19 @@ class ArmIK:
         self._tasks: dict[str, FrameTask] = {}  # built once: a task per frame, its target set per call
         self._posture = PostureTask(cost=POSTURE_COST)
         self.limits = [ConfigurationLimit(model)]
+        self.barriers = {
+            side: [
+                BodySphericalBarrier(
+                    (f"{side}_{part}", "torso"),
+                    d_min=kin.torso_radius_m + TORSO_CLEARANCE_M,
+                    gain=1.0 / IK_DT,  # the margin may close within one iteration: it binds only at the torso
+                    safe_displacement_gain=0.0,  # and no pull away from the torso while clear of it
+                )
+                for part in ("forearm_centre",)
+            ]
+            for side in SIDES
+            if torso_barrier
+        }
         self.arm_length_m = {}
         kin.forward(np.zeros(model.nq))
         for side in SIDES:
@@ -115,7 +138,7 @@ class ArmIK:
         q_posture: np.ndarray | None = None,
         hand_costs: tuple[float, float] = (HAND_POSITION_COST, HAND_ORIENTATION_COST),
         iters: int = 4,
-        dt: float = 0.05,
+        dt: float = IK_DT,
         tol_m: float = 0.0,
     ) -> np.ndarray:
         """Joint angles (14,) near ``q0`` meeting ``targets`` for the arms in ``sides`` (the others keep ``q0``):
@@ -147,7 +170,15 @@ class ArmIK:
         q_keep = cfg.q[frozen].copy()
         q = cfg.q.copy()
         for it in range(iters):
-            v = pink.solve_ik(cfg, tasks, dt, solver=self.solver, limits=self.limits, safety_break=False)
+            v = pink.solve_ik(
+                cfg,
+                tasks,
+                dt,
+                solver=self.solver,
+                limits=self.limits,
+                barriers=[b for s in sides for b in self.barriers.get(s, [])],
+                safety_break=False,
+            )
             v[frozen] = 0.0
             if it == iters - 1:
                 q = pin.integrate(self.kin.model, cfg.q, v * dt)  # the last: no kinematics needed

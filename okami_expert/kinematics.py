@@ -11,6 +11,8 @@ world frame is MuJoCo's world frame. Frames, per side ∈ {right, left}:
                       the convention of :class:`okami_envs.scripted.HandFrame` and of the human demo's hands
     {side}_palm       the hand frame moved to the palm centre (the mean of the wrist site and the
                       four finger-base sites)
+    {side}_forearm_centre  the centre of the forearm's collision box (robot0_{s}_hand_yaw's geom)
+    torso             the centre of the torso's collision box (robot0_torso_waist_roll's geom), fixed
 
 Built from the MuJoCo model rather than parsed from MJCF: pin's MJCF parser put site frames 120°
 off and returned an empty model for a full scene (see shared/NOTES.md).
@@ -36,6 +38,18 @@ CLOSURE_GRID: np.ndarray = np.linspace(0.0, 1.0, 11)
 """The finger closures (0 open … 1 closed, the action's scale) :func:`distal_in_palm` tabulates."""
 
 
+TORSO_BODY = "robot0_torso_waist_roll"
+
+
+def collision_geom(m: mujoco.MjModel, body: str) -> int:
+    """The id of ``body``'s first colliding geom (the GR1's links each carry one box)."""
+    b = m.body(body).id
+    for g in range(m.ngeom):
+        if m.geom_bodyid[g] == b and (m.geom_contype[g] or m.geom_conaffinity[g]):
+            return g
+    raise ValueError(f"body {body} has no colliding geom")
+
+
 def _se3(R: np.ndarray, p: np.ndarray) -> pin.SE3:
     return pin.SE3(np.asarray(R, dtype=np.float64), np.asarray(p, dtype=np.float64))
 
@@ -48,6 +62,8 @@ class ArmKinematics:
     data: pin.Data
     qpos_adr: np.ndarray  # (14,) MuJoCo qpos addresses of the arm joints, in pinocchio's q order
     frame_ids: dict[str, int]
+    torso_radius_m: float = 0.0
+    """The radius of the torso collision box's bounding sphere (about the ``torso`` frame), m."""
 
     @classmethod
     def from_mujoco(cls, m: mujoco.MjModel, d: mujoco.MjData | None = None) -> ArmKinematics:
@@ -125,8 +141,18 @@ class ArmKinematics:
             frame_ids[f"{side}_hand"] = add(f"{side}_hand", wb, T_b_w * _se3(R_w_h, np.zeros(3)))
             palm = np.mean([np.zeros(3)] + list(loc.values()), axis=0)
             frame_ids[f"{side}_palm"] = add(f"{side}_palm", wb, T_b_w * _se3(R_w_h, palm))
+            g = collision_geom(m, f"robot0_{s}_hand_yaw")
+            frame_ids[f"{side}_forearm_centre"] = add(
+                f"{side}_forearm_centre", int(m.geom_bodyid[g]), _se3(np.eye(3), m.geom_pos[g])
+            )
+        g = collision_geom(m, TORSO_BODY)
+        frame_ids["torso"] = add("torso", int(m.geom_bodyid[g]), _se3(np.eye(3), m.geom_pos[g]))
         return cls(
-            model=model, data=model.createData(), qpos_adr=np.array([qadr[n] for n in ARM_JOINTS]), frame_ids=frame_ids
+            model=model,
+            data=model.createData(),
+            qpos_adr=np.array([qadr[n] for n in ARM_JOINTS]),
+            frame_ids=frame_ids,
+            torso_radius_m=float(m.geom_rbound[g]),
         )
 
     # --- queries ----------------------------------------------------------------------------------
@@ -154,11 +180,9 @@ class ArmKinematics:
         return self.model.upperPositionLimit.copy()
 
 
-def distal_in_palm(m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_GRID) -> np.ndarray:
-    """(len(closures), 3) the centroid of the ``side`` Inspire hand's four distal finger sites (its distal
-    finger joints) in the ``{side}_palm`` frame (m), with the four fingers at each closure (0 open … 1
-    closed, mapped onto the finger actuators' ranges as the action is) and the thumb open: where a curled
-    hand's fingers bear on an edge they hook over."""
+def _hand_drives(m: mujoco.MjModel, side: str, thumb: bool) -> tuple[mujoco.MjData, np.ndarray, list[int], np.ndarray]:
+    """For posing the ``side`` hand in ``m`` at its home configuration: the data, ``T_world_palm``
+    (4, 4), the hand's finger actuators (with the thumb's or without) and their joints' qpos addresses."""
     d = mujoco.MjData(m)
     mujoco.mj_kinematics(m, d)
     kin = ArmKinematics.from_mujoco(m, d)
@@ -166,11 +190,22 @@ def distal_in_palm(m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_
     drives = [
         a
         for a in range(m.nu)
-        if m.actuator(a).name.startswith(f"gripper0_{side}_") and "thumb" not in m.actuator(a).name
+        if m.actuator(a).name.startswith(f"gripper0_{side}_") and (thumb or "thumb" not in m.actuator(a).name)
     ]
-    if len(drives) != 8:
-        raise ValueError(f"expected 8 {side} finger actuators (4 fingers × 2), found {len(drives)}")
+    expected = 12 if thumb else 8
+    if len(drives) != expected:
+        which = "hand actuators" if thumb else "finger actuators besides the thumb"
+        raise ValueError(f"expected {expected} {side} {which}, found {len(drives)}")
     adr = np.array([m.jnt_qposadr[m.actuator_trnid[a, 0]] for a in drives])
+    return d, T, drives, adr
+
+
+def distal_in_palm(m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_GRID) -> np.ndarray:
+    """(len(closures), 3) the centroid of the ``side`` Inspire hand's four distal finger sites (its distal
+    finger joints) in the ``{side}_palm`` frame (m), with the four fingers at each closure (0 open … 1
+    closed, mapped onto the finger actuators' ranges as the action is) and the thumb open: where a curled
+    hand's fingers bear on an edge they hook over."""
+    d, T, drives, adr = _hand_drives(m, side, thumb=False)
     lo, hi = m.actuator_ctrlrange[drives, 0], m.actuator_ctrlrange[drives, 1]
     sites = [m.site(f"gripper0_{side}_site_{side[0]}_{n}").id for n in FINGER_DISTAL_SITES]
     out = np.empty((len(closures), 3))
@@ -189,14 +224,7 @@ def opposition_in_palm(m: mujoco.MjModel, side: str) -> np.ndarray:
     bag wrapped with its middle under the palm's centre was held by the ring and little fingers' side,
     and slipped out (Bagging's dev layouts 11–30: 5 of 20 held under vision, 11 of 20 with its middle
     here)."""
-    d = mujoco.MjData(m)
-    mujoco.mj_kinematics(m, d)
-    kin = ArmKinematics.from_mujoco(m, d)
-    T = kin.fk(kin.q_from_qpos(d.qpos), f"{side}_palm")
-    drives = [a for a in range(m.nu) if m.actuator(a).name.startswith(f"gripper0_{side}_")]
-    if len(drives) != 12:
-        raise ValueError(f"expected 12 {side} hand actuators, found {len(drives)}")
-    adr = np.array([m.jnt_qposadr[m.actuator_trnid[a, 0]] for a in drives])
+    d, T, drives, adr = _hand_drives(m, side, thumb=True)
     d.qpos[adr] = m.actuator_ctrlrange[drives, 1]
     mujoco.mj_kinematics(m, d)
     sites = [m.site(f"gripper0_{side}_site_{side[0]}_{n}").id for n in OPPOSED_SITES]

@@ -52,3 +52,35 @@ def test_the_arm_plane_turns_smoothly_as_the_elbow_straightens_and_bends_in_anot
     steps = [np.degrees(np.arccos(np.clip(a @ b, -1, 1))) for a, b in zip(normals, normals[1:], strict=False)]
     assert max(steps) < 20.0, max(steps)
     np.testing.assert_allclose(np.abs(normals[-1]), [1.0, 0, 0], atol=0.05)  # the new plane's normal: ±x
+
+
+def test_a_palm_target_by_the_chest_keeps_the_forearm_out_of_the_torso(drawer_env):
+    """The right palm asked to a pose in front of the chest, fingers forward (where Bagging's carry ended
+    and the forearm struck the torso): without the torso barrier the IK meets it with the forearm's centre
+    inside the torso's bounding sphere; with it the forearm's centre stays beyond that sphere plus
+    ``TORSO_CLEARANCE_M`` (to 2 mm) and the palm still comes within 3 cm (it gives up orientation first)."""
+    from okami_expert.arm_ik import TORSO_CLEARANCE_M
+
+    kin = ArmKinematics.from_mujoco(drawer_env.unwrapped.model)
+    ik = ArmIK(kin)
+    q_ready = np.asarray(gr1.READY_ARM_QPOS_RAD, dtype=np.float64)
+    T = np.eye(4)
+    c, s = np.cos(np.deg2rad(16.0)), np.sin(np.deg2rad(16.0))
+    T[:3, :3] = [[c, s, 0.0], [s, -c, 0.0], [0.0, 0.0, -1.0]]  # fingers forward-left, palm down
+    T[:3, 3] = kin.fk(q_ready, "torso")[:3, 3] + [0.13, 0.05, 0.015]
+    targets = ArmTargets({"right": T}, {}, {})
+    d_min = kin.torso_radius_m + TORSO_CLEARANCE_M
+
+    def forearm_to_torso(q):
+        kin.forward(q)
+        return float(np.linalg.norm(kin.pose("right_forearm_centre")[:3, 3] - kin.pose("torso")[:3, 3]))
+
+    free = ArmIK(ArmKinematics.from_mujoco(drawer_env.unwrapped.model), torso_barrier=False)
+    q = q_ready
+    q_free = q_ready
+    for _ in range(60):  # the expert's loop: a few iterations per control step, from the last command
+        q = ik.solve(q, targets, ("right",), q_posture=q_ready, iters=2)
+        q_free = free.solve(q_free, targets, ("right",), q_posture=q_ready, iters=2)
+    assert forearm_to_torso(q_free) < d_min - 0.02, "the target drives the forearm into the torso"
+    assert forearm_to_torso(q) > d_min - 0.002
+    assert np.linalg.norm(kin.fk(q, "right_palm")[:3, 3] - T[:3, 3]) < 0.03

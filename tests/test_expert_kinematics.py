@@ -5,7 +5,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from okami_expert.kinematics import ARM_JOINTS, ArmKinematics
+from okami_expert.kinematics import ARM_JOINTS, TORSO_BODY, ArmKinematics, collision_geom
 
 
 def test_fk_matches_mujoco(drawer_env):
@@ -24,7 +24,9 @@ def test_fk_matches_mujoco(drawer_env):
             (f"{side}_shoulder", "body", f"robot0_{s}_upper_arm_yaw"),
             (f"{side}_elbow", "body", f"robot0_{s}_lower_arm_pitch"),
             (f"{side}_wrist", "site", f"gripper0_{side}_grip_site"),
+            (f"{side}_forearm_centre", "geom", f"robot0_{s}_hand_yaw"),
         ]
+    pairs.append(("torso", "geom", TORSO_BODY))
     worst_p = worst_R = 0.0
     for _ in range(100):
         q = rng.uniform(kin.lower, kin.upper)
@@ -33,6 +35,10 @@ def test_fk_matches_mujoco(drawer_env):
         kin.forward(q)
         for frame, kind, name in pairs:
             T = kin.pose(frame)
+            if kind == "geom":  # a body's collision box's centre (the frame keeps the body's axes)
+                g = collision_geom(m, name)
+                worst_p = max(worst_p, np.abs(T[:3, 3] - d.geom_xpos[g]).max())
+                continue
             if kind == "body":
                 p, R = d.xpos[m.body(name).id], d.xmat[m.body(name).id].reshape(3, 3)
             else:
