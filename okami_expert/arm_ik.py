@@ -101,16 +101,13 @@ class ArmIK:
         self._tasks: dict[str, FrameTask] = {}  # built once: a task per frame, its target set per call
         self._posture = PostureTask(cost=POSTURE_COST)
         self.limits = [ConfigurationLimit(model)]
-        self.barriers = {
-            side: [
-                BodySphericalBarrier(
-                    (f"{side}_{part}", "torso"),
-                    d_min=kin.torso_radius_m + TORSO_CLEARANCE_M,
-                    gain=1.0 / IK_DT,  # the margin may close within one iteration: it binds only at the torso
-                    safe_displacement_gain=0.0,  # and no pull away from the torso while clear of it
-                )
-                for part in ("forearm_centre",)
-            ]
+        self.barriers: dict[str, BodySphericalBarrier] = {
+            side: BodySphericalBarrier(
+                (f"{side}_forearm_centre", "torso"),
+                d_min=kin.torso_radius_m + TORSO_CLEARANCE_M,
+                gain=1.0 / IK_DT,  # the margin may close within one iteration: it binds only at the torso
+                safe_displacement_gain=0.0,  # and no pull away from the torso while clear of it
+            )
             for side in SIDES
             if torso_barrier
         }
@@ -176,7 +173,7 @@ class ArmIK:
                 dt,
                 solver=self.solver,
                 limits=self.limits,
-                barriers=[b for s in sides for b in self.barriers.get(s, [])],
+                barriers=[self.barriers[s] for s in sides if s in self.barriers],
                 safety_break=False,
             )
             v[frozen] = 0.0

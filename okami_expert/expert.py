@@ -349,8 +349,8 @@ class OkamiExpert:
         self._hinges = [plan_hinges(p, o) for p, o in zip(self.plans, self._open_closures, strict=True)]
         self.env: SimEnv = env.unwrapped
         self.kin = ArmKinematics.from_mujoco(self.env.model)
-        self.distal_in_palm = {s: distal_in_palm(self.env.model, s) for s in SIDES}
-        self.opposition_in_palm = {s: opposition_in_palm(self.env.model, s) for s in SIDES}
+        self.distal_in_palm = {s: distal_in_palm(self.env.model, s, kin=self.kin) for s in SIDES}
+        self.opposition_in_palm = {s: opposition_in_palm(self.env.model, s, kin=self.kin) for s in SIDES}
         self.ik = ArmIK(self.kin)
         self.control_hz = float(self.env.control_freq_hz)
         speed_rad_s = gr1.ARM_MAX_SPEED_RAD_S if max_joint_speed_rad_s is None else max_joint_speed_rad_s

@@ -145,14 +145,14 @@ class ArmKinematics:
             frame_ids[f"{side}_forearm_centre"] = add(
                 f"{side}_forearm_centre", int(m.geom_bodyid[g]), _se3(np.eye(3), m.geom_pos[g])
             )
-        g = collision_geom(m, TORSO_BODY)
-        frame_ids["torso"] = add("torso", int(m.geom_bodyid[g]), _se3(np.eye(3), m.geom_pos[g]))
+        g_torso = collision_geom(m, TORSO_BODY)
+        frame_ids["torso"] = add("torso", int(m.geom_bodyid[g_torso]), _se3(np.eye(3), m.geom_pos[g_torso]))
         return cls(
             model=model,
             data=model.createData(),
             qpos_adr=np.array([qadr[n] for n in ARM_JOINTS]),
             frame_ids=frame_ids,
-            torso_radius_m=float(m.geom_rbound[g]),
+            torso_radius_m=float(m.geom_rbound[g_torso]),
         )
 
     # --- queries ----------------------------------------------------------------------------------
@@ -180,12 +180,15 @@ class ArmKinematics:
         return self.model.upperPositionLimit.copy()
 
 
-def _hand_drives(m: mujoco.MjModel, side: str, thumb: bool) -> tuple[mujoco.MjData, np.ndarray, list[int], np.ndarray]:
+def _hand_drives(
+    m: mujoco.MjModel, side: str, thumb: bool, kin: ArmKinematics | None = None
+) -> tuple[mujoco.MjData, np.ndarray, list[int], np.ndarray]:
     """For posing the ``side`` hand in ``m`` at its home configuration: the data, ``T_world_palm``
-    (4, 4), the hand's finger actuators (with the thumb's or without) and their joints' qpos addresses."""
+    (4, 4), the hand's finger actuators (with the thumb's or without) and their joints' qpos addresses.
+    ``kin``: ``m``'s arm kinematics when the caller has them (building them is the cost here)."""
     d = mujoco.MjData(m)
     mujoco.mj_kinematics(m, d)
-    kin = ArmKinematics.from_mujoco(m, d)
+    kin = ArmKinematics.from_mujoco(m, d) if kin is None else kin
     T = kin.fk(kin.q_from_qpos(d.qpos), f"{side}_palm")
     drives = [
         a
@@ -200,12 +203,14 @@ def _hand_drives(m: mujoco.MjModel, side: str, thumb: bool) -> tuple[mujoco.MjDa
     return d, T, drives, adr
 
 
-def distal_in_palm(m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_GRID) -> np.ndarray:
+def distal_in_palm(
+    m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_GRID, kin: ArmKinematics | None = None
+) -> np.ndarray:
     """(len(closures), 3) the centroid of the ``side`` Inspire hand's four distal finger sites (its distal
     finger joints) in the ``{side}_palm`` frame (m), with the four fingers at each closure (0 open … 1
     closed, mapped onto the finger actuators' ranges as the action is) and the thumb open: where a curled
     hand's fingers bear on an edge they hook over."""
-    d, T, drives, adr = _hand_drives(m, side, thumb=False)
+    d, T, drives, adr = _hand_drives(m, side, thumb=False, kin=kin)
     lo, hi = m.actuator_ctrlrange[drives, 0], m.actuator_ctrlrange[drives, 1]
     sites = [m.site(f"gripper0_{side}_site_{side[0]}_{n}").id for n in FINGER_DISTAL_SITES]
     out = np.empty((len(closures), 3))
@@ -216,7 +221,7 @@ def distal_in_palm(m: mujoco.MjModel, side: str, closures: np.ndarray = CLOSURE_
     return out
 
 
-def opposition_in_palm(m: mujoco.MjModel, side: str) -> np.ndarray:
+def opposition_in_palm(m: mujoco.MjModel, side: str, kin: ArmKinematics | None = None) -> np.ndarray:
     """(3,) the mean of the ``side`` Inspire hand's thumb, index and middle distal sites
     (:data:`OPPOSED_SITES`) with the whole hand closed, in the ``{side}_palm`` frame (m): where the thumb
     pinches a wrapped object against the fingers. It lies 1.4 cm across the palm from its centre, towards
@@ -224,7 +229,7 @@ def opposition_in_palm(m: mujoco.MjModel, side: str) -> np.ndarray:
     bag wrapped with its middle under the palm's centre was held by the ring and little fingers' side,
     and slipped out (Bagging's dev layouts 11–30: 5 of 20 held under vision, 11 of 20 with its middle
     here)."""
-    d, T, drives, adr = _hand_drives(m, side, thumb=True)
+    d, T, drives, adr = _hand_drives(m, side, thumb=True, kin=kin)
     d.qpos[adr] = m.actuator_ctrlrange[drives, 1]
     mujoco.mj_kinematics(m, d)
     sites = [m.site(f"gripper0_{side}_site_{side[0]}_{n}").id for n in OPPOSED_SITES]
