@@ -171,16 +171,22 @@ GRAIN_RADIUS_M: float = 0.0045
 
 
 def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[mujoco.MjsBody]:
-    """``n`` loose salt grains: small free spheres (placed inside their container at reset).
+    """``n`` loose salt grains: small spheres that translate freely and do not turn (placed inside their
+    container at reset, each by :func:`place_grain`).
 
     They slide without friction on each other and on the bottle's inside (``condim`` 1 on both sides of
     those contacts) and grip everything else (the bowl, the table: a pair takes the larger ``condim``):
     with friction, 20 grains jammed in the bottle's tube under elliptic cones kept the solver near its
-    iteration limit, 10× the physics time of a whole episode (``benchmarks/salt_physics_probe.py``)."""
+    iteration limit, 10× the physics time of a whole episode (``benchmarks/salt_physics_probe.py``).
+    Three slide joints (world x, y, z) rather than a free joint: a frictionless sphere's spin moves
+    nothing but itself, and its three rotational degrees of freedom were 60 of the salt scene's 170,
+    most of the Newton solver's cost per substep (its Hessian is factorised over every degree of
+    freedom). On the bowl and the table a grain slides to rest instead of rolling."""
     grains = []
     for i in range(n):
         b = spec.worldbody.add_body(name=f"{prefix}{i}", pos=[0, 0, -1.0 - 0.02 * i])
-        b.add_freejoint(name=f"{prefix}{i}_joint")
+        for axis, a in zip(np.eye(3), "xyz", strict=True):
+            b.add_joint(name=f"{prefix}{i}_{a}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis.tolist())
         b.add_geom(
             name=f"{prefix}{i}_geom",
             type=SPHERE,
@@ -193,6 +199,15 @@ def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[muj
         )
         grains.append(b)
     return grains
+
+
+def place_grain(model: mujoco.MjModel, data: mujoco.MjData, body_id: int, pos_world_m: np.ndarray) -> None:
+    """Put grain ``body_id`` (of :func:`add_grains`) at ``pos_world_m`` (3,), at rest: its three slide joints
+    hold its offset from where the body was parked."""
+    adr = model.jnt_qposadr[model.body_jntadr[body_id]]
+    vadr = model.jnt_dofadr[model.body_jntadr[body_id]]
+    data.qpos[adr : adr + 3] = np.asarray(pos_world_m, dtype=np.float64) - model.body_pos[body_id]
+    data.qvel[vadr : vadr + 3] = 0.0
 
 
 HANDLE_PROTRUSION_M: float = 0.028

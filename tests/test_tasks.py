@@ -47,14 +47,14 @@ def test_drawer_interaction_points_follow_the_drawer(drawer_env):
 def _put_grains(env, n_in_bowl: int, where: str = "bowl"):
     m, d = env.model, env.data
     bowl = d.xpos[m.body("bowl").id]
-    for i, qa in enumerate(env.task._grain_qpos[:n_in_bowl]):
+    for i, grain in enumerate(env.task._grain_bodies[:n_in_bowl]):
         a = 2 * np.pi * i / max(n_in_bowl, 1)
         offset = (
             [0.03 * np.cos(a), 0.03 * np.sin(a), 0.012]
             if where == "bowl"
             else [0.03 * np.cos(a), 0.03 * np.sin(a), 0.2]
         )
-        d.qpos[qa : qa + 3] = bowl + offset
+        objects.place_grain(m, d, grain, bowl + offset)
     mujoco.mj_forward(m, d)
 
 
@@ -106,6 +106,29 @@ def test_salt_grains_slide_on_each_other_and_the_bottle_and_grip_the_bowl(salt_e
             name = "grain" if other in grains else m.body(other).name
             dims.setdefault(name, set()).add(int(c.dim))
     assert dims == {"grain": {1}, "bottle": {1}, "bowl": {3}}, dims
+
+
+def test_salt_grains_translate_without_turning(salt_env):
+    """Each grain has three slide joints (world x, y, z): placed where it is put, it falls under gravity
+    and never turns, whatever it lands on."""
+    env = salt_env
+    m, d = env.model, env.data
+    env.reset(seed=1)
+    for i in range(salt_task.N_GRAINS):
+        b = m.body(f"grain{i}").id
+        j = range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b])
+        assert [int(m.jnt_type[k]) for k in j] == [int(mujoco.mjtJoint.mjJNT_SLIDE)] * 3
+        assert np.allclose([m.jnt_axis[k] for k in j], np.eye(3))
+    bowl = d.xpos[m.body("bowl").id].copy()
+    g = m.body("grain0").id
+    objects.place_grain(m, d, g, bowl + [0.02, 0.0, 0.08])
+    mujoco.mj_forward(m, d)
+    assert np.allclose(d.xpos[g], bowl + [0.02, 0.0, 0.08])
+    for _ in range(10):
+        env.step(gr1.READY_ACTION)
+    assert d.xpos[g][2] < bowl[2] + 0.06  # it fell
+    assert np.allclose(d.xquat[g], [1, 0, 0, 0])
+    assert env.task.grains_in_bowl(d) == 1
 
 
 def test_okami_pour_criterion(salt_env):

@@ -44,7 +44,7 @@ class SaltTask(Task):
     instruction = "pick up the salt bottle and sprinkle salt into the bowl"
     max_episode_steps = 300  # 15 s at 20 Hz
     release_check = "lid over the bowl, bottle upside down, at any step"
-    demo_revision = 1  # 1: frictionless grains
+    demo_revision = 2  # 1: frictionless grains; 2: grains that do not turn
     instances: ClassVar[dict[str, SaltInstance]] = {
         "default": SaltInstance(
             bottle=objects.BottleSize(0.022, 0.12),
@@ -102,7 +102,6 @@ class SaltTask(Task):
         self._bowl = model.body("bowl").id
         self._lid_site = model.site("bottle_lid").id
         self._grain_bodies = np.array([model.body(f"grain{i}").id for i in range(N_GRAINS)])
-        self._grain_qpos = np.array([model.jnt_qposadr[model.body_jntadr[b]] for b in self._grain_bodies])
 
     def reset(self, model: mujoco.MjModel, data: mujoco.MjData, rng: np.random.Generator) -> None:
         """Fill the bottle: grains stacked in layers of 4 inside the tube, just touching nothing."""
@@ -111,15 +110,15 @@ class SaltTask(Task):
         base = data.qpos[adr : adr + 3]
         r_ring = max(b.radius_m - b.wall_m - objects.GRAIN_RADIUS_M - 0.002, 0.0)
         dz = 2 * objects.GRAIN_RADIUS_M + 0.001
-        for i, qa in enumerate(self._grain_qpos):
+        for i, grain in enumerate(self._grain_bodies):
             layer, k = divmod(i, 4)
             a = np.pi / 2 * k + (np.pi / 4) * (layer % 2)
-            data.qpos[qa : qa + 3] = base + [
-                r_ring * np.cos(a),
-                r_ring * np.sin(a),
-                b.wall_m + objects.GRAIN_RADIUS_M + 0.001 + dz * layer,
-            ]
-            data.qpos[qa + 3 : qa + 7] = [1, 0, 0, 0]
+            objects.place_grain(
+                model,
+                data,
+                grain,
+                base + [r_ring * np.cos(a), r_ring * np.sin(a), b.wall_m + objects.GRAIN_RADIUS_M + 0.001 + dz * layer],
+            )
 
     # --- scoring ---
     def grains_in_bowl(self, data: mujoco.MjData) -> int:
