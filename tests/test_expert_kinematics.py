@@ -72,7 +72,8 @@ def test_distal_joints_per_closure_follow_the_fingers(drawer_env):
     d = mujoco.MjData(m)
     mujoco.mj_kinematics(m, d)
     kin = ArmKinematics.from_mujoco(m, d)
-    table = distal_in_palm(m, "right")
+    table = distal_in_palm(m, "right", kin=kin)  # the caller's kinematics, posed at home inside
+    np.testing.assert_array_equal(table, distal_in_palm(m, "right"))
     q = np.random.default_rng(1).uniform(kin.lower, kin.upper)
     d.qpos[kin.qpos_adr] = q
     drives = [
