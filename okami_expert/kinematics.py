@@ -185,7 +185,8 @@ def _hand_drives(
 ) -> tuple[mujoco.MjData, np.ndarray, list[int], np.ndarray]:
     """For posing the ``side`` hand in ``m`` at its home configuration: the data, ``T_world_palm``
     (4, 4), the hand's finger actuators (with the thumb's or without) and their joints' qpos addresses.
-    ``kin``: ``m``'s arm kinematics when the caller has them (building them is the cost here)."""
+    ``kin``: ``m``'s arm kinematics when the caller has them (building them is the cost here); they are
+    left posed at the home configuration."""
     d = mujoco.MjData(m)
     mujoco.mj_kinematics(m, d)
     kin = ArmKinematics.from_mujoco(m, d) if kin is None else kin
