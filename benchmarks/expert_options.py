@@ -8,7 +8,8 @@ keyword argument of ``okami_expert.expert.OkamiExpert``, the same code otherwise
 Options (``--option``, values ``--values``, the first the one the others are compared with): ``thumb_bend``
 (``okami_expert.hand_retarget.THUMB_BEND_RULES``, the thumb's bend while a hand wraps an object) and
 ``release_open_per_step`` (closure per control step as a hand lets go of what it carried) and
-``release_only_opens`` (0 / 1: that hand's joints never close again on the way). Cells: every task
+``release_only_opens`` (0 / 1: that hand's joints never close again on the way) and ``release_opens_first``
+(0 / 1: that hand's palm waits for its fingers to open before it moves on). Cells: every task
 in ``--tasks`` × value × (OKAMI with vision from each of ``--demonstrators``,
 and OKAMI with ground-truth localisation from each of ``--ground-truth-demonstrators``). Each plans from the
 bundled demo of layout 0 recorded with ``--noise 1 --mask-noise 1`` (as ``benchmarks/paper_table.py``) and
@@ -48,7 +49,12 @@ def _bool(text: str) -> bool:
     return t in ("1", "true", "yes")
 
 
-OPTIONS: dict[str, Any] = {"thumb_bend": str, "release_open_per_step": float, "release_only_opens": _bool}
+OPTIONS: dict[str, Any] = {
+    "thumb_bend": str,
+    "release_open_per_step": float,
+    "release_only_opens": _bool,
+    "release_opens_first": _bool,
+}
 """The options this compares, with how their values are read."""
 
 

@@ -29,7 +29,7 @@ from okami_envs.cli import EXIT_INTERRUPTED, ArgumentParser, non_negative_int, p
 from okami_expert.hand_retarget import THUMB_BEND_RULES
 from okami_expert.methods import METHODS
 
-EXPERT_OPTIONS: tuple[str, ...] = ("thumb_bend", "release_open_per_step", "release_only_opens")
+EXPERT_OPTIONS: tuple[str, ...] = ("thumb_bend", "release_open_per_step", "release_only_opens", "release_opens_first")
 """The :class:`~okami_expert.expert.OkamiExpert` options this CLI passes on when given (else the expert's defaults)."""
 
 
@@ -245,6 +245,13 @@ def main(argv: list[str] | None = None) -> int:
         action=argparse.BooleanOptionalAction,
         default=None,
         help="a hand letting go of what it carried never closes a joint again on the way (default: the expert's)",
+    )
+    p.add_argument(
+        "--release-opens-first",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="a hand letting go of what it carried holds its palm still until its fingers have opened as far as "
+        "the demo's, then moves on (default: the expert's, off)",
     )
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)

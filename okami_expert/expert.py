@@ -88,6 +88,9 @@ RELEASE_OPEN_PER_STEP: float = 0.04
 """Closure falls at most this much per control step while a hand lets go of an object it carried (any
 other hand opens at once): fingers snapping open fling a light toy pinched between thumb and index off the
 basket (``benchmarks/expert_options.py --option release_open_per_step``)."""
+RELEASE_LAG: float = 0.1
+"""With ``release_opens_first``, a hand letting go of what it carried holds its palm where it is while any
+of its joints is more than this more closed than the demo's at that point of the step (closure, 0–1)."""
 MOVE_CLOSED_M: float = 0.05
 """A step whose hand closes and then travels this far (palm path, metres) closes where the demo did."""
 MIDDLE_SHARE: float = 0.4
@@ -123,6 +126,9 @@ class _StepRun:
     """While waiting at the step's end: the palm's distance to the closing pose, step by step."""
     open_per_step: float = 1.0
     """The most the closures fall per control step."""
+    opens_first: bool = False
+    """A hand letting go: the palm holds still while the fingers lag the demo's opening
+    (:data:`RELEASE_LAG`), sharing the ``MAX_WAIT_STEPS`` wait with the step's end."""
 
     def __post_init__(self) -> None:
         if self.close_k < 0:
@@ -307,7 +313,10 @@ class OkamiExpert:
     ``thumb_bend``: the thumb's bend while a hand wraps an object, one of
     :data:`~okami_expert.hand_retarget.THUMB_BEND_RULES`; ``release_open_per_step``: how fast (closure per
     control step) a hand opens to let go of what it carried; ``release_only_opens``: that hand's joints
-    never close again on the way (the demo's thumb bend rises as the person's hand opens)
+    never close again on the way (the demo's thumb bend rises as the person's hand opens);
+    ``release_opens_first``: that hand's palm waits for its fingers to open (within ``RELEASE_LAG`` of the
+    demo's) before it moves on along the demo's path (the person's fingers open faster than the gentle
+    rate: a palm lifting while they still close takes the object along)
     (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
@@ -323,6 +332,7 @@ class OkamiExpert:
         thumb_bend: str = "held",
         release_open_per_step: float = RELEASE_OPEN_PER_STEP,
         release_only_opens: bool = True,
+        release_opens_first: bool = False,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -340,6 +350,7 @@ class OkamiExpert:
             raise ValueError(f"release_open_per_step must be in (0, 1], got {release_open_per_step}")
         self.release_open_per_step = release_open_per_step
         self.release_only_opens = release_only_opens
+        self.release_opens_first = release_opens_first
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -584,7 +595,10 @@ class OkamiExpert:
             want - self.hand_cmd, -r.open_per_step, MAX_CLOSE_PER_STEP
         )  # wrap gently
         behind = bool(np.any(np.abs(r.closures[-1] - self.hand_cmd) > 0.02))
-        if last and r.waited < MAX_WAIT_STEPS and (behind or (to_end > CLOSE_WHEN_WITHIN_M and not stalled)):
+        opening = r.opens_first and not last and bool(np.any(self.hand_cmd - r.closures[r.k] > RELEASE_LAG))
+        if r.waited < MAX_WAIT_STEPS and (
+            opening or (last and (behind or (to_end > CLOSE_WHEN_WITHIN_M and not stalled)))
+        ):
             r.waited += 1
         else:
             r.k += 1
@@ -858,6 +872,7 @@ class OkamiExpert:
             anchor,
             warp,
             open_per_step=self.release_open_per_step if letting_go else 1.0,
+            opens_first=letting_go and self.release_opens_first,
         )
 
 
@@ -901,6 +916,7 @@ def _together(runs: list[_StepRun]) -> _StepRun:
         "+".join(r.anchor for r in runs),
         "+".join(r.warp for r in runs),
         open_per_step=min(r.open_per_step for r in runs),
+        opens_first=any(r.opens_first for r in runs),
     )
 
 

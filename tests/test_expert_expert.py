@@ -287,6 +287,43 @@ def test_a_hand_letting_go_of_the_toy_opens_gently_and_only_opens(plans):
     assert hands[0][1][right].mean() - hands[-1][1][right].mean() > 0.2, "it opened"
 
 
+def test_a_hand_letting_go_first_opens_then_moves_on_with_release_opens_first(plans):
+    """With ``release_opens_first``, the palm of a hand letting go of the carried toy holds its target while
+    its fingers lag the demo's opening by more than ``RELEASE_LAG``; without it, the palm moves on while
+    they still lag (the person's fingers open faster than the robot's gentle rate)."""
+    import okami_envs
+    from okami_expert.expert import RELEASE_LAG
+
+    def lagging_moves(opens_first: bool) -> tuple[int, int]:
+        env = okami_envs.make_env("toy", obs_type="state")
+        expert = OkamiExpert(plans("toy"), env, localisation="ground-truth", release_opens_first=opens_first)
+        last: dict[str, object] = {}
+        counts = [0, 0]  # control steps lagging: the palm target held, the palm target moved
+
+        def record(t, obs, a, info):
+            r = expert.run
+            if r is None or r.open_per_step >= 1.0:
+                last.clear()
+                return
+            (side,) = r.sides
+            k = min(r.k, len(r.q_posture) - 1)
+            target = r.palm[side][k][:3, 3].copy()
+            if last.get("run") is r and r.k < len(r.q_posture) - 1:
+                lag = float(np.max(expert.hand_cmd - r.closures[last["k"]]))
+                if lag > RELEASE_LAG:
+                    counts[int(not np.allclose(target, last["target"]))] += 1
+            last.update(run=r, k=k, target=target)
+
+        rollout(env, expert, 5001, on_step=record)
+        env.close()
+        return counts[0], counts[1]
+
+    held, moved = lagging_moves(True)
+    assert held > 5 and moved == 0, (held, moved)
+    _, moved_without = lagging_moves(False)
+    assert moved_without > 5, moved_without
+
+
 def test_a_two_hand_step_moves_both_arms_at_once_each_with_its_own_object(plans, bagging_env):
     """Bagging: in the step where the person's left hand lifts the bag's handle while the right reaches over
     the chips, the robot's two palms move at once, each warped with its own object; in the right hand's
