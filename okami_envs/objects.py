@@ -203,7 +203,13 @@ def add_grains(spec: mujoco.MjSpec, prefix: str, n: int, rgba: Rgba) -> list[muj
 
 def place_grain(model: mujoco.MjModel, data: mujoco.MjData, body_id: int, pos_world_m: np.ndarray) -> None:
     """Put grain ``body_id`` (of :func:`add_grains`) at ``pos_world_m`` (3,), at rest: its three slide joints
-    hold its offset from where the body was parked."""
+    hold its offset from where the body was parked. A body without those three joints raises ``ValueError``."""
+    j0, nj = int(model.body_jntadr[body_id]), int(model.body_jntnum[body_id])
+    if nj != 3 or any(int(model.jnt_type[j0 + k]) != mujoco.mjtJoint.mjJNT_SLIDE for k in range(3)):
+        raise ValueError(
+            f"body {model.body(body_id).name!r} is not a grain of add_grains: it has {nj} joint(s), "
+            "expected 3 slide joints (world x, y, z)"
+        )
     adr = model.jnt_qposadr[model.body_jntadr[body_id]]
     vadr = model.jnt_dofadr[model.body_jntadr[body_id]]
     data.qpos[adr : adr + 3] = np.asarray(pos_world_m, dtype=np.float64) - model.body_pos[body_id]
@@ -442,6 +448,27 @@ def _open_box(
                 conaffinity=0,
                 density=0.0,
             )
+
+
+def inside_open_box(
+    points_world_m: np.ndarray,
+    pos_world_m: np.ndarray,
+    R_world_box: np.ndarray,
+    depth_m: float,
+    width_m: float,
+    height_m: float,
+    wall_m: float,
+) -> np.ndarray:
+    """(N,) which of ``points_world_m`` (N, 3) lie in the inner volume of an open box built by
+    :func:`_open_box` (a basket, a shopping bag) whose floor centre is at ``pos_world_m`` and turned by
+    ``R_world_box``: inside its walls, above its floor (5 mm of slack), below its rim."""
+    local = (points_world_m - pos_world_m) @ R_world_box
+    return (
+        (np.abs(local[:, 0]) < depth_m / 2 - wall_m)
+        & (np.abs(local[:, 1]) < width_m / 2 - wall_m)
+        & (local[:, 2] > wall_m - 0.005)
+        & (local[:, 2] < height_m)
+    )
 
 
 def add_basket(

@@ -114,13 +114,14 @@ def test_salt_grains_translate_without_turning(salt_env):
     env = salt_env
     m, d = env.model, env.data
     env.reset(seed=1)
-    for i in range(salt_task.N_GRAINS):
-        b = m.body(f"grain{i}").id
+    grains = env.task._grain_bodies
+    assert len(grains) == salt_task.N_GRAINS
+    for b in grains:
         j = range(m.body_jntadr[b], m.body_jntadr[b] + m.body_jntnum[b])
         assert [int(m.jnt_type[k]) for k in j] == [int(mujoco.mjtJoint.mjJNT_SLIDE)] * 3
         assert np.allclose([m.jnt_axis[k] for k in j], np.eye(3))
     bowl = d.xpos[m.body("bowl").id].copy()
-    g = m.body("grain0").id
+    g = int(grains[0])
     objects.place_grain(m, d, g, bowl + [0.02, 0.0, 0.08])
     mujoco.mj_forward(m, d)
     assert np.allclose(d.xpos[g], bowl + [0.02, 0.0, 0.08])

@@ -187,12 +187,8 @@ class BaggingTask(Task):
         """Which points lie in the shopping bag's inner volume (inside its walls, above its floor, below its rim)."""
         b = self.params.bag
         R = data.xmat[self._bag].reshape(3, 3)
-        local = (points_world_m - data.xpos[self._bag]) @ R
-        return (
-            (np.abs(local[:, 0]) < b.depth_m / 2 - b.wall_m)
-            & (np.abs(local[:, 1]) < b.width_m / 2 - b.wall_m)
-            & (local[:, 2] > b.wall_m - 0.005)
-            & (local[:, 2] < b.height_m)
+        return objects.inside_open_box(
+            points_world_m, data.xpos[self._bag], R, b.depth_m, b.width_m, b.height_m, b.wall_m
         )
 
     def in_bag_share(self, data: mujoco.MjData) -> float:

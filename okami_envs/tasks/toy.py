@@ -122,12 +122,8 @@ class ToyTask(Task):
         """Which points lie in the basket's inner volume (inside its walls, above its floor, below its rim)."""
         b = self.params.basket
         R = data.xmat[self._basket].reshape(3, 3)
-        local = (points_world_m - data.xpos[self._basket]) @ R
-        return (
-            (np.abs(local[:, 0]) < b.depth_m / 2 - b.wall_m)
-            & (np.abs(local[:, 1]) < b.width_m / 2 - b.wall_m)
-            & (local[:, 2] > b.wall_m - 0.005)
-            & (local[:, 2] < b.height_m)
+        return objects.inside_open_box(
+            points_world_m, data.xpos[self._basket], R, b.depth_m, b.width_m, b.height_m, b.wall_m
         )
 
     def in_basket_share(self, data: mujoco.MjData) -> float:
