@@ -25,7 +25,8 @@ code its task runs (``okami_envs`` and ``okami_expert`` without docstrings and c
 task files, and ``uv.lock``). A rerun skips a cell whose settings and code hash match, and reruns it when the
 code has changed (``--keep-older`` keeps such cells, marked † in the tables; ``--recheck N`` reruns only the
 first N episodes of such a cell and, where every one of them comes out the same in every recorded field,
-stamps the cell with the new hash, noting the check, instead of rerunning it all). Writes ``--out/tables.md``,
+stamps the cell with the new hash, noting the check, instead of rerunning it all; ``--only GLOB ...`` runs
+or rechecks only the cells so named, and reuses every other). Writes ``--out/tables.md``,
 ``--out/tables.json`` and a bar chart per table, ``--out/<table>.png``: success with 95% Wilson intervals.
 """
 
@@ -33,6 +34,7 @@ from __future__ import annotations
 
 import argparse
 import ast
+import fnmatch
 import hashlib
 import json
 import os
@@ -174,6 +176,14 @@ def to_run(out: Path, cells: list[dict], codes: dict[str, str], keep_older: bool
         if r is None or (r.get("code") != codes[c["task"]] and not keep_older):
             todo.append(c)
     return todo
+
+
+def only_named(cells: list[dict], globs: list[str] | None) -> list[dict]:
+    """The cells whose names (``okami_table.cell_name``) match one of the shell patterns ``globs``; all of
+    them for None."""
+    from okami_table import cell_name
+
+    return cells if globs is None else [c for c in cells if any(fnmatch.fnmatchcase(cell_name(c), g) for g in globs)]
 
 
 def recheck_cell(c: dict, n: int) -> dict:
@@ -380,6 +390,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--keep-older", action="store_true", help="reuse cells computed by other code (marked †)")
     p.add_argument("--no-run", action="store_true", help="only build the tables from the cells in --out")
     p.add_argument(
+        "--only",
+        nargs="+",
+        default=None,
+        metavar="GLOB",
+        help="run or recheck only the cells whose names (results/paper/cells/<name>.json) match one of these "
+        "shell patterns, e.g. 'bagging_*' '*_ground-truth_*'; every other cell is reused as it is († if older)",
+    )
+    p.add_argument(
         "--recheck",
         type=int,
         default=0,
@@ -394,6 +412,7 @@ def main(argv: list[str] | None = None) -> int:
     codes = task_codes(sorted(built, key=args.tasks.index))
     cells = planned_cells(args.tables, sorted(built, key=args.tasks.index), args.episodes, args.seed)
     todo = [] if args.no_run else to_run(args.out, cells, codes, args.keep_older)
+    todo = only_named(todo, args.only)
     print(
         f"paper_table: code {codes}; {len(cells)} cells, {len(cells) - len(todo) if not args.no_run else 'all'} "
         f"reused from {args.out / 'cells'}, {len(todo)} to run ({args.episodes} episodes each); "

@@ -29,7 +29,9 @@ much as wholly different colours."""
 class Appearance:
     """Colour and size of one object in one view. ``chroma_hist``: (CHROMA_BINS², ) normalised rg-chromaticity
     histogram of its pixels; ``height_m``: its vertical extent (from the table when it stands on it);
-    ``width_m``: its horizontal extent along its longest axis (metres); ``n_px``: pixels seen. Brightness
+    ``top_m``: the height of its top above the table (its height when it stands on the table with its
+    sides hidden: a box seen from above); ``width_m``: its horizontal extent along its longest axis
+    (metres); ``n_px``: pixels seen. Brightness
     is left out: the demo's scene lights an object differently from the robot's (measured: the bowl 2.5×
     dimmer), as a phone's exposure differs from a robot camera's."""
 
@@ -37,6 +39,12 @@ class Appearance:
     height_m: float
     width_m: float
     n_px: int
+    top_m: float = -1.0
+    """Negative: not measured (a plan from before it was), taken as ``height_m``."""
+
+    def __post_init__(self) -> None:
+        if self.top_m < 0:
+            object.__setattr__(self, "top_m", self.height_m)
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -44,6 +52,7 @@ class Appearance:
             "height_m": round(self.height_m, 4),
             "width_m": round(self.width_m, 4),
             "n_px": self.n_px,
+            "top_m": round(self.top_m, 4),
         }
 
     @classmethod
@@ -51,7 +60,7 @@ class Appearance:
         h = np.asarray(d["chroma_hist"], dtype=np.float32)
         if h.shape != (CHROMA_BINS * CHROMA_BINS,):
             raise ValueError(f"appearance.chroma_hist must have {CHROMA_BINS * CHROMA_BINS} bins, got shape {h.shape}")
-        return cls(h, float(d["height_m"]), float(d["width_m"]), int(d["n_px"]))
+        return cls(h, float(d["height_m"]), float(d["width_m"]), int(d["n_px"]), float(d.get("top_m", -1.0)))
 
 
 def vertical_extent_m(height_above_table_m: np.ndarray, rests_within_m: float = 0.02) -> float:
@@ -63,6 +72,13 @@ def vertical_extent_m(height_above_table_m: np.ndarray, rests_within_m: float = 
         return 0.0
     top, bottom = float(np.percentile(h, 99.5)), float(np.percentile(h, 0.5))
     return top - (0.0 if bottom < rests_within_m else bottom)
+
+
+def top_height_m(height_above_table_m: np.ndarray) -> float:
+    """The height (m) of an object's top above the table, from its points' heights (99.5th percentile,
+    as :func:`vertical_extent_m` takes it): 0 for no points."""
+    h = np.asarray(height_above_table_m, dtype=np.float64)
+    return float(np.percentile(h, 99.5)) if h.size else 0.0
 
 
 def horizontal_extent_m(points_m: np.ndarray) -> float:
@@ -92,7 +108,11 @@ def describe(rgb: np.ndarray, mask: np.ndarray, points_m: np.ndarray, height_abo
     hist = cv2.GaussianBlur(hist.astype(np.float32), (3, 3), 0.8)  # a colour near a bin edge counts in both bins
     hist = hist.ravel() / max(float(hist.sum()), 1e-9)
     return Appearance(
-        hist.astype(np.float32), vertical_extent_m(height_above_table_m), horizontal_extent_m(points_m), n
+        hist.astype(np.float32),
+        vertical_extent_m(height_above_table_m),
+        horizontal_extent_m(points_m),
+        n,
+        top_height_m(height_above_table_m),
     )
 
 
@@ -107,13 +127,12 @@ def colour_distance(a: Appearance, b: Appearance) -> float:
 def distance(demo: Appearance, seen: Appearance) -> float:
     """How unlike the demo's object a seen cluster is: colour distance plus half the height and width
     differences in units of :data:`HEIGHT_SCALE_M` (or a quarter of the demo's size, if more), each
-    capped at 2. 0 = identical."""
+    capped at 2. 0 = identical. A view that does not show an object's bottom (a box seen from above, its
+    sides hidden) cannot tell its vertical extent from its top's height above the table: the height
+    compared is whichever reading of each view (:attr:`Appearance.height_m` or ``top_m``) agrees best."""
 
     def size_cost(a_m: float, b_m: float) -> float:
         return min(abs(a_m - b_m) / max(HEIGHT_SCALE_M, 0.25 * a_m), 2.0)
 
-    return (
-        colour_distance(demo, seen)
-        + 0.5 * size_cost(demo.height_m, seen.height_m)
-        + 0.5 * size_cost(demo.width_m, seen.width_m)
-    )
+    height_cost = min(size_cost(a, b) for a in (demo.height_m, demo.top_m) for b in (seen.height_m, seen.top_m))
+    return colour_distance(demo, seen) + 0.5 * height_cost + 0.5 * size_cost(demo.width_m, seen.width_m)

@@ -250,8 +250,8 @@ def main(argv: list[str] | None = None) -> int:
         "--release-opens-first",
         action=argparse.BooleanOptionalAction,
         default=None,
-        help="a hand letting go of what it carried holds its palm still until its fingers have opened as far as "
-        "the demo's, then moves on (default: the expert's, off)",
+        help="a hand letting go of what it carried holds its palm still while its fingers are more than "
+        "okami_expert.expert.RELEASE_LAG more closed than the demo's, then moves on (default: the expert's, off)",
     )
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)

@@ -126,8 +126,8 @@ class _StepRun:
     """While waiting at the step's end: the palm's distance to the closing pose, step by step."""
     open_per_step: float = 1.0
     """The most the closures fall per control step."""
-    opens_first: bool = False
-    """A hand letting go: the palm holds still while the fingers lag the demo's opening
+    opens_first: tuple[str, ...] = ()
+    """The hands letting go whose palms hold still while their fingers lag the demo's opening
     (:data:`RELEASE_LAG`), sharing the ``MAX_WAIT_STEPS`` wait with the step's end."""
 
     def __post_init__(self) -> None:
@@ -595,7 +595,10 @@ class OkamiExpert:
             want - self.hand_cmd, -r.open_per_step, MAX_CLOSE_PER_STEP
         )  # wrap gently
         behind = bool(np.any(np.abs(r.closures[-1] - self.hand_cmd) > 0.02))
-        opening = r.opens_first and not last and bool(np.any(self.hand_cmd - r.closures[r.k] > RELEASE_LAG))
+        opening = not last and any(
+            bool(np.any(self.hand_cmd[j] - r.closures[r.k][j] > RELEASE_LAG))
+            for j in (gr1.HAND_CLOSURE_SLICES[s] for s in r.opens_first)
+        )
         if r.waited < MAX_WAIT_STEPS and (
             opening or (last and (behind or (to_end > CLOSE_WHEN_WITHIN_M and not stalled)))
         ):
@@ -872,7 +875,7 @@ class OkamiExpert:
             anchor,
             warp,
             open_per_step=self.release_open_per_step if letting_go else 1.0,
-            opens_first=letting_go and self.release_opens_first,
+            opens_first=sides if letting_go and self.release_opens_first else (),
         )
 
 
@@ -916,7 +919,7 @@ def _together(runs: list[_StepRun]) -> _StepRun:
         "+".join(r.anchor for r in runs),
         "+".join(r.warp for r in runs),
         open_per_step=min(r.open_per_step for r in runs),
-        opens_first=any(r.opens_first for r in runs),
+        opens_first=tuple(s for r in runs for s in r.opens_first),
     )
 
 

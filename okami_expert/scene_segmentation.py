@@ -15,7 +15,7 @@ SAM 2 prompted with the object names, ...): frame + object names → one boolean
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -297,30 +297,62 @@ class ClusterSegmenter:
         rows, cols = linear_sum_assignment(np.minimum(cost, 10.0))
         owner = {int(c): known[r] for r, c in zip(rows, cols, strict=True) if cost[r, c] <= self.max_cost}
         trees = [cKDTree(c.points_m) for c in clusters]
-        found = {}
+        found: dict[str, list[int]] = {}
         for seed_i, name in owner.items():
-            parts, best = [seed_i], float(cost[known.index(name), seed_i])
-            while True:
-                free = [j for j in range(len(clusters)) if j not in owner and j not in parts]
-                union = np.logical_or.reduce([clusters[p].mask for p in parts])
-                rim = cv2.dilate(union.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
-                near = [
-                    j
-                    for j in free
-                    if (rim & clusters[j].mask).any()
-                    and any(_gap_m(trees[p], clusters[j].points_m) < MERGE_GAP_M for p in parts)
-                ]
-                if not near:
-                    break
-                trial = [(self._union_cost(name, clusters, parts + [j], frame.rgb), j) for j in near]
-                c_new, j = min(trial)
-                if c_new > max(best + MERGE_SLACK, MERGE_MATCH):
-                    break
-                parts.append(j)
-                best = min(best, c_new)
+            parts, best = self._grow(
+                name, seed_i, float(cost[known.index(name), seed_i]), clusters, trees, owner, frame
+            )
             self.last_costs[name] = best
-            found[name] = np.logical_or.reduce([clusters[p].mask for p in parts])
-        return {n: found[n] for n in names if n in found}
+            found[name] = parts
+        # an object no cluster matched alone may be in pieces (a handle above a box, cut off by the depth
+        # jump between them): the free pieces are grown as a matched cluster is, and the best union within
+        # ``max_cost`` is the object (a second pass: what matched alone is left as it was)
+        for name in [n for n in known if n not in found]:
+            taken = set(owner) | {p for parts in found.values() for p in parts}
+            grown = [
+                self._grow(name, j, float(cost[known.index(name), j]), clusters, trees, taken, frame)
+                for j in range(len(clusters))
+                if j not in taken
+            ]
+            parts, best = min(grown, key=lambda g: g[1], default=([], np.inf))
+            if best <= self.max_cost:
+                self.last_costs[name] = best
+                found[name] = parts
+        return {n: np.logical_or.reduce([clusters[p].mask for p in found[n]]) for n in names if n in found}
+
+    def _grow(
+        self,
+        name: str,
+        seed_i: int,
+        seed_cost: float,
+        clusters: list[Cluster],
+        trees: list[cKDTree],
+        taken: Collection[int],
+        frame: RGBDFrame,
+    ) -> tuple[list[int], float]:
+        """Cluster ``seed_i`` (appearance distance ``seed_cost`` from ``name``) with the pieces not in
+        ``taken`` that touch it in the image and lie near it in 3D (:data:`MERGE_GAP_M`), added one at a time
+        while the union looks about as much like ``name`` (:data:`MERGE_SLACK`, :data:`MERGE_MATCH`): the
+        pieces and the lowest distance met."""
+        parts, best = [seed_i], seed_cost
+        while True:
+            free = [j for j in range(len(clusters)) if j not in taken and j not in parts]
+            union = np.logical_or.reduce([clusters[p].mask for p in parts])
+            rim = cv2.dilate(union.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+            near = [
+                j
+                for j in free
+                if (rim & clusters[j].mask).any()
+                and any(_gap_m(trees[p], clusters[j].points_m) < MERGE_GAP_M for p in parts)
+            ]
+            if not near:
+                return parts, best
+            trial = [(self._union_cost(name, clusters, parts + [j], frame.rgb), j) for j in near]
+            c_new, j = min(trial)
+            if c_new > max(best + MERGE_SLACK, MERGE_MATCH):
+                return parts, best
+            parts.append(j)
+            best = min(best, c_new)
 
     def _union_cost(self, name: str, clusters: list[Cluster], parts: list[int], rgb: np.ndarray) -> float:
         mask = np.logical_or.reduce([clusters[p].mask for p in parts])

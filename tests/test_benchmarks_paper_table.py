@@ -45,6 +45,16 @@ def test_a_cell_is_rerun_when_the_code_changed_unless_older_cells_are_kept(pt, t
     assert pt.to_run(tmp_path, [bigger], abc, keep_older=True) == [bigger]  # other settings: not the same cell
 
 
+def test_only_the_cells_named_run(pt):
+    cells = pt.planned_cells(["sim", "six", "demonstrators"], ["salt", "toy"], episodes=4, seed=None)
+    gt = pt.only_named(cells, ["*_ground-truth_*"])
+    assert sorted(c["task"] for c in gt) == ["salt", "toy"] and {c["localisation"] for c in gt} == {"ground-truth"}
+    toy_vision = pt.only_named(cells, ["toy_*_vision_*"])
+    assert len(toy_vision) == 4 and {c["task"] for c in toy_vision} == {"toy"}  # OKAMI × 3 demonstrators, ORION
+    assert pt.only_named(cells, ["toy_*_vision_*", "*_ground-truth_*"]) == [c for c in cells if c in gt + toy_vision]
+    assert pt.only_named(cells, None) == cells and pt.only_named(cells, ["drawer_*"]) == []
+
+
 def test_tables_mark_older_code_unbuilt_tasks_and_the_demonstrators_spread(pt, tmp_path):
     for d, k in ((1, 4), (2, 1), (3, 3)):
         _finished(pt, tmp_path, pt.make_cell("toy", "okami", "vision", d, 4, None), k, code="abc")

@@ -12,6 +12,7 @@ from okami_expert.appearance import (
     describe,
     distance,
     horizontal_extent_m,
+    top_height_m,
     vertical_extent_m,
 )
 
@@ -57,10 +58,38 @@ def test_extents():
     assert horizontal_extent_m(line) == pytest.approx(0.5, abs=0.01)
 
 
+def _box_top(side_m: float, top_m: float, n: int = 400) -> tuple[np.ndarray, np.ndarray]:
+    """A box's top face alone (its sides hidden, as from above), on a table at z = 1 m."""
+    rng = np.random.default_rng(2)
+    xy = rng.uniform(-side_m / 2, side_m / 2, (n, 2))
+    return np.column_stack([xy, np.full(n, 1.0 + top_m)]), np.full(n, top_m)
+
+
+def test_a_box_seen_from_above_is_as_tall_as_its_top():
+    """Seen from above, a box's top alone has no vertical extent: its top's height above the table is the
+    height it is matched by, against a side-on view that saw it stand on the table. A box of another
+    height still differs."""
+    top_pts, top_h = _box_top(0.2, 0.15)
+    from_above = describe(_patch((180, 140, 90)), MASK, top_pts, top_h)
+    assert from_above.height_m == pytest.approx(0.0, abs=1e-6) and from_above.top_m == pytest.approx(0.15)
+    side_pts, side_h = _box_top(0.2, 0.15)
+    side_h = np.concatenate([side_h, np.linspace(0.004, 0.15, 200)])  # its front face, down to the table
+    side_pts = np.concatenate([side_pts, np.column_stack([np.zeros(200), np.full(200, -0.1), 1.0 + side_h[-200:]])])
+    side_on = describe(_patch((180, 140, 90), scale=0.6), MASK, side_pts, side_h)
+    assert side_on.height_m == pytest.approx(0.15, abs=0.003)
+    assert distance(side_on, from_above) < 0.3
+    flat = describe(_patch((180, 140, 90)), MASK, *_box_top(0.2, 0.05))
+    assert distance(side_on, flat) > distance(side_on, from_above) + 0.5
+    assert top_height_m(np.array([])) == 0.0
+
+
 def test_json_round_trip_and_bad_input():
     a = describe(_patch((10, 200, 30)), MASK, *_column(0.03, 0.1))
     b = Appearance.from_json(a.to_json())
     assert colour_distance(a, b) < 1e-3 and b.height_m == pytest.approx(a.height_m, abs=1e-4)
+    assert b.top_m == pytest.approx(a.top_m, abs=1e-4)
+    old = {k: v for k, v in a.to_json().items() if k != "top_m"}  # a plan from before tops were measured
+    assert Appearance.from_json(old).top_m == pytest.approx(a.height_m, abs=1e-4)
     with pytest.raises(ValueError, match="chroma_hist"):
         Appearance.from_json({**a.to_json(), "chroma_hist": [1.0, 0.0]})
     with pytest.raises(ValueError, match="uint8"):

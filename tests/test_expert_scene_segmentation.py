@@ -120,3 +120,47 @@ def test_a_piece_joined_to_the_object_through_another_piece_is_kept():
     mask[5:9, 5:9] = True
     trimmed = trim_mask(mask, depth, K, T, TablePlane(np.array([0.0, 0.0, 1.0]), -1.0))
     np.testing.assert_array_equal(trimmed, obj)
+
+
+def test_an_object_in_pieces_is_found_when_no_piece_alone_looks_like_it():
+    """A shopping bag seen from above: its closed top and its handle, 4 cm over it, are two pieces (a depth
+    jump apart). The demo saw it whole, 19 cm tall. The top alone (15 cm) is too unlike it to match; the
+    union is the bag: it is found, handle and all, and a grey box beside it is left out."""
+    from okami_expert.appearance import describe
+    from okami_expert.scene_segmentation import TablePlane
+
+    K = np.array([[200.0, 0, 49.5], [0, 200.0, 49.5], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])  # looking straight down from 2 m: depth = 2 − z
+    T[2, 3] = 2.0
+    depth = np.full((100, 100), 1.0)  # the table top, z = 1
+    depth[30:70, 30:70] = 0.85  # the bag's top, 15 cm high
+    depth[46:50, 38:62] = 0.81  # its handle, 19 cm high
+    depth[80:90, 5:15] = 0.9  # a grey box, 10 cm high
+    depth[:, 95:] = 5.0  # beyond the table: the far background
+    rgb = np.full((100, 100, 3), 230, np.uint8)
+    rgb[30:70, 30:70] = (180, 140, 90)
+    rgb[46:50, 38:62] = (40, 40, 40)
+    rgb[80:90, 5:15] = (120, 120, 120)
+    bag = np.zeros((100, 100), bool)
+    bag[30:70, 30:70] = True
+    frame = RGBDFrame(rgb, depth, K, T, np.zeros((100, 100), bool))
+    from okami_envs.camera import backproject
+
+    pts = backproject(depth, bag, K, T)
+    heights = TablePlane(np.array([0.0, 0.0, 1.0]), -1.0).height_m(pts)
+    side_h = np.linspace(0.004, 0.15, 200)  # the demo also saw its front face, down to the table
+    demo_pts = np.concatenate([pts, np.column_stack([np.zeros(200), np.full(200, -0.1), 1.0 + side_h])])
+    demo = describe(rgb, bag, demo_pts, np.concatenate([heights, side_h]))
+    demo = type(demo)(demo.chroma_hist, 0.19, demo.width_m, demo.n_px, 0.19)
+    seg = ClusterSegmenter({"bag": demo}, max_cost=0.5)
+    masks = seg.segment(frame, ["bag"])
+    assert "bag" in masks, seg.last_costs
+    np.testing.assert_array_equal(masks["bag"], bag)  # the handle lies within the top's outline
+    assert seg.last_costs["bag"] <= 0.5
+    top = bag & (depth > 0.82)
+    top_pts = backproject(depth, top, K, T)
+    alone = describe(rgb, top, top_pts, TablePlane(np.array([0.0, 0.0, 1.0]), -1.0).height_m(top_pts))
+    from okami_expert.appearance import distance
+
+    assert distance(demo, alone) > 0.5, "the top alone does not match: the union had to be found"
