@@ -178,6 +178,13 @@ def to_run(out: Path, cells: list[dict], codes: dict[str, str], keep_older: bool
     return todo
 
 
+def longest_first(out: Path, cells: list[dict]) -> list[dict]:
+    """``cells`` in the order to hand them to the workers: the longest first, by the wall time of their last
+    record in ``out`` (a cell never run counts as longest), so that the workers finish close together."""
+    last = {id(c): (load_cell(out, c) or {}).get("wall_s", float("inf")) for c in cells}
+    return sorted(cells, key=lambda c: -last[id(c)])
+
+
 def only_named(cells: list[dict], globs: list[str] | None) -> list[dict]:
     """The cells whose names (``okami_table.cell_name``) match one of the shell patterns ``globs``; all of
     them for None."""
@@ -436,7 +443,7 @@ def main(argv: list[str] | None = None) -> int:
                     todo.remove(c)
                 verdict = "reproduced: kept" if c not in todo else "differs: rerun"
                 print(f"[{time.perf_counter() - t0:7.0f} s] {cell_name(c)}: first {len(new['episodes'])} {verdict}")
-            futures = {pool.submit(_run_cell, c): c for c in todo}
+            futures = {pool.submit(_run_cell, c): c for c in longest_first(args.out, todo)}
             for fut in as_completed(futures):
                 c = futures[fut]
                 r = fut.result()

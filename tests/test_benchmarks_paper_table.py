@@ -55,6 +55,15 @@ def test_only_the_cells_named_run(pt):
     assert pt.only_named(cells, None) == cells and pt.only_named(cells, ["drawer_*"]) == []
 
 
+def test_the_longest_cells_run_first(pt, tmp_path):
+    a, b, c = (pt.make_cell(t, "okami", "vision", 1, episodes=4, seed=None) for t in ("salt", "toy", "drawer"))
+    for cell, wall_s in ((a, 10.0), (b, 300.0)):
+        _finished(pt, tmp_path, cell, 1, code="old")
+        f = pt.cell_file(tmp_path, cell)
+        f.write_text(json.dumps({**json.loads(f.read_text()), "wall_s": wall_s}))
+    assert pt.longest_first(tmp_path, [a, b, c]) == [c, b, a]  # never run, then 300 s, then 10 s
+
+
 def test_tables_mark_older_code_unbuilt_tasks_and_the_demonstrators_spread(pt, tmp_path):
     for d, k in ((1, 4), (2, 1), (3, 3)):
         _finished(pt, tmp_path, pt.make_cell("toy", "okami", "vision", d, 4, None), k, code="abc")
