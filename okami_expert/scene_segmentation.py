@@ -7,7 +7,8 @@ its URDF); the table is the largest horizontal plane (RANSAC, open3d); the pixel
 into clusters (connected in the image, cut where the depth jumps); the clusters are matched to the
 plan's objects by appearance (colour and size, :mod:`okami_expert.appearance`), one cluster per object
 (Hungarian assignment over all of them), and pieces next to a matched cluster join it when the union
-looks more like the object (an open drawer's inside and its cabinet's top).
+looks more like the object (an open drawer's inside and its cabinet's top); an object no cluster
+matches alone is looked for among unions of the pieces left over (a bag's top and its handle).
 
 :class:`ObjectSegmenter` is the interface a learned segmenter plugs into on a real robot (Grounded-SAM,
 SAM 2 prompted with the object names, ...): frame + object names → one boolean mask per object found.
@@ -278,6 +279,8 @@ class ClusterSegmenter:
     matching none within ``max_cost`` (a distractor) is nobody's. Unclaimed pieces touching a matched
     cluster in the image and near it in 3D join it while the union looks about as much like the object
     (an articulated object's parts).
+    An object that no cluster matches alone is then looked for among unions of the pieces left over (a
+    shopping bag's top and its handle, cut apart by the depth jump between them).
     ``last_costs`` keeps the last assignment's costs."""
 
     appearances: Mapping[str, Appearance]
