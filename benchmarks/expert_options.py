@@ -54,6 +54,7 @@ OPTIONS: dict[str, Any] = {
     "release_open_per_step": float,
     "release_only_opens": _bool,
     "release_opens_first": _bool,
+    "warp_by": str,
 }
 """The options this compares, with how their values are read."""
 

@@ -29,7 +29,13 @@ from okami_envs.cli import EXIT_INTERRUPTED, ArgumentParser, non_negative_int, p
 from okami_expert.hand_retarget import THUMB_BEND_RULES
 from okami_expert.methods import METHODS
 
-EXPERT_OPTIONS: tuple[str, ...] = ("thumb_bend", "release_open_per_step", "release_only_opens", "release_opens_first")
+EXPERT_OPTIONS: tuple[str, ...] = (
+    "thumb_bend",
+    "release_open_per_step",
+    "release_only_opens",
+    "release_opens_first",
+    "warp_by",
+)
 """The :class:`~okami_expert.expert.OkamiExpert` options this CLI passes on when given (else the expert's defaults)."""
 
 
@@ -252,6 +258,13 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="a hand letting go of what it carried holds its palm still while its fingers are more than "
         "okami_expert.expert.RELEASE_LAG more closed than the demo's, then moves on (default: the expert's, off)",
+    )
+    p.add_argument(
+        "--warp-by",
+        choices=("time", "path"),
+        default=None,
+        help="what a step's warp advances with: its share of the step's time (the paper's, the default) or of "
+        "the demo palm path's horizontal length (a lift keeps the hand where it is)",
     )
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)

@@ -68,7 +68,7 @@ from okami_expert.registration import crest_centre, least_turn_across, long_axis
 from okami_expert.retarget import human_arm_targets
 from okami_expert.scene_segmentation import ObjectSegmenter
 from okami_expert.sim_env import SimEnv
-from okami_expert.warping import warp_trajectory, warp_weights
+from okami_expert.warping import path_warp_weights, warp_trajectory, warp_weights
 
 UNREACHABLE_M: float = 0.07
 """A warped end pose the IK misses by more than this is unreachable."""
@@ -102,6 +102,9 @@ HELD_CLOSURE: float = 0.5
 IK_TOL_M: float = 0.001
 """Per control step, pink iterates twice, or once when that brings the palm within this of its target
 (holding still, following a slow stretch): IK ≤ 1 ms per step on average."""
+WARP_BY: tuple[str, ...] = ("time", "path")
+"""What a step's warp advances with: its share of the step's time (the paper's), or of the demo palm path's
+horizontal length (:func:`~okami_expert.warping.path_warp_weights`)."""
 SETTLE_FRACTION: float = 0.35
 """The warp is complete this share of a step before its end, so a final approach follows the demo's
 motion relative to the object (a start offset still fading out would sweep the hand into the bottle)."""
@@ -316,7 +319,8 @@ class OkamiExpert:
     never close again on the way (the demo's thumb bend rises as the person's hand opens);
     ``release_opens_first``: that hand's palm waits for its fingers to open (within ``RELEASE_LAG`` of the
     demo's) before it moves on along the demo's path (the person's fingers open faster than the gentle
-    rate: a palm lifting while they still close takes the object along)
+    rate: a palm lifting while they still close takes the object along); ``warp_by``: one of
+    :data:`WARP_BY`, what the warp from the hand's start to the object's end advances with
     (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
@@ -333,6 +337,7 @@ class OkamiExpert:
         release_open_per_step: float = RELEASE_OPEN_PER_STEP,
         release_only_opens: bool = True,
         release_opens_first: bool = False,
+        warp_by: str = "time",
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -351,6 +356,9 @@ class OkamiExpert:
         self.release_open_per_step = release_open_per_step
         self.release_only_opens = release_only_opens
         self.release_opens_first = release_opens_first
+        if warp_by not in WARP_BY:
+            raise ValueError(f"warp_by must be one of {WARP_BY}, got {warp_by!r}")
+        self.warp_by = warp_by
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -754,7 +762,11 @@ class OkamiExpert:
                 palm[s] = H @ self.grasp_G[s]
             if self.strategy.keeps_robot_palm_orientation:
                 palm[s][:, :3, :3] = S[:3, :3]
-            alpha = warp_weights(len(palm[s]), settle_fraction=settle)
+            alpha = (
+                path_warp_weights(palm[s][:, :3, 3], settle_fraction=settle)
+                if self.warp_by == "path"
+                else warp_weights(len(palm[s]), settle_fraction=settle)
+            )
             if hinged:  # the whole path moves with the object and its part (it is swung about the hinge)
                 assert T_delta is not None
                 on = self._on_object(i, anchor, palm[s], T_delta)

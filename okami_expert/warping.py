@@ -44,6 +44,25 @@ def warp_weights(n: int, profile: str = "min_jerk", settle_fraction: float = 0.0
     raise ValueError(f"unknown profile {profile!r}; valid: 'linear', 'min_jerk'")
 
 
+def path_warp_weights(positions_m: np.ndarray, settle_fraction: float = 0.0, min_path_m: float = 0.01) -> np.ndarray:
+    """(n,) ``α_t`` from 0 to 1 by the share of the path's horizontal length travelled by sample t (positions
+    (n, 3), world, m), through the minimum-jerk profile, reaching 1 at ``1 - settle_fraction`` of it: a lift or
+    a descent (no horizontal travel) keeps the warp where it is, so the hand rises straight from where it
+    is and comes down as the demo did onto the object. A path with under ``min_path_m`` of horizontal
+    travel is weighted by its whole length, and one with under 1 mm by time (:func:`warp_weights`)."""
+    p = np.asarray(positions_m, dtype=np.float64)
+    n = len(p)
+    if n == 1:
+        return np.ones(1)
+    for dims, least in ((slice(0, 2), min_path_m), (slice(0, 3), 0.001)):
+        step = np.linalg.norm(np.diff(p[:, dims], axis=0), axis=1)
+        if step.sum() >= least:
+            share = np.concatenate([[0.0], np.cumsum(step)]) / step.sum()
+            s = np.clip(share / max(1e-9, 1.0 - settle_fraction), 0.0, 1.0)
+            return np.array([min_jerk(x) for x in s])
+    return warp_weights(n, settle_fraction=settle_fraction)
+
+
 def warp_trajectory(
     X: np.ndarray,
     T_world_start: np.ndarray,

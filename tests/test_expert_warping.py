@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from okami_envs.geometry import rotation_about
-from okami_expert.warping import object_delta, warp_trajectory, warp_weights
+from okami_expert.warping import object_delta, path_warp_weights, warp_trajectory, warp_weights
 
 
 def _T(R, p):
@@ -78,3 +78,17 @@ def test_settled_warp_keeps_the_end_of_the_demo_relative_to_the_object():
     late = a == 1.0
     assert late.sum() >= 0.4 * len(X) - 1
     np.testing.assert_allclose(W[late], D @ X[late], atol=1e-12)
+
+
+def test_path_weights_hold_through_a_lift_and_advance_with_the_carry():
+    """A lift of 12 cm then a carry of 30 cm: the warp stays at 0 through the lift and rises with the
+    distance carried; a path with no horizontal travel is weighted by its length, a still one by time."""
+    lift = np.column_stack([np.zeros(5), np.zeros(5), np.linspace(0.0, 0.12, 5)])
+    carry = np.column_stack([np.linspace(0.05, 0.3, 6), np.zeros(6), np.full(6, 0.12)])
+    a = path_warp_weights(np.concatenate([lift, carry]))
+    np.testing.assert_allclose(a[:5], 0.0)
+    assert np.all(np.diff(a) >= 0) and a[-1] == 1.0 and 0.3 < a[7] < 0.7
+    settled = path_warp_weights(np.concatenate([lift, carry]), settle_fraction=0.35)
+    assert settled[-2] == 1.0 and settled[5] > a[5]  # done before the carry's end, and sooner
+    np.testing.assert_allclose(path_warp_weights(lift), np.array([0.0, 0.104, 0.5, 0.896, 1.0]), atol=1e-3)
+    np.testing.assert_allclose(path_warp_weights(np.zeros((5, 3))), warp_weights(5))
