@@ -386,3 +386,9 @@ def test_role_steps_and_runs_played_together():
     np.testing.assert_allclose(r.palm["right"][:, 0, 3], np.linspace(0, 1, 5))  # stretched to the longer run
     assert np.all(r.q_posture[:, :7] == 1.0) and np.all(r.q_posture[:, 7:] == 2.0)
     assert np.all(r.closures[:, :6] == 1.0) and np.all(r.closures[:, 6:] == 2.0)
+
+
+def test_the_warp_advances_by_time_or_by_path_and_nothing_else(drawer_env, drawer_plan):
+    assert OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth", warp_by="path").warp_by == "path"
+    with pytest.raises(ValueError, match="warp_by must be one of"):
+        OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth", warp_by="distance")
