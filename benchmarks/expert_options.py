@@ -9,7 +9,9 @@ Options (``--option``, values ``--values``, the first the one the others are com
 (``okami_expert.hand_retarget.THUMB_BEND_RULES``, the thumb's bend while a hand wraps an object) and
 ``release_open_per_step`` (closure per control step as a hand lets go of what it carried) and
 ``release_only_opens`` (0 / 1: that hand's joints never close again on the way) and ``release_opens_first``
-(0 / 1: that hand's palm waits for its fingers to open before it moves on). Cells: every task
+(0 / 1: that hand's palm waits for its fingers to open before it moves on) and ``warp_by`` (``time`` /
+``path``), and one env option, ``collision_hull_vertices`` (``none``: the hands' collision hulls as shipped,
+or an int: at most that many vertices each). Cells: every task
 in ``--tasks`` × value × (OKAMI with vision from each of ``--demonstrators``,
 and OKAMI with ground-truth localisation from each of ``--ground-truth-demonstrators``). Each plans from the
 bundled demo of layout 0 recorded with ``--noise 1 --mask-noise 1`` (as ``benchmarks/paper_table.py``) and
@@ -49,14 +51,24 @@ def _bool(text: str) -> bool:
     return t in ("1", "true", "yes")
 
 
+def _int_or_none(text: str) -> int | None:
+    """An integer, or ``none`` for the setting as shipped."""
+    return None if text.strip().lower() == "none" else int(text)
+
+
 OPTIONS: dict[str, Any] = {
     "thumb_bend": str,
     "release_open_per_step": float,
     "release_only_opens": _bool,
     "release_opens_first": _bool,
     "warp_by": str,
+    "collision_hull_vertices": _int_or_none,
 }
 """The options this compares, with how their values are read."""
+
+ENV_OPTIONS: tuple[str, ...] = ("collision_hull_vertices",)
+"""Of :data:`OPTIONS`, those that are keyword arguments of the env (``okami_envs.env.OkamiEnv``), not of
+the expert."""
 
 
 def planned_cells(
@@ -89,6 +101,8 @@ def planned_cells(
 
 def value_name(v: Any) -> str:
     """A value as it appears in cell names and table heads: a float in its shortest form, a bool as 0 / 1."""
+    if v is None:
+        return "none"
     if isinstance(v, bool):
         return str(int(v))
     return f"{v:g}" if isinstance(v, float) else str(v)
@@ -118,7 +132,8 @@ def run_cell(c: dict[str, Any]) -> dict[str, Any]:
             "method": "okami",
             "distractors": 0,
             "mirror": True,
-            "expert_options": {c["option"]: c["value"]},
+            "expert_options": {} if c["option"] in ENV_OPTIONS else {c["option"]: c["value"]},
+            "env_options": {c["option"]: c["value"]} if c["option"] in ENV_OPTIONS else {},
         }
     )
     res.pop("plan_steps", None)

@@ -50,8 +50,8 @@ def cell_name(c: dict[str, Any]) -> str:
 
 
 def run_cell(c: dict[str, Any]) -> dict[str, Any]:
-    """Plan from the cell's demo and run its episodes (in a worker process); ``c["expert_options"]``, when
-    given, are more keyword arguments of the expert."""
+    """Plan from the cell's demo and run its episodes (in a worker process); ``c["expert_options"]`` and
+    ``c["env_options"]``, when given, are more keyword arguments of the expert and of the env."""
     from okami_expert.cli_imitate import run_episodes
     from okami_expert.planner import Planner
 
@@ -69,6 +69,7 @@ def run_cell(c: dict[str, Any]) -> dict[str, Any]:
         distractors=c["distractors"],
         mirror=c["mirror"],
         expert_options=c.get("expert_options"),
+        env_options=c.get("env_options"),
     )
     return {"cell": c, "demo": str(demo), "plan_steps": len(plan.steps), **res}
 

@@ -19,6 +19,7 @@ from gymnasium import spaces
 from okami_envs import layout, objects, scene
 from okami_envs import robot as gr1
 from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
+from okami_envs.collision_hulls import MIN_HULL_VERTICES, limit_hulls
 from okami_envs.tasks.base import Task
 from okami_envs.visual_meshes import VISUAL_MESHES
 from okami_envs.visual_meshes import lighten as lighten_visual_meshes
@@ -76,6 +77,9 @@ class OkamiEnv(gym.Env):
         visual_meshes: ``"light"`` (default) draws the robot with simplified display meshes (10% of
             their triangles: a 224² head-camera frame renders ~4× faster on a CPU) or ``"full"`` with
             the meshes as shipped; physics is the same either way (:mod:`okami_envs.visual_meshes`).
+        collision_hull_vertices: None (default) collides the hands' meshes through their convex hulls as
+            shipped (700–1200 vertices each); an int ≥ 4 keeps every colliding mesh's hull to that many
+            vertices, a faster and slightly coarser contact (:mod:`okami_envs.collision_hulls`).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
@@ -96,6 +100,7 @@ class OkamiEnv(gym.Env):
         instance: str = "default",
         table: str = "default",
         visual_meshes: str = "light",
+        collision_hull_vertices: int | None = None,
     ) -> None:
         from okami_envs.tasks import TASKS
 
@@ -120,6 +125,8 @@ class OkamiEnv(gym.Env):
             _check_int(name, px, 1, MAX_IMAGE_PX)
         _check_int("distractors", distractors, 0, MAX_DISTRACTORS)
         _check_int("distractor_seed", distractor_seed, 0, None)
+        if collision_hull_vertices is not None:
+            _check_int("collision_hull_vertices", collision_hull_vertices, MIN_HULL_VERTICES, None)
         self.task: Task = task(instance=instance)
         self.obs_type: str = obs_type
         self.render_mode: str | None = render_mode
@@ -133,6 +140,7 @@ class OkamiEnv(gym.Env):
         if visual_meshes == "light":
             lighten_visual_meshes(spec)
         self.visual_meshes: str = visual_meshes
+        self.collision_hull_vertices: int | None = collision_hull_vertices
         eye = np.array([0.15, -0.95, 1.55])
         spec.worldbody.add_camera(
             name=VIDEO_CAMERA, pos=eye, quat=look_at_quat(eye, np.array([-0.3, 0.0, 1.1])), fovy=50
@@ -142,6 +150,7 @@ class OkamiEnv(gym.Env):
         self._distractor_specs = layout.add_distractors(
             spec, self.n_distractors, np.random.default_rng(distractor_seed)
         )
+        limit_hulls(spec, collision_hull_vertices)  # after the task's and distractors' geoms are in
         spec.visual.quality.offsamples = 0  # no MSAA: llvmpipe renders 1.7× faster (92 → 54 ms at 224², measured)
         spec.visual.global_.offwidth = max(640, self.width, self.render_width)
         spec.visual.global_.offheight = max(480, self.height, self.render_height)

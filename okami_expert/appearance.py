@@ -70,13 +70,13 @@ def vertical_extent_m(height_above_table_m: np.ndarray, rests_within_m: float = 
     h = np.asarray(height_above_table_m, dtype=np.float64)
     if h.size == 0:
         return 0.0
-    top, bottom = float(np.percentile(h, 99.5)), float(np.percentile(h, 0.5))
-    return top - (0.0 if bottom < rests_within_m else bottom)
+    bottom = float(np.percentile(h, 0.5))
+    return top_height_m(h) - (0.0 if bottom < rests_within_m else bottom)
 
 
 def top_height_m(height_above_table_m: np.ndarray) -> float:
     """The height (m) of an object's top above the table, from its points' heights (99.5th percentile,
-    as :func:`vertical_extent_m` takes it): 0 for no points."""
+    so that a stray point does not count): 0 for no points."""
     h = np.asarray(height_above_table_m, dtype=np.float64)
     return float(np.percentile(h, 99.5)) if h.size else 0.0
 

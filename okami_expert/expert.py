@@ -68,7 +68,7 @@ from okami_expert.registration import crest_centre, least_turn_across, long_axis
 from okami_expert.retarget import human_arm_targets
 from okami_expert.scene_segmentation import ObjectSegmenter
 from okami_expert.sim_env import SimEnv
-from okami_expert.warping import path_warp_weights, warp_trajectory, warp_weights
+from okami_expert.warping import WARP_BY, path_warp_weights, warp_trajectory, warp_weights
 
 UNREACHABLE_M: float = 0.07
 """A warped end pose the IK misses by more than this is unreachable."""
@@ -102,9 +102,6 @@ HELD_CLOSURE: float = 0.5
 IK_TOL_M: float = 0.001
 """Per control step, pink iterates twice, or once when that brings the palm within this of its target
 (holding still, following a slow stretch): IK ≤ 1 ms per step on average."""
-WARP_BY: tuple[str, ...] = ("time", "path")
-"""What a step's warp advances with: its share of the step's time (the paper's), or of the demo palm path's
-horizontal length (:func:`~okami_expert.warping.path_warp_weights`)."""
 SETTLE_FRACTION: float = 0.35
 """The warp is complete this share of a step before its end, so a final approach follows the demo's
 motion relative to the object (a start offset still fading out would sweep the hand into the bottle)."""

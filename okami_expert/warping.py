@@ -24,6 +24,10 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from okami_envs.geometry import min_jerk
 
+WARP_BY: tuple[str, ...] = ("time", "path")
+"""What a step's warp advances with: its share of the step's time (the paper's, :func:`warp_weights`), or of
+the demo palm path's horizontal length (:func:`path_warp_weights`)."""
+
 
 def object_delta(T_world_object_test: np.ndarray, T_world_object_demo: np.ndarray) -> np.ndarray:
     """``T_Δ`` (4, 4): the rigid motion taking the object from its demo pose to its test pose."""

@@ -1,0 +1,50 @@
+"""Coarser convex hulls for the colliding meshes (the Inspire hands' links), set at load time through
+MuJoCo's own ``maxhullvert`` mesh attribute.
+
+MuJoCo collides a mesh geom through the convex hull of its vertices. The Inspire hands' collision meshes
+compile to hulls of 700–1200 vertices each, and a hand closed on an object (the salt bottle, a snack bag)
+spends most of a step's collision detection on those hulls. A hull of ``max_vertices`` vertices (MuJoCo
+keeps the hull points that best span the shape) is a slightly smaller, less rounded finger; no other
+geometry, mass or inertia changes (robosuite gives the hands' bodies explicit inertials).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+MIN_HULL_VERTICES: int = 4
+"""The fewest vertices a hull can have (a tetrahedron); MuJoCo refuses ``maxhullvert`` below it."""
+
+
+def colliding_meshes(spec: mujoco.MjSpec) -> list[mujoco.MjsMesh]:
+    """The meshes of ``spec`` that some colliding geom (``contype`` or ``conaffinity`` set) uses."""
+    used = {g.meshname for g in spec.geoms if g.type == mujoco.mjtGeom.mjGEOM_MESH and (g.contype or g.conaffinity)}
+    return [m for m in spec.meshes if m.name in used]
+
+
+def limit_hulls(spec: mujoco.MjSpec, max_vertices: int | None) -> None:
+    """Before compile: every colliding mesh's convex hull kept to at most ``max_vertices`` vertices; None
+    leaves the meshes as shipped."""
+    if max_vertices is None:
+        return
+    if (
+        isinstance(max_vertices, bool)
+        or not isinstance(max_vertices, (int, np.integer))
+        or max_vertices < MIN_HULL_VERTICES
+    ):
+        raise ValueError(f"collision_hull_vertices must be None or an int ≥ {MIN_HULL_VERTICES}, got {max_vertices!r}")
+    for mesh in colliding_meshes(spec):
+        mesh.maxhullvert = int(max_vertices)
+
+
+def hull_vertex_counts(model: mujoco.MjModel) -> dict[str, int]:
+    """Vertices of each colliding mesh geom's compiled convex hull, by geom name."""
+    out: dict[str, int] = {}
+    for g in range(model.ngeom):
+        if model.geom_type[g] != mujoco.mjtGeom.mjGEOM_MESH or not (model.geom_contype[g] or model.geom_conaffinity[g]):
+            continue
+        adr = model.mesh_graphadr[model.geom_dataid[g]]
+        if adr >= 0:
+            out[mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"geom{g}"] = int(model.mesh_graph[adr])
+    return out
