@@ -116,26 +116,31 @@ def row_name(c: dict[str, Any]) -> str:
     return f"{'vision' if c['localisation'] == 'vision' else 'ground truth'}, demonstrator {c['demonstrator']}"
 
 
+def table_cell(c: dict[str, Any]) -> dict[str, Any]:
+    """The ``okami_table.run_cell`` cell of an option's cell: the paper table's demo, OKAMI, no distractors,
+    mirror allowed, and the option's value given to the expert or, for :data:`ENV_OPTIONS`, to the env."""
+    on_env = c["option"] in ENV_OPTIONS
+    return {
+        "task": c["task"],
+        "noise": NOISE,
+        "demonstrator": c["demonstrator"],
+        "episodes": c["episodes"],
+        "seed": c["seed"],
+        "localisation": c["localisation"],
+        "method": "okami",
+        "distractors": 0,
+        "mirror": True,
+        "expert_options": {} if on_env else {c["option"]: c["value"]},
+        "env_options": {c["option"]: c["value"]} if on_env else {},
+    }
+
+
 def run_cell(c: dict[str, Any]) -> dict[str, Any]:
     """Plan from the cell's demo and run its episodes with its option set (in a worker process), through
-    ``okami_table.run_cell``: the paper table's demo, OKAMI, no distractors, mirror allowed."""
+    ``okami_table.run_cell`` (:func:`table_cell`)."""
     from okami_table import run_cell as run_table_cell
 
-    res = run_table_cell(
-        {
-            "task": c["task"],
-            "noise": NOISE,
-            "demonstrator": c["demonstrator"],
-            "episodes": c["episodes"],
-            "seed": c["seed"],
-            "localisation": c["localisation"],
-            "method": "okami",
-            "distractors": 0,
-            "mirror": True,
-            "expert_options": {} if c["option"] in ENV_OPTIONS else {c["option"]: c["value"]},
-            "env_options": {c["option"]: c["value"]} if c["option"] in ENV_OPTIONS else {},
-        }
-    )
+    res = run_table_cell(table_cell(c))
     res.pop("plan_steps", None)
     return {**res, "cell": c}
 

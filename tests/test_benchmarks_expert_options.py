@@ -63,3 +63,20 @@ def test_yes_no_values_are_read_and_named_as_0_and_1(tr):
         tr.OPTIONS["release_only_opens"]("maybe")
     (c,) = tr.planned_cells(["toy"], "release_only_opens", [True], [], [1], 2, 11)
     assert tr.cell_name(c) == "toy_ground-truth_dem1_release_only_opens=1"
+
+
+def test_the_hull_size_goes_to_the_env_and_none_means_as_shipped(tr):
+    assert tr.OPTIONS["collision_hull_vertices"]("none") is None
+    assert tr.OPTIONS["collision_hull_vertices"]("64") == 64
+    cells = tr.planned_cells(["salt"], "collision_hull_vertices", [None, 64], [], [1], 2, 11)
+    assert [tr.cell_name(c) for c in cells] == [
+        "salt_ground-truth_dem1_collision_hull_vertices=none",
+        "salt_ground-truth_dem1_collision_hull_vertices=64",
+    ]
+    shipped, coarse = (tr.table_cell(c) for c in cells)
+    assert coarse["env_options"] == {"collision_hull_vertices": 64} and coarse["expert_options"] == {}
+    assert shipped["env_options"] == {"collision_hull_vertices": None}
+    (thumb,) = tr.planned_cells(["toy"], "thumb_bend", ["held"], [], [1], 2, 11)
+    assert (
+        tr.table_cell(thumb)["expert_options"] == {"thumb_bend": "held"} and tr.table_cell(thumb)["env_options"] == {}
+    )
