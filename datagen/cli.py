@@ -61,6 +61,13 @@ def build_parser() -> ArgumentParser:
     src.add_argument("--plan", type=Path, default=None, help="a plan directory (okami-plan)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed (episode i: seed + i)")
     p.add_argument("--distractors", type=non_negative_int, default=0, help="clutter objects per layout (0-8)")
+    p.add_argument(
+        "--collision-hull-vertices",
+        type=positive_int,
+        default=None,
+        help="keep each of the hands' collision hulls to this many vertices (>= 4; default: as shipped): "
+        "faster contacts, slightly coarser fingers",
+    )
     p.add_argument("--backend", choices=BACKENDS, default="local", help="local processes, or Ray actors")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -105,6 +112,7 @@ def main(argv: list[str] | None = None) -> int:
             localisation=args.localisation,
             backend=args.backend,
             distractors=args.distractors,
+            collision_hull_vertices=args.collision_hull_vertices,
         )
         check_writable(out / "okami" / "summary.json", "--out")
         if args.backend == "ray":

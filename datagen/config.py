@@ -38,6 +38,9 @@ class GenerateConfig:
     video_episodes: int = 3
     """Kept episodes shown in ``okami/preview.mp4`` (their head-camera frames, nothing rendered again)."""
     distractors: int = 0
+    collision_hull_vertices: int | None = None
+    """The env's ``collision_hull_vertices`` (:mod:`okami_envs.collision_hulls`): None, the hands' collision
+    hulls as shipped; an int ≥ 4, at most that many vertices each (faster contacts)."""
     extra: dict[str, Any] = field(default_factory=dict)
     """Provenance (the demo or plan it came from); recorded, not compared on resume."""
 
@@ -61,6 +64,11 @@ class GenerateConfig:
             raise ValueError(f"--image-size must be at most 1024 pixels; got {self.image_size}")
         if self.seed < 0:
             raise ValueError(f"--seed must be >= 0; got {self.seed}")
+        from okami_envs.collision_hulls import MIN_HULL_VERTICES
+
+        n = self.collision_hull_vertices
+        if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < MIN_HULL_VERTICES):
+            raise ValueError(f"--collision-hull-vertices must be an integer >= {MIN_HULL_VERTICES}; got {n!r}")
 
     @property
     def seeds(self) -> list[int]:
@@ -78,7 +86,15 @@ class GenerateConfig:
             "method": self.method,
             "localisation": self.localisation,
             "distractors": self.distractors,
+            "collision_hull_vertices": self.collision_hull_vertices,  # absent from runs before it: None
         }
+
+    def env_kwargs(self) -> dict[str, Any]:
+        """The env keyword arguments the run's settings give (besides the task and observation type)."""
+        out: dict[str, Any] = {"distractors": self.distractors}
+        if self.collision_hull_vertices is not None:
+            out["collision_hull_vertices"] = self.collision_hull_vertices
+        return out
 
     def to_json(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)

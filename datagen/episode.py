@@ -110,7 +110,7 @@ class EpisodeRunner:
             obs_type="state",
             width=EXPERT_CAMERA_PX,
             height=EXPERT_CAMERA_PX,
-            distractors=cfg.distractors,
+            **cfg.env_kwargs(),
         )
         self.expert = OkamiExpert(self.plan, self.env, localisation=cfg.localisation, method=cfg.method)
         self.recorder = _Recorder(self.expert, self.env, cfg.image_size, cfg.depth)

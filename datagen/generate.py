@@ -84,7 +84,9 @@ def check_out(cfg: GenerateConfig, resume: bool) -> bool:
     legacy = old["data_settings"].pop("vision", None)
     if legacy is not None:  # runs from before the modes were named: "vision" then meant oracle masks
         old["data_settings"]["localisation"] = "oracle-masks" if legacy else "ground-truth"
-    for k, v in cfg.data_settings().items():
+    new = cfg.data_settings()
+    for k in dict.fromkeys([*new, *old["data_settings"]]):  # a setting either side lacks reads None
+        v = new.get(k)
         if old["data_settings"].get(k) != v:
             flag = "--" + k.replace("_", "-")
             raise ResumeMismatch(
@@ -229,7 +231,7 @@ def generate(
                 "obs_type": "state",
                 "width": EXPERT_CAMERA_PX,
                 "height": EXPERT_CAMERA_PX,
-                "distractors": cfg.distractors,
+                **cfg.env_kwargs(),
             },
         }
         xml = model_xml_path.read_text() if model_xml_path.is_file() else ""

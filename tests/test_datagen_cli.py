@@ -27,6 +27,7 @@ def main(argv: list[str]) -> int:
         (["--task", "drawer", "--distractors", "9"], "--distractors must be at most 8"),
         (["--task", "drawer", "--keep", "failures"], "--keep"),
         (["--task", "drawer", "--seed", "-1"], "--seed"),
+        (["--task", "drawer", "--collision-hull-vertices", "3"], "--collision-hull-vertices must be an integer >= 4"),
         (["--task", "drawer", "--localisation", "segmentation"], "--localisation"),
         (["--task", "drawer", "--localisation", "oracle-masks", "--no-vision"], "not allowed with"),
     ],
@@ -69,3 +70,22 @@ def test_an_unwritable_out_is_refused(tmp_path, capsys):
     (tmp_path / "file").write_text("x")
     assert main(["--task", "drawer", "--out", str(tmp_path / "file" / "out")]) == 2
     assert "--out" in capsys.readouterr().err
+
+
+def test_resume_keeps_the_runs_collision_hulls(tmp_path, capsys):
+    """A run with coarse hulls resumes only with them; a run from before the option resumes without it."""
+    okami = tmp_path / "okami"
+    okami.mkdir()
+    settings = {"task": "drawer", "seed": 0, "formats": ["lerobot"], "image_size": 224, "depth": False}
+    settings |= {"keep": "successes", "method": "okami", "localisation": "vision", "distractors": 0}
+    (okami / "config.json").write_text(json.dumps({"data_settings": {**settings, "collision_hull_vertices": 64}}))
+    assert main(["--task", "drawer", "--out", str(tmp_path), "--resume"]) == 2
+    assert "generated with --collision-hull-vertices 64, not None" in capsys.readouterr().err
+
+    from datagen.config import GenerateConfig
+    from datagen.generate import ResumeMismatch, check_out
+
+    (okami / "config.json").write_text(json.dumps({"data_settings": settings}))
+    assert check_out(GenerateConfig(task="drawer", out=tmp_path), resume=True)
+    with pytest.raises(ResumeMismatch, match="--collision-hull-vertices None, not 64"):
+        check_out(GenerateConfig(task="drawer", out=tmp_path, collision_hull_vertices=64), resume=True)
