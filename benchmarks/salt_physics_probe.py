@@ -3,14 +3,14 @@
     .venv/bin/python benchmarks/salt_physics_probe.py                         # the settings as shipped
     .venv/bin/python benchmarks/salt_physics_probe.py --variants as-is iterations=8 cone=0 impratio=1
     .venv/bin/python benchmarks/salt_physics_probe.py --variants grain_condim=3 as-is  # grains with friction
-    .venv/bin/python benchmarks/salt_physics_probe.py --variants as-is collision_hull_vertices=64 --seeds 5000 5001
+    .venv/bin/python benchmarks/salt_physics_probe.py --variants collision_hull_vertices=none as-is --seeds 5000 5001
 
 Runs the OKAMI expert (ground-truth localisation) from the bundled noise-1 salt demo on each layout of
 ``--seeds`` (default 5000) once per variant, the variants of a layout one after the other. A variant is a
 ``model.opt`` field set after ``make_env``; or, for ``grain_condim``, the contact dimension of the grains and
 of the bottle's inside (3 gives them friction, as before they were made frictionless); or, for
 ``collision_hull_vertices``, an env of its own whose colliding meshes' hulls keep at most that many vertices
-(``okami_envs.collision_hulls``). Prints per layout and variant:
+(``none``: the hulls as shipped; ``okami_envs.collision_hulls``). Prints per layout and variant:
 wall time, control steps, physics ms per control step (mean; median before the first step whose cost exceeds
 3× the first 20 steps' median, and its 5th–95th percentile after), the collision detection's and the
 constraint solver's shares of ``mj_step`` (MuJoCo's own timers), Newton iterations per substep at the end of
@@ -92,12 +92,14 @@ def main(argv: list[str] | None = None) -> int:
     plan = Planner().plan_file(default_demo("salt", show_progress=False))
     envs = {}
 
-    def env_for(hull: int | None):
+    def env_for(hull: str):
+        """The env of a hull setting: "" the env's default, "none" the hulls as shipped, or a vertex count."""
         if hull not in envs:
-            envs[hull] = okami_envs.make_env("salt", obs_type="state", collision_hull_vertices=hull)
+            kw = {} if hull == "" else {"collision_hull_vertices": None if hull == "none" else int(hull)}
+            envs[hull] = okami_envs.make_env("salt", obs_type="state", **kw)
         return envs[hull]
 
-    e = env_for(None).unwrapped
+    e = env_for("").unwrapped
     shipped = {f: getattr(e.model.opt, f) for f in PROBED_FIELDS}
     grains = np.flatnonzero(e.model.geom_contype == GRAIN_BIT)  # the grains and the bottle's inside
     grain_condim = e.model.geom_condim[grains].copy()
@@ -110,7 +112,7 @@ def main(argv: list[str] | None = None) -> int:
     for seed in args.seeds:
         for variant in args.variants:
             field, value = variant.split("=") if variant != "as-is" else ("", "")
-            env = env_for(int(value) if field == HULL else None)
+            env = env_for(value if field == HULL else "")
             m = env.unwrapped.model
             for f, v in shipped.items():
                 setattr(m.opt, f, v)

@@ -18,7 +18,15 @@ import os
 import sys
 from pathlib import Path
 
-from okami_envs.cli import EXIT_INTERRUPTED, ArgumentParser, non_negative_int, positive_int, usage_error
+from okami_envs.cli import (
+    EXIT_INTERRUPTED,
+    HULL_VERTICES_HELP,
+    ArgumentParser,
+    hull_vertices,
+    non_negative_int,
+    positive_int,
+    usage_error,
+)
 
 LOAD_SNIPPET = """from lerobot.datasets.lerobot_dataset import LeRobotDataset
 ds = LeRobotDataset("{repo_id}", root="{root}")"""
@@ -61,13 +69,7 @@ def build_parser() -> ArgumentParser:
     src.add_argument("--plan", type=Path, default=None, help="a plan directory (okami-plan)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed (episode i: seed + i)")
     p.add_argument("--distractors", type=non_negative_int, default=0, help="clutter objects per layout (0-8)")
-    p.add_argument(
-        "--collision-hull-vertices",
-        type=positive_int,
-        default=None,
-        help="keep each of the hands' collision hulls to this many vertices (>= 4; default: as shipped): "
-        "faster contacts, slightly coarser fingers",
-    )
+    p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
     p.add_argument("--backend", choices=BACKENDS, default="local", help="local processes, or Ray actors")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -112,7 +114,11 @@ def main(argv: list[str] | None = None) -> int:
             localisation=args.localisation,
             backend=args.backend,
             distractors=args.distractors,
-            collision_hull_vertices=args.collision_hull_vertices,
+            **(
+                {"collision_hull_vertices": args.collision_hull_vertices}
+                if hasattr(args, "collision_hull_vertices")
+                else {}
+            ),
         )
         check_writable(out / "okami" / "summary.json", "--out")
         if args.backend == "ray":

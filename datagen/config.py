@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from okami_envs.collision_hulls import COLLISION_HULL_VERTICES, MIN_HULL_VERTICES
+
 FORMATS: tuple[str, ...] = ("lerobot", "hdf5")
 KEEP: tuple[str, ...] = ("successes", "all")
 BACKENDS: tuple[str, ...] = ("local", "ray")
@@ -38,9 +40,9 @@ class GenerateConfig:
     video_episodes: int = 3
     """Kept episodes shown in ``okami/preview.mp4`` (their head-camera frames, nothing rendered again)."""
     distractors: int = 0
-    collision_hull_vertices: int | None = None
-    """The env's ``collision_hull_vertices`` (:mod:`okami_envs.collision_hulls`): None, the hands' collision
-    hulls as shipped; an int ≥ 4, at most that many vertices each (faster contacts)."""
+    collision_hull_vertices: int | None = COLLISION_HULL_VERTICES
+    """The env's ``collision_hull_vertices`` (:mod:`okami_envs.collision_hulls`): None (the env's default),
+    the hands' collision hulls as shipped; an int ≥ 4, at most that many vertices in each (faster contacts)."""
     extra: dict[str, Any] = field(default_factory=dict)
     """Provenance (the demo or plan it came from); recorded, not compared on resume."""
 
@@ -64,8 +66,6 @@ class GenerateConfig:
             raise ValueError(f"--image-size must be at most 1024 pixels; got {self.image_size}")
         if self.seed < 0:
             raise ValueError(f"--seed must be >= 0; got {self.seed}")
-        from okami_envs.collision_hulls import MIN_HULL_VERTICES
-
         n = self.collision_hull_vertices
         if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < MIN_HULL_VERTICES):
             raise ValueError(f"--collision-hull-vertices must be an integer >= {MIN_HULL_VERTICES}; got {n!r}")
@@ -91,10 +91,7 @@ class GenerateConfig:
 
     def env_kwargs(self) -> dict[str, Any]:
         """The env keyword arguments the run's settings give (besides the task and observation type)."""
-        out: dict[str, Any] = {"distractors": self.distractors}
-        if self.collision_hull_vertices is not None:
-            out["collision_hull_vertices"] = self.collision_hull_vertices
-        return out
+        return {"distractors": self.distractors, "collision_hull_vertices": self.collision_hull_vertices}
 
     def to_json(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)

@@ -38,6 +38,25 @@ def positive_int(text: str) -> int:
     return v
 
 
+def hull_vertices(text: str) -> int | None:
+    """argparse type: a collision hull's vertex count, an integer ≥ 4, or ``none`` (the hulls as shipped)."""
+    if text.strip().lower() == "none":
+        return None
+    try:
+        v = int(text)
+    except ValueError:
+        v = 0
+    if v < 4:  # okami_envs.collision_hulls.MIN_HULL_VERTICES, not imported here: --help stays fast
+        raise argparse.ArgumentTypeError(f"must be an integer >= 4 or none, got {text!r}")
+    return v
+
+
+HULL_VERTICES_HELP = (
+    "keep each of the hands' collision hulls to at most this many vertices (>= 4): faster contacts, slightly "
+    "thinner fingers (okami_envs.collision_hulls); none, the default: the hulls as shipped, 700-1200 vertices"
+)
+
+
 def non_negative_int(text: str) -> int:
     """argparse type: an integer ≥ 0 (layout seeds)."""
     v = int(text)

@@ -5,7 +5,9 @@ MuJoCo collides a mesh geom through the convex hull of its vertices. The Inspire
 compile to hulls of 700–1200 vertices each, and a hand closed on an object (the salt bottle, a snack bag)
 spends most of a step's collision detection on those hulls. A hull of ``max_vertices`` vertices (MuJoCo
 keeps the hull points that best span the shape) is a slightly smaller, less rounded finger; no other
-geometry, mass or inertia changes (robosuite gives the hands' bodies explicit inertials).
+geometry, mass or inertia changes (robosuite gives the hands' bodies explicit inertials). MuJoCo picks the
+hull's vertices among the mesh's own, so a coarse hull lies inside the shipped one: by up to 2.3 / 3.8 / 6.0 mm
+with 256 / 128 / 64 vertices (median link 0.6 / 1.3 / 2.3 mm).
 """
 
 from __future__ import annotations
@@ -15,6 +17,12 @@ import numpy as np
 
 MIN_HULL_VERTICES: int = 4
 """The fewest vertices a hull can have (a tetrahedron); MuJoCo refuses ``maxhullvert`` below it."""
+
+COLLISION_HULL_VERTICES: int | None = None
+"""The env's default: the hulls as shipped. A 64-vertex hull detects a hand's contacts with the salt bottle in
+two thirds of the time, but lies up to 6 mm inside the shipped hull (a median link 2.3 mm), and OKAMI
+succeeded on 280 dev layouts of 300 with it against 285 as shipped (``benchmarks/expert_options.py --option
+collision_hull_vertices``), so it is an option, not the default."""
 
 
 def colliding_meshes(spec: mujoco.MjSpec) -> list[mujoco.MjsMesh]:

@@ -19,7 +19,7 @@ from gymnasium import spaces
 from okami_envs import layout, objects, scene
 from okami_envs import robot as gr1
 from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
-from okami_envs.collision_hulls import MIN_HULL_VERTICES, limit_hulls
+from okami_envs.collision_hulls import COLLISION_HULL_VERTICES, MIN_HULL_VERTICES, limit_hulls
 from okami_envs.tasks.base import Task
 from okami_envs.visual_meshes import VISUAL_MESHES
 from okami_envs.visual_meshes import lighten as lighten_visual_meshes
@@ -78,8 +78,8 @@ class OkamiEnv(gym.Env):
             their triangles: a 224² head-camera frame renders ~4× faster on a CPU) or ``"full"`` with
             the meshes as shipped; physics is the same either way (:mod:`okami_envs.visual_meshes`).
         collision_hull_vertices: None (default) collides the hands' meshes through their convex hulls as
-            shipped (700–1200 vertices each); an int ≥ 4 keeps every colliding mesh's hull to that many
-            vertices, a faster and slightly coarser contact (:mod:`okami_envs.collision_hulls`).
+            shipped (700–1200 vertices each); an int ≥ 4 keeps every colliding mesh's hull to at most that
+            many vertices, a faster and slightly thinner contact (:mod:`okami_envs.collision_hulls`).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
@@ -100,7 +100,7 @@ class OkamiEnv(gym.Env):
         instance: str = "default",
         table: str = "default",
         visual_meshes: str = "light",
-        collision_hull_vertices: int | None = None,
+        collision_hull_vertices: int | None = COLLISION_HULL_VERTICES,
     ) -> None:
         from okami_envs.tasks import TASKS
 

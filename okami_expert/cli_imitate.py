@@ -25,7 +25,15 @@ import time
 from pathlib import Path
 from typing import Any
 
-from okami_envs.cli import EXIT_INTERRUPTED, ArgumentParser, non_negative_int, positive_int, usage_error
+from okami_envs.cli import (
+    EXIT_INTERRUPTED,
+    HULL_VERTICES_HELP,
+    ArgumentParser,
+    hull_vertices,
+    non_negative_int,
+    positive_int,
+    usage_error,
+)
 from okami_expert.hand_retarget import THUMB_BEND_RULES
 from okami_expert.methods import METHODS
 from okami_expert.warping import WARP_BY
@@ -273,19 +281,12 @@ def main(argv: list[str] | None = None) -> int:
         help="what a step's warp advances with: its share of the step's time (the paper's, the default) or of "
         "the demo palm path's horizontal length (a lift keeps the hand where it is)",
     )
-    p.add_argument(
-        "--collision-hull-vertices",
-        type=positive_int,
-        default=None,
-        help="keep each of the hands' collision hulls to this many vertices (>= 4; default: as shipped, "
-        "700-1200): faster contacts, slightly coarser fingers (okami_envs.collision_hulls)",
-    )
+    p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
     args = p.parse_args(argv)
 
     from okami_envs.cli import OutputError, check_writable, write_json
-    from okami_envs.collision_hulls import MIN_HULL_VERTICES
     from okami_envs.human.demo_file import DemoFileError
     from okami_envs.tasks import TASKS
     from okami_expert.plan import PlanError
@@ -296,8 +297,6 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.task not in TASKS:
         return fail(f"unknown task {args.task!r}; valid: {sorted(TASKS)}")
-    if args.collision_hull_vertices is not None and args.collision_hull_vertices < MIN_HULL_VERTICES:
-        return fail(f"--collision-hull-vertices must be >= {MIN_HULL_VERTICES}, got {args.collision_hull_vertices}")
     if args.release_open_per_step is not None and not 0.0 < args.release_open_per_step <= 1.0:
         return fail(f"--release-open-per-step must be in (0, 1], got {args.release_open_per_step}")
     try:
@@ -321,9 +320,9 @@ def main(argv: list[str] | None = None) -> int:
         distractors=args.distractors,
         mirror=not args.no_mirror,
         expert_options={k: getattr(args, k) for k in EXPERT_OPTIONS if getattr(args, k) is not None},
-        env_options=None
-        if args.collision_hull_vertices is None
-        else {"collision_hull_vertices": args.collision_hull_vertices},
+        env_options={"collision_hull_vertices": args.collision_hull_vertices}
+        if hasattr(args, "collision_hull_vertices")
+        else None,
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])

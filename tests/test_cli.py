@@ -7,7 +7,7 @@ import json
 
 import pytest
 
-from okami_envs.cli import OutputError, check_writable, non_negative_int, positive_int, write_json
+from okami_envs.cli import OutputError, check_writable, hull_vertices, non_negative_int, positive_int, write_json
 
 
 def test_argument_types():
@@ -15,6 +15,16 @@ def test_argument_types():
     for bad, f in (("0", positive_int), ("-1", positive_int), ("-5", non_negative_int)):
         with pytest.raises(argparse.ArgumentTypeError):
             f(bad)
+
+
+def test_hull_vertices_reads_an_int_of_four_or_more_or_none():
+    from okami_envs.collision_hulls import MIN_HULL_VERTICES
+
+    assert hull_vertices("64") == 64 and hull_vertices(str(MIN_HULL_VERTICES)) == MIN_HULL_VERTICES
+    assert hull_vertices("None") is None
+    for bad in ("3", "0", "-4", "many", "6.5"):
+        with pytest.raises(argparse.ArgumentTypeError, match=">= 4 or none"):
+            hull_vertices(bad)
 
 
 def test_check_writable(tmp_path):

@@ -44,7 +44,7 @@ def test_a_limit_that_is_not_an_int_of_four_or_more_is_refused(bad) -> None:
         limit_hulls(_sphere_spec(), bad)
 
 
-def test_the_env_limits_the_hands_hulls_and_keeps_their_masses(salt_env) -> None:
+def test_the_env_keeps_the_shipped_hulls_by_default_and_limits_them_when_asked(salt_env) -> None:
     shipped = salt_env.unwrapped.model
     assert salt_env.unwrapped.collision_hull_vertices is None
     assert max(hull_vertex_counts(shipped).values()) > 500  # the Inspire links' hulls as shipped

@@ -27,7 +27,7 @@ def main(argv: list[str]) -> int:
         (["--task", "drawer", "--distractors", "9"], "--distractors must be at most 8"),
         (["--task", "drawer", "--keep", "failures"], "--keep"),
         (["--task", "drawer", "--seed", "-1"], "--seed"),
-        (["--task", "drawer", "--collision-hull-vertices", "3"], "--collision-hull-vertices must be an integer >= 4"),
+        (["--task", "drawer", "--collision-hull-vertices", "3"], "--collision-hull-vertices: must be an integer >= 4"),
         (["--task", "drawer", "--localisation", "segmentation"], "--localisation"),
         (["--task", "drawer", "--localisation", "oracle-masks", "--no-vision"], "not allowed with"),
     ],
@@ -73,14 +73,14 @@ def test_an_unwritable_out_is_refused(tmp_path, capsys):
 
 
 def test_resume_keeps_the_runs_collision_hulls(tmp_path, capsys):
-    """A run with coarse hulls resumes only with them; a run from before the option resumes without it."""
+    """A run resumes only with its own hulls; a run from before the option had the hulls as shipped."""
     okami = tmp_path / "okami"
     okami.mkdir()
     settings = {"task": "drawer", "seed": 0, "formats": ["lerobot"], "image_size": 224, "depth": False}
     settings |= {"keep": "successes", "method": "okami", "localisation": "vision", "distractors": 0}
-    (okami / "config.json").write_text(json.dumps({"data_settings": {**settings, "collision_hull_vertices": 64}}))
+    (okami / "config.json").write_text(json.dumps({"data_settings": {**settings, "collision_hull_vertices": 32}}))
     assert main(["--task", "drawer", "--out", str(tmp_path), "--resume"]) == 2
-    assert "generated with --collision-hull-vertices 64, not None" in capsys.readouterr().err
+    assert "generated with --collision-hull-vertices 32, not None" in capsys.readouterr().err
 
     from datagen.config import GenerateConfig
     from datagen.generate import ResumeMismatch, check_out
