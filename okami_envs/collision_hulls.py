@@ -20,9 +20,9 @@ MIN_HULL_VERTICES: int = 4
 
 COLLISION_HULL_VERTICES: int | None = None
 """The env's default: the hulls as shipped. A 64-vertex hull detects a hand's contacts with the salt bottle in
-two thirds of the time, but lies up to 6 mm inside the shipped hull (a median link 2.3 mm), and OKAMI
-succeeded on 280 dev layouts of 300 with it against 285 as shipped (``benchmarks/expert_options.py --option
-collision_hull_vertices``), so it is an option, not the default."""
+two thirds of the time, but lies up to 6 mm inside the shipped hull (a median link 2.3 mm). OKAMI succeeded
+on 280 dev layouts of 300 with it, and with 256 vertices, against 285 as shipped (``benchmarks/expert_options.py
+--option collision_hull_vertices``), so it is an option, not the default."""
 
 
 def colliding_meshes(spec: mujoco.MjSpec) -> list[mujoco.MjsMesh]:
