@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from okami_envs.collision_hulls import COLLISION_HULL_VERTICES, MIN_HULL_VERTICES
+from okami_envs.collision_hulls import COLLISION_HULL_VERTICES, check_hull_vertices
 
 FORMATS: tuple[str, ...] = ("lerobot", "hdf5")
 KEEP: tuple[str, ...] = ("successes", "all")
@@ -66,9 +66,7 @@ class GenerateConfig:
             raise ValueError(f"--image-size must be at most 1024 pixels; got {self.image_size}")
         if self.seed < 0:
             raise ValueError(f"--seed must be >= 0; got {self.seed}")
-        n = self.collision_hull_vertices
-        if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < MIN_HULL_VERTICES):
-            raise ValueError(f"--collision-hull-vertices must be an integer >= {MIN_HULL_VERTICES}; got {n!r}")
+        check_hull_vertices(self.collision_hull_vertices, "--collision-hull-vertices")
 
     @property
     def seeds(self) -> list[int]:

@@ -31,17 +31,20 @@ def colliding_meshes(spec: mujoco.MjSpec) -> list[mujoco.MjsMesh]:
     return [m for m in spec.meshes if m.name in used]
 
 
+def check_hull_vertices(value: object, name: str = "collision_hull_vertices") -> None:
+    """Raise ``ValueError`` naming ``name`` unless ``value`` is None or an integer ≥ :data:`MIN_HULL_VERTICES`."""
+    if value is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < MIN_HULL_VERTICES:
+        raise ValueError(f"{name}={value!r} must be None or an integer >= {MIN_HULL_VERTICES}")
+
+
 def limit_hulls(spec: mujoco.MjSpec, max_vertices: int | None) -> None:
     """Before compile: every colliding mesh's convex hull kept to at most ``max_vertices`` vertices; None
     leaves the meshes as shipped."""
+    check_hull_vertices(max_vertices)
     if max_vertices is None:
         return
-    if (
-        isinstance(max_vertices, bool)
-        or not isinstance(max_vertices, (int, np.integer))
-        or max_vertices < MIN_HULL_VERTICES
-    ):
-        raise ValueError(f"collision_hull_vertices must be None or an int ≥ {MIN_HULL_VERTICES}, got {max_vertices!r}")
     for mesh in colliding_meshes(spec):
         mesh.maxhullvert = int(max_vertices)
 

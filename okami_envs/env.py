@@ -19,7 +19,7 @@ from gymnasium import spaces
 from okami_envs import layout, objects, scene
 from okami_envs import robot as gr1
 from okami_envs.camera import CameraParams, MultiRenderer, camera_params, look_at_quat
-from okami_envs.collision_hulls import COLLISION_HULL_VERTICES, MIN_HULL_VERTICES, limit_hulls
+from okami_envs.collision_hulls import COLLISION_HULL_VERTICES, check_hull_vertices, limit_hulls
 from okami_envs.tasks.base import Task
 from okami_envs.visual_meshes import VISUAL_MESHES
 from okami_envs.visual_meshes import lighten as lighten_visual_meshes
@@ -125,8 +125,7 @@ class OkamiEnv(gym.Env):
             _check_int(name, px, 1, MAX_IMAGE_PX)
         _check_int("distractors", distractors, 0, MAX_DISTRACTORS)
         _check_int("distractor_seed", distractor_seed, 0, None)
-        if collision_hull_vertices is not None:
-            _check_int("collision_hull_vertices", collision_hull_vertices, MIN_HULL_VERTICES, None)
+        check_hull_vertices(collision_hull_vertices)
         self.task: Task = task(instance=instance)
         self.obs_type: str = obs_type
         self.render_mode: str | None = render_mode
