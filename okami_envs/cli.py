@@ -11,6 +11,8 @@ import tempfile
 from pathlib import Path
 from typing import Any, NoReturn
 
+from okami_envs.collision_hulls import MIN_HULL_VERTICES
+
 EXIT_USAGE: int = 2
 """Exit status on bad input (argparse's own)."""
 EXIT_INTERRUPTED: int = 130
@@ -46,8 +48,8 @@ def hull_vertices(text: str) -> int | None:
         v = int(text)
     except ValueError:
         v = 0
-    if v < 4:  # okami_envs.collision_hulls.MIN_HULL_VERTICES, not imported here: --help stays fast
-        raise argparse.ArgumentTypeError(f"must be an integer >= 4 or none, got {text!r}")
+    if v < MIN_HULL_VERTICES:
+        raise argparse.ArgumentTypeError(f"must be an integer >= {MIN_HULL_VERTICES} or none, got {text!r}")
     return v
 
 
