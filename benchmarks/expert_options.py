@@ -39,6 +39,8 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from okami_envs.cli import hull_vertices  # noqa: E402  (after MUJOCO_GL: the package imports mujoco)
+
 NOISE: float = 1.0
 """The demo's track and mask noise, as in the paper table."""
 
@@ -51,18 +53,13 @@ def _bool(text: str) -> bool:
     return t in ("1", "true", "yes")
 
 
-def _int_or_none(text: str) -> int | None:
-    """An integer, or ``none`` for the setting as shipped."""
-    return None if text.strip().lower() == "none" else int(text)
-
-
 OPTIONS: dict[str, Any] = {
     "thumb_bend": str,
     "release_open_per_step": float,
     "release_only_opens": _bool,
     "release_opens_first": _bool,
     "warp_by": str,
-    "collision_hull_vertices": _int_or_none,
+    "collision_hull_vertices": hull_vertices,
 }
 """The options this compares, with how their values are read."""
 
