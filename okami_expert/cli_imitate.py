@@ -44,6 +44,7 @@ EXPERT_OPTIONS: tuple[str, ...] = (
     "release_only_opens",
     "release_opens_first",
     "warp_by",
+    "across_skew_deg",
 )
 """The :class:`~okami_expert.expert.OkamiExpert` options this CLI passes on when given (else the expert's defaults)."""
 
@@ -281,6 +282,13 @@ def main(argv: list[str] | None = None) -> int:
         help="what a step's warp advances with: its share of the step's time (the paper's, the default) or of "
         "the demo palm path's horizontal length (a lift keeps the hand where it is)",
     )
+    p.add_argument(
+        "--across-skew-deg",
+        type=float,
+        default=None,
+        help="how far off square across an elongated object's long axis a hand wrapping its middle may close, "
+        "degrees in [0, 90) (default: okami_expert.expert.ACROSS_SKEW_DEG; 0: square across it)",
+    )
     p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
@@ -299,6 +307,8 @@ def main(argv: list[str] | None = None) -> int:
         return fail(f"unknown task {args.task!r}; valid: {sorted(TASKS)}")
     if args.release_open_per_step is not None and not 0.0 < args.release_open_per_step <= 1.0:
         return fail(f"--release-open-per-step must be in (0, 1], got {args.release_open_per_step}")
+    if args.across_skew_deg is not None and not 0.0 <= args.across_skew_deg < 90.0:
+        return fail(f"--across-skew-deg must be in [0, 90), got {args.across_skew_deg}")
     try:
         for opt, path in (("--json", args.json), ("--video", args.video)):
             if path is not None:

@@ -97,6 +97,12 @@ MIDDLE_SHARE: float = 0.4
 """A hand closes on an elongated object across its middle when the point it holds things at
 (:func:`~okami_expert.grasp.grasp_along_m`), projected on the object's long axis, lies within this share
 of the object's length of its centre (:meth:`OkamiExpert._middle_grasp`)."""
+ACROSS_SKEW_DEG: float = 15.0
+"""A hand closing across the middle of an elongated object it wraps keeps the person's angle to the object's
+long axis where that is within this of square (degrees), and else turns only to this of square
+(:meth:`OkamiExpert._middle_grasp`): turning all the way to square swings a right hand's fingers past 60°
+to the left for a toy lying nose-forward, where the grasp held only at its fingertips
+(``benchmarks/expert_options.py --option across_skew_deg``)."""
 HELD_CLOSURE: float = 0.5
 """A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
 IK_TOL_M: float = 0.001
@@ -317,7 +323,9 @@ class OkamiExpert:
     ``release_opens_first``: that hand's palm waits for its fingers to open (within ``RELEASE_LAG`` of the
     demo's) before it moves on along the demo's path (the person's fingers open faster than the gentle
     rate: a palm lifting while they still close takes the object along); ``warp_by``: one of
-    :data:`WARP_BY`, what the warp from the hand's start to the object's end advances with
+    :data:`WARP_BY`, what the warp from the hand's start to the object's end advances with;
+    ``across_skew_deg``: how far off square across an elongated object's long axis a hand wrapping its
+    middle may close, degrees (:data:`ACROSS_SKEW_DEG`; 0: square across it)
     (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
@@ -335,6 +343,7 @@ class OkamiExpert:
         release_only_opens: bool = True,
         release_opens_first: bool = False,
         warp_by: str = "time",
+        across_skew_deg: float = ACROSS_SKEW_DEG,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -356,6 +365,9 @@ class OkamiExpert:
         if warp_by not in WARP_BY:
             raise ValueError(f"warp_by must be one of {WARP_BY}, got {warp_by!r}")
         self.warp_by = warp_by
+        if not 0.0 <= across_skew_deg < 90.0:
+            raise ValueError(f"across_skew_deg must be in [0, 90), got {across_skew_deg}")
+        self.across_skew_deg = float(across_skew_deg)
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -684,8 +696,9 @@ class OkamiExpert:
         """``T_Δ`` for a reach whose hand closes across the middle of an elongated object it wraps (a toy
         lying on its belly, a bar): the hand turned the least (with ``half_turn``, the other way round,
         which the caller tries where the least is out of the arm's reach) that puts its fingers across the
-        object's long axis as seen now (:func:`~okami_expert.registration.least_turn_across`: the Inspire's stiff
-        fingers hold such an object only across it, and a small partial cloud's registration may flip it
+        object's long axis as seen now, within ``across_skew_deg`` of square
+        (:func:`~okami_expert.registration.least_turn_across`: the Inspire's stiff fingers hold such an
+        object only across it or near it, and a small partial cloud's registration may flip it
         end for end, which changes nothing for that grasp), then slid so that the middle of the object's
         footprint as seen now, across it at its crest (:func:`~okami_expert.registration.crest_centre`),
         lies where the hand holds things: along the fingers, :func:`~okami_expert.grasp.grasp_along_m`;
@@ -711,7 +724,13 @@ class OkamiExpert:
         if abs(along) > MIDDLE_SHARE * length:
             return T_delta
         fingers = P[:3, 0]
-        turned = least_turn_across(demo, now, float(np.arctan2(fingers[1], fingers[0])), half_turn=half_turn)
+        turned = least_turn_across(
+            demo,
+            now,
+            float(np.arctan2(fingers[1], fingers[0])),
+            half_turn=half_turn,
+            skew_rad=float(np.deg2rad(self.across_skew_deg)),
+        )
         axis_now = long_axis(now)
         if turned is None or axis_now is None:
             return T_delta

@@ -525,13 +525,19 @@ def long_axis(cloud_m: np.ndarray) -> tuple[float, float] | None:
 
 
 def least_turn_across(
-    source_m: np.ndarray, target_m: np.ndarray, fingers_yaw_rad: float, half_turn: bool = False
+    source_m: np.ndarray,
+    target_m: np.ndarray,
+    fingers_yaw_rad: float,
+    half_turn: bool = False,
+    skew_rad: float = 0.0,
 ) -> tuple[np.ndarray, float] | None:
     """For a hand that wraps an elongated object across its middle: (4, 4) the translation + yaw taking
     the ``source`` cloud's footprint middle (:func:`footprint_centre`) onto the ``target``'s, turned the
     least that brings fingers pointing at ``fingers_yaw_rad`` (world, horizontal) across the target's long
     axis (:func:`long_axis`), and that turn (rad, |·| ≤ 90°); with ``half_turn``, the other turn that does
-    so, π further round the other way (90° ≤ |·| ≤ 180°). None when either cloud is not elongated.
+    so, π further round the other way (90° ≤ |·| ≤ 180°); with ``skew_rad`` > 0, the least turn that brings
+    them within that angle of square across it (the fingers keep the person's angle where it is within
+    that). None when either cloud is not elongated.
     A power grasp's fingers curl round a bar's axis, so the hand goes across it wherever the person's
     hand pointed (a reconstructed wrist is 8° off, a person's compliant fingers hold at 45° too); the
     least turn keeps the palm's orientation in the arm's reach; and a half-turn of the object changes
@@ -542,6 +548,9 @@ def least_turn_across(
     turn = float(np.angle(np.exp(2j * (a_t[0] + np.pi / 2 - fingers_yaw_rad))) / 2)  # modulo π, in (-π/2, π/2]
     if half_turn:
         turn -= float(np.copysign(np.pi, turn))
+    if skew_rad < 0.0:
+        raise ValueError(f"skew_rad must be >= 0, got {skew_rad}")
+    turn = float(np.copysign(max(0.0, abs(turn) - skew_rad), turn))
     R = yaw_matrix(turn)
     T = np.eye(4)
     T[:3, :3] = R

@@ -217,14 +217,14 @@ def test_okami_puts_the_toy_in_the_basket_with_ground_truth(plans):
 
 
 def test_a_wrapping_reach_out_of_reach_turned_the_least_way_goes_the_other_way_across(plans, toy_env):
-    """The toy's reach closes across its middle. Where the arm cannot reach the end turned the least way
-    (its miss stubbed), the step begins turned half a turn further (the fingers point the opposite way,
-    still across the toy) and that is the toy's ``T_Δ`` from then on; where neither is in reach the
-    episode's reason gives both misses."""
+    """The toy's reach closes across its middle (square across it: ``across_skew_deg=0``). Where the arm
+    cannot reach the end turned the least way (its miss stubbed), the step begins turned half a turn
+    further (the fingers point the opposite way, still across the toy) and that is the toy's ``T_Δ`` from
+    then on; where neither is in reach the episode's reason gives both misses."""
     from okami_expert.expert import UNREACHABLE_M, _Unreachable
 
     def begin(misses):
-        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False)
+        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False, across_skew_deg=0.0)
         toy_env.reset(seed=5000)
         expert.reset(5000)
         expert.q_cmd = expert._measured_q()
@@ -386,6 +386,30 @@ def test_role_steps_and_runs_played_together():
     np.testing.assert_allclose(r.palm["right"][:, 0, 3], np.linspace(0, 1, 5))  # stretched to the longer run
     assert np.all(r.q_posture[:, :7] == 1.0) and np.all(r.q_posture[:, 7:] == 2.0)
     assert np.all(r.closures[:, :6] == 1.0) and np.all(r.closures[:, 6:] == 2.0)
+
+
+def test_a_hand_wrapping_a_bar_keeps_the_persons_angle_within_the_skew_of_square(plans, toy_env):
+    """The toy's reach with ``across_skew_deg`` 0 and 15 on one layout: the fingers' end direction differs
+    by the square turn less the skew (or by the whole turn where that is under 15°); a skew of 90° or a
+    negative one is refused."""
+
+    def fingers_deg(skew_deg):
+        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False, across_skew_deg=skew_deg)
+        toy_env.reset(seed=5000)
+        expert.reset(5000)
+        expert.q_cmd = expert._measured_q()
+        run = expert._begin(0)
+        (side,) = run.sides
+        f = run.palm[side][-1][:3, 0]
+        return float(np.degrees(np.arctan2(f[1], f[0])))
+
+    square, skewed, kept = fingers_deg(0.0), fingers_deg(15.0), fingers_deg(89.0)
+    turn = (square - kept + 180.0) % 360.0 - 180.0  # the demo's fingers turned square across the toy
+    assert abs(turn) > 16.0, "this layout's toy needs a turn of more than the skew"
+    assert abs(((square - skewed + 180.0) % 360.0 - 180.0) - np.copysign(15.0, turn)) < 0.5
+    for bad in (90.0, -1.0):
+        with pytest.raises(ValueError, match="across_skew_deg must be in"):
+            OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", across_skew_deg=bad)
 
 
 def test_the_warp_advances_by_time_or_by_path_and_nothing_else(drawer_env, drawer_plan):

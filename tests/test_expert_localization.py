@@ -306,6 +306,29 @@ def test_a_hand_wrapping_a_bar_turns_the_least_that_puts_its_fingers_across_it()
     assert long_axis(blob) is None and least_turn_across(bar, blob, 0.0) is None
 
 
+def test_a_skew_keeps_the_persons_angle_within_it_of_square_and_turns_only_to_it_beyond():
+    """With ``skew_rad``, the hand turns only as far as brings its fingers within that angle of square
+    across the bar: fingers 20° short of square turn 5° with a 15° skew and not at all with 25°; the other
+    way round turns 145°, not 160°; a negative skew is refused."""
+    rng = np.random.default_rng(4)
+    bar = rng.uniform([-0.07, -0.025, 0.0], [0.07, 0.025, 0.05], (600, 3)) + [-0.25, -0.2, 1.0]
+    c = bar.mean(axis=0)
+    turned = (bar - c) @ yaw_matrix(np.deg2rad(160.0)).T + c + [0.02, 0.04, 0.0]
+    fingers = np.deg2rad(90.0)
+    for skew_deg, want_deg in ((15.0, -5.0), (25.0, 0.0)):
+        T, turn = least_turn_across(bar, turned, fingers, skew_rad=np.deg2rad(skew_deg))
+        assert abs(np.degrees(turn) - want_deg) < 3.0
+        np.testing.assert_allclose(T[:3, :3], yaw_matrix(turn), atol=1e-12)
+        mid = footprint_centre(bar, long_axis(bar)[0])
+        np.testing.assert_allclose(
+            T[:3, :3] @ mid + T[:3, 3], footprint_centre(turned, long_axis(turned)[0]), atol=1e-9
+        )  # the bar's middle still goes onto the turned bar's
+    _, other = least_turn_across(bar, turned, fingers, half_turn=True, skew_rad=np.deg2rad(15.0))
+    assert abs(np.degrees(other) - 145.0) < 3.0
+    with pytest.raises(ValueError, match="skew_rad must be >= 0"):
+        least_turn_across(bar, turned, fingers, skew_rad=-0.1)
+
+
 def test_the_other_turn_across_a_bar_is_half_a_turn_further_the_other_way_and_keeps_its_middle():
     """The half-turn alternative (tried where the least turn is out of reach): −20° becomes +160°, +20°
     becomes −160°, so the fingers point the opposite way, still across the bar, and the footprint middle
