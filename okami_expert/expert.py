@@ -100,9 +100,8 @@ of the object's length of its centre (:meth:`OkamiExpert._middle_grasp`)."""
 ACROSS_SKEW_DEG: float = 15.0
 """A hand closing across the middle of an elongated object it wraps keeps the person's angle to the object's
 long axis where that is within this of square (degrees), and else turns only to this of square
-(:meth:`OkamiExpert._middle_grasp`): turning all the way to square swings a right hand's fingers past 60°
-to the left for a toy lying nose-forward, where the grasp held only at its fingertips
-(``benchmarks/expert_options.py --option across_skew_deg``)."""
+(:meth:`OkamiExpert._middle_grasp`): a turn all the way to square on a noisy long axis swings the hand
+further than the grip needs (``benchmarks/expert_options.py --option across_skew_deg``)."""
 HELD_CLOSURE: float = 0.5
 """A manipulation step whose hand starts this closed (mean finger closure) carries its target."""
 IK_TOL_M: float = 0.001

@@ -314,7 +314,7 @@ def test_a_hand_letting_go_first_opens_then_moves_on_with_release_opens_first(pl
                     counts[int(not np.allclose(target, last["target"]))] += 1
             last.update(run=r, k=k, target=target)
 
-        rollout(env, expert, 5001, on_step=record)
+        rollout(env, expert, 5000, on_step=record)  # a layout whose grip lags the demo's opening for 7-9 steps
         env.close()
         return counts[0], counts[1]
 
