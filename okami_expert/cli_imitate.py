@@ -297,6 +297,7 @@ def main(argv: list[str] | None = None) -> int:
     from okami_envs.cli import OutputError, check_writable, write_json
     from okami_envs.human.demo_file import DemoFileError
     from okami_envs.tasks import TASKS
+    from okami_expert.expert import check_across_skew_deg, check_release_open_per_step
     from okami_expert.plan import PlanError
     from okami_expert.planner import MasksMissing
 
@@ -305,10 +306,16 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.task not in TASKS:
         return fail(f"unknown task {args.task!r}; valid: {sorted(TASKS)}")
-    if args.release_open_per_step is not None and not 0.0 < args.release_open_per_step <= 1.0:
-        return fail(f"--release-open-per-step must be in (0, 1], got {args.release_open_per_step}")
-    if args.across_skew_deg is not None and not 0.0 <= args.across_skew_deg < 90.0:
-        return fail(f"--across-skew-deg must be in [0, 90), got {args.across_skew_deg}")
+    # the expert's own checks, run before the plan is made so a bad value exits at once
+    for flag, value, check in (
+        ("--release-open-per-step", args.release_open_per_step, check_release_open_per_step),
+        ("--across-skew-deg", args.across_skew_deg, check_across_skew_deg),
+    ):
+        if value is not None:
+            try:
+                check(value)
+            except ValueError as e:
+                return fail(f"{flag}: {e}")
     try:
         for opt, path in (("--json", args.json), ("--video", args.video)):
             if path is not None:

@@ -112,6 +112,20 @@ SETTLE_FRACTION: float = 0.35
 motion relative to the object (a start offset still fading out would sweep the hand into the bottle)."""
 
 
+def check_release_open_per_step(value: float) -> float:
+    """``release_open_per_step`` (closure per control step) if it is in (0, 1]; ValueError naming it otherwise."""
+    if not 0.0 < value <= 1.0:
+        raise ValueError(f"release_open_per_step must be in (0, 1], got {value}")
+    return float(value)
+
+
+def check_across_skew_deg(value: float) -> float:
+    """``across_skew_deg`` (degrees) if it is in [0, 90); ValueError naming it otherwise."""
+    if not 0.0 <= value < 90.0:
+        raise ValueError(f"across_skew_deg must be in [0, 90), got {value}")
+    return float(value)
+
+
 @dataclass
 class _StepRun:
     index: int
@@ -356,17 +370,13 @@ class OkamiExpert:
             raise ValueError(f"thumb_bend must be one of {THUMB_BEND_RULES}, got {thumb_bend!r}")
         self.plan, self.localisation, self.speed = plan, localisation, speed
         self.thumb_bend = thumb_bend
-        if not 0.0 < release_open_per_step <= 1.0:
-            raise ValueError(f"release_open_per_step must be in (0, 1], got {release_open_per_step}")
-        self.release_open_per_step = release_open_per_step
+        self.release_open_per_step = check_release_open_per_step(release_open_per_step)
         self.release_only_opens = release_only_opens
         self.release_opens_first = release_opens_first
         if warp_by not in WARP_BY:
             raise ValueError(f"warp_by must be one of {WARP_BY}, got {warp_by!r}")
         self.warp_by = warp_by
-        if not 0.0 <= across_skew_deg < 90.0:
-            raise ValueError(f"across_skew_deg must be in [0, 90), got {across_skew_deg}")
-        self.across_skew_deg = float(across_skew_deg)
+        self.across_skew_deg = check_across_skew_deg(across_skew_deg)
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name

@@ -542,14 +542,14 @@ def least_turn_across(
     hand pointed (a reconstructed wrist is 8° off, a person's compliant fingers hold at 45° too); the
     least turn keeps the palm's orientation in the arm's reach; and a half-turn of the object changes
     nothing."""
+    if skew_rad < 0.0:
+        raise ValueError(f"skew_rad must be >= 0, got {skew_rad}")
     a_s, a_t = long_axis(source_m), long_axis(target_m)
     if a_s is None or a_t is None:
         return None
     turn = float(np.angle(np.exp(2j * (a_t[0] + np.pi / 2 - fingers_yaw_rad))) / 2)  # modulo π, in (-π/2, π/2]
     if half_turn:
         turn -= float(np.copysign(np.pi, turn))
-    if skew_rad < 0.0:
-        raise ValueError(f"skew_rad must be >= 0, got {skew_rad}")
     turn = float(np.copysign(max(0.0, abs(turn) - skew_rad), turn))
     R = yaw_matrix(turn)
     T = np.eye(4)

@@ -71,9 +71,9 @@ def test_bad_input_exits_2(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "unknown task" in err and "none.hdf5" in err
     assert main(["--task", "drawer", "--release-open-per-step", "0"]) == 2
-    assert "--release-open-per-step must be in (0, 1], got 0.0" in capsys.readouterr().err
+    assert "--release-open-per-step: release_open_per_step must be in (0, 1], got 0.0" in capsys.readouterr().err
     assert main(["--task", "toy", "--across-skew-deg", "90"]) == 2
-    assert "--across-skew-deg must be in [0, 90), got 90.0" in capsys.readouterr().err
+    assert "--across-skew-deg: across_skew_deg must be in [0, 90), got 90.0" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(

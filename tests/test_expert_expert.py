@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from okami_envs.rollout import Outcome, Status, rollout
-from okami_expert.expert import OkamiExpert
+from okami_expert.expert import OkamiExpert, check_across_skew_deg, check_release_open_per_step
 from okami_expert.plan import mirror_plan
 from okami_expert.planner import Planner
 
@@ -416,3 +416,16 @@ def test_the_warp_advances_by_time_or_by_path_and_nothing_else(drawer_env, drawe
     assert OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth", warp_by="path").warp_by == "path"
     with pytest.raises(ValueError, match="warp_by must be one of"):
         OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth", warp_by="distance")
+
+
+def test_the_option_checks_pass_values_in_range_and_name_the_field_otherwise():
+    """The bounds that both ``OkamiExpert`` and ``okami-imitate`` apply: [0, 90) degrees of skew, (0, 1]
+    closure per step; a value outside raises naming the field."""
+    assert check_across_skew_deg(0) == 0.0 and check_across_skew_deg(89.9) == 89.9
+    assert check_release_open_per_step(1) == 1.0 and check_release_open_per_step(0.04) == 0.04
+    for bad in (-0.1, 90.0):
+        with pytest.raises(ValueError, match="across_skew_deg must be in"):
+            check_across_skew_deg(bad)
+    for bad in (0.0, 1.01):
+        with pytest.raises(ValueError, match="release_open_per_step must be in"):
+            check_release_open_per_step(bad)

@@ -309,7 +309,7 @@ def test_a_hand_wrapping_a_bar_turns_the_least_that_puts_its_fingers_across_it()
 def test_a_skew_keeps_the_persons_angle_within_it_of_square_and_turns_only_to_it_beyond():
     """With ``skew_rad``, the hand turns only as far as brings its fingers within that angle of square
     across the bar: fingers 20° short of square turn 5° with a 15° skew and not at all with 25°; the other
-    way round turns 145°, not 160°; a negative skew is refused."""
+    way round turns 145°, not 160°; a negative skew is refused, whatever the clouds."""
     rng = np.random.default_rng(4)
     bar = rng.uniform([-0.07, -0.025, 0.0], [0.07, 0.025, 0.05], (600, 3)) + [-0.25, -0.2, 1.0]
     c = bar.mean(axis=0)
@@ -327,6 +327,9 @@ def test_a_skew_keeps_the_persons_angle_within_it_of_square_and_turns_only_to_it
     assert abs(np.degrees(other) - 145.0) < 3.0
     with pytest.raises(ValueError, match="skew_rad must be >= 0"):
         least_turn_across(bar, turned, fingers, skew_rad=-0.1)
+    blob = rng.uniform([-0.03, -0.03, 0.0], [0.03, 0.03, 0.05], (400, 3))
+    with pytest.raises(ValueError, match="skew_rad must be >= 0"):  # refused before the clouds are looked at
+        least_turn_across(bar, blob, fingers, skew_rad=-0.1)
 
 
 def test_the_other_turn_across_a_bar_is_half_a_turn_further_the_other_way_and_keeps_its_middle():
