@@ -15,6 +15,8 @@ would swing a warped pour pose round the bowl. Such an object is registered by i
 
 from __future__ import annotations
 
+import copy
+
 import cv2
 import numpy as np
 import open3d as o3d
@@ -33,15 +35,32 @@ YAW_PENALTY: float = 0.3
 (a bottle, a bowl, a box) fits several yaws almost equally; the least turn wins unless clearly worse."""
 
 
+def _turn_from(T: np.ndarray, prefer_yaw: float) -> float:
+    """|yaw of ``T`` − ``prefer_yaw``| (rad, ≤ π)."""
+    return abs(float(np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - prefer_yaw)))))
+
+
 def pick_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
     """The (score, (4, 4)) candidate with the best score less :data:`YAW_PENALTY` per half-turn from
     ``prefer_yaw`` (rad); of those within :data:`SCORE_TIE` of it, the nearest that yaw."""
-    dist = lambda T: abs(np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - prefer_yaw))))  # noqa: E731
-    adj = [(c[0] - YAW_PENALTY * dist(c[1]) / np.pi, c) for c in cands]
+    adj = [(c[0] - YAW_PENALTY * _turn_from(c[1], prefer_yaw) / np.pi, c) for c in cands]
     best = max(a for a, _ in adj)
     ties = [c for a, c in adj if a >= best - SCORE_TIE]
-    score, T = min(ties, key=lambda c: dist(c[1]))
+    score, T = min(ties, key=lambda c: _turn_from(c[1], prefer_yaw))
     return T, score
+
+
+def ranked_by_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> list[tuple[float, np.ndarray]]:
+    """The (score, (4, 4)) candidates best first, by :func:`pick_least_turn`'s rule: the score less
+    :data:`YAW_PENALTY` per half-turn from ``prefer_yaw`` (rad), those within :data:`SCORE_TIE` of the
+    best ahead of the rest and nearest that yaw first; ``pick_least_turn`` picks the first."""
+    adj = [c[0] - YAW_PENALTY * _turn_from(c[1], prefer_yaw) / np.pi for c in cands]
+    best = max(adj)
+    tied = [i for i in range(len(cands)) if adj[i] >= best - SCORE_TIE]
+    rest = [i for i in range(len(cands)) if adj[i] < best - SCORE_TIE]
+    tied.sort(key=lambda i: _turn_from(cands[i][1], prefer_yaw))
+    rest.sort(key=lambda i: -adj[i])
+    return [cands[i] for i in tied + rest]
 
 
 def yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:
@@ -158,6 +177,17 @@ def _fit_translation(
     return T, float(np.mean(d < max_corr_m)) - float(np.mean(np.minimum(d, max_corr_m))) / max_corr_m
 
 
+HYPOTHESIS_MAX_POINTS: int = 1000
+"""A source cloud larger than this has its yaw hypotheses ranked on an even subsample of
+:data:`HYPOTHESIS_RANK_POINTS` of its points, and only the best :data:`HYPOTHESES_REFINED` fitted on all of
+them, each from its own start (:func:`register_yaw`): the result is the full search's wherever the full
+search's pick ranks among those on the subsample. A smaller cloud has every hypothesis fitted on all its
+points. A fit's cost grows with the source's points: a cabinet's 1500-point cloud took 1.5–3 s a
+localisation through 12 full fits, a laptop's or a shopping bag's 700 about 1 s."""
+HYPOTHESIS_RANK_POINTS: int = 300
+HYPOTHESES_REFINED: int = 3
+
+
 def register_yaw(
     source_m: np.ndarray,
     target_m: np.ndarray,
@@ -174,18 +204,32 @@ def register_yaw(
     source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
     near this yaw (a previous estimate), not the full circle. With the two cameras' positions (or their
     ``mutual`` view, already built), every hypothesis is refined and scored on the surfaces both
-    cameras see (:class:`_MutualView`)."""
+    cameras see (:class:`_MutualView`). A source of more than :data:`HYPOTHESIS_MAX_POINTS` points has
+    its hypotheses ranked on :data:`HYPOTHESIS_RANK_POINTS` of them, and only the best
+    :data:`HYPOTHESES_REFINED` fitted on all, from their own starts."""
     cs, ct = source_m.mean(axis=0), target_m.mean(axis=0)
     tree = cKDTree(target_m)
     if mutual is None:
         mutual = _MutualView.of(source_m, target_m, source_eye_m, target_eye_m)
-    cands: list[tuple[float, np.ndarray]] = []
-    for th in yaw_inits(n_yaw, around_yaw):
-        T, score = icp_yaw(source_m, target_m, centroid_aligned(th, cs, ct), max_corr_m, iters, tree)
-        if mutual is not None:
-            T, score = mutual.refine(T, max_corr_m=max_corr_m)
-        cands.append((score, T))
-    best, _ = pick_least_turn(cands, prefer_yaw if around_yaw is None else around_yaw)
+    prefer = prefer_yaw if around_yaw is None else around_yaw
+
+    def fit(src: np.ndarray, view: _MutualView | None, T0: np.ndarray) -> tuple[float, np.ndarray]:
+        T, score = icp_yaw(src, target_m, T0, max_corr_m, iters, tree)
+        if view is not None:
+            T, score = view.refine(T, max_corr_m=max_corr_m)
+        return score, T
+
+    starts = [centroid_aligned(th, cs, ct) for th in yaw_inits(n_yaw, around_yaw)]
+    if len(source_m) > HYPOTHESIS_MAX_POINTS and len(starts) > HYPOTHESES_REFINED:
+        keep = np.linspace(0, len(source_m) - 1, HYPOTHESIS_RANK_POINTS).round().astype(int)
+        view = None if mutual is None else mutual.of_source_points(keep)
+        coarse = [(*fit(source_m[keep], view, T0), i) for i, T0 in enumerate(starts)]
+        ranked = ranked_by_least_turn([(score, T) for score, T, _ in coarse], prefer)
+        order = {id(T): i for _, T, i in coarse}
+        best_first = sorted(order[id(T)] for _, T in ranked[:HYPOTHESES_REFINED])
+        starts = [starts[i] for i in best_first]  # refitted from their own starts, as every one is below
+    cands = [fit(source_m, mutual, T0) for T0 in starts]
+    best, _ = pick_least_turn(cands, prefer)
     return best, fitness(source_m, best, tree, max_corr_m)
 
 
@@ -243,6 +287,13 @@ class _MutualView:
         return cls(
             source_m, target_m, np.asarray(source_eye_m, dtype=np.float64), np.asarray(target_eye_m, dtype=np.float64)
         )
+
+    def of_source_points(self, keep: np.ndarray) -> _MutualView:
+        """The same two views with only the source points indexed by ``keep`` (their normals as they were
+        estimated on the whole cloud)."""
+        view = copy.copy(self)
+        view.src, view.n_src = self.src[keep], self.n_src[keep]
+        return view
 
     def seen(self, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Masks of the source and target points the other camera sees too, under ``T``."""

@@ -18,6 +18,8 @@ from okami_expert.registration import (
     footprint_register,
     least_turn_across,
     long_axis,
+    pick_least_turn,
+    ranked_by_least_turn,
     register,
     register_yaw,
     vertical_axis,
@@ -35,6 +37,62 @@ def test_register_yaw_recovers_a_rigid_motion():
     T, fit = register_yaw(src, tgt)
     assert fit > 0.95
     np.testing.assert_allclose(src @ T[:3, :3].T + T[:3, 3], tgt, atol=0.004)
+
+
+def test_a_large_cloud_ranks_its_yaw_hypotheses_on_a_subsample_and_refits_only_the_best(monkeypatch):
+    """A source of more than ``HYPOTHESIS_MAX_POINTS`` points: all 12 hypotheses are fitted on a subsample of
+    ``HYPOTHESIS_RANK_POINTS``, only ``HYPOTHESES_REFINED`` on the whole cloud (from their own starts), and
+    the pose is the full search's; a smaller cloud has every hypothesis fitted on all its points."""
+    from okami_expert import registration
+
+    rng = np.random.default_rng(1)
+    a = rng.uniform([0, 0, 0], [0.12, 0.03, 0.05], (1200, 3))
+    b = rng.uniform([0, 0.03, 0], [0.03, 0.10, 0.05], (800, 3))
+    src = np.vstack([a, b]) + [0.1, -0.2, 1.0]
+    R, t = yaw_matrix(np.deg2rad(-140.0)), np.array([0.04, 0.03, 0.0])
+    tgt = src @ R.T + t
+    sizes: list[int] = []
+    icp = registration.icp_yaw
+
+    def counted(source_m, *args, **kwargs):
+        sizes.append(len(source_m))
+        return icp(source_m, *args, **kwargs)
+
+    monkeypatch.setattr(registration, "icp_yaw", counted)
+    T, fit = register_yaw(src, tgt)
+    assert fit > 0.95
+    np.testing.assert_allclose(src @ T[:3, :3].T + T[:3, 3], tgt, atol=0.004)
+    assert sizes.count(registration.HYPOTHESIS_RANK_POINTS) == 12
+    assert sizes.count(len(src)) == registration.HYPOTHESES_REFINED
+    with monkeypatch.context() as m:  # the full search, every hypothesis on every point, picks the same pose
+        m.setattr(registration, "HYPOTHESIS_MAX_POINTS", 10**9)
+        T_full, fit_full = register_yaw(src, tgt)
+    np.testing.assert_array_equal(T, T_full)
+    assert fit == fit_full
+    sizes.clear()
+    register_yaw(src[:900], tgt[:900])
+    assert sizes == [900] * 12
+
+
+def test_the_ranking_puts_first_the_candidate_the_least_turn_rule_picks():
+    """``ranked_by_least_turn`` orders candidates by ``pick_least_turn``'s rule: its first is that pick,
+    on random candidate sets with near-ties."""
+    rng = np.random.default_rng(2)
+    for _ in range(200):
+        n = int(rng.integers(1, 12))
+        cands = [(float(rng.choice([0.9, 0.91, 0.5]) + rng.normal(0, 0.01)), np.eye(4)) for _ in range(n)]
+        cands = [(sc, _yaw_T(float(rng.uniform(-np.pi, np.pi)))) for sc, _ in cands]
+        prefer = float(rng.uniform(-np.pi, np.pi))
+        T, score = pick_least_turn(cands, prefer)
+        ranked = ranked_by_least_turn(cands, prefer)
+        assert ranked[0][1] is T and ranked[0][0] == score
+        assert sorted(id(c[1]) for c in ranked) == sorted(id(c[1]) for c in cands)
+
+
+def _yaw_T(yaw_rad: float) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = yaw_matrix(yaw_rad)
+    return T
 
 
 def _seen_from(points: np.ndarray, normals: np.ndarray, eye: np.ndarray) -> np.ndarray:
