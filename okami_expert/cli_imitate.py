@@ -307,13 +307,13 @@ def main(argv: list[str] | None = None) -> int:
     if args.task not in TASKS:
         return fail(f"unknown task {args.task!r}; valid: {sorted(TASKS)}")
     # the expert's own checks, run before the plan is made so a bad value exits at once
-    for flag, value, check in (
+    for flag, value, in_range in (
         ("--release-open-per-step", args.release_open_per_step, check_release_open_per_step),
         ("--across-skew-deg", args.across_skew_deg, check_across_skew_deg),
     ):
         if value is not None:
             try:
-                check(value)
+                in_range(value)
             except ValueError as e:
                 return fail(f"{flag}: {e}")
     try:
