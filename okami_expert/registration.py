@@ -178,11 +178,12 @@ def _fit_translation(
 
 
 HYPOTHESIS_MAX_POINTS: int = 1000
-"""A source cloud larger than this has its yaw hypotheses ranked on an even subsample of
+"""A source cloud larger than this has the full circle's yaw hypotheses ranked on an even subsample of
 :data:`HYPOTHESIS_RANK_POINTS` of its points, and only the best :data:`HYPOTHESES_REFINED` fitted on all of
 them, each from its own start (:func:`register_yaw`): the result is the full search's wherever the full
-search's pick ranks among those on the subsample. A smaller cloud has every hypothesis fitted on all its
-points. A fit's cost grows with the source's points: a cabinet's 1500-point cloud took 1.5–3 s a
+search's pick ranks among those on the subsample. A smaller cloud, or a search near a previous estimate
+(whose few hypotheses lie too close together for a subsample to rank), has every hypothesis fitted on all
+its points. A fit's cost grows with the source's points: a cabinet's 1500-point cloud took 1.5–3 s a
 localisation through 12 full fits, a laptop's or a shopping bag's 700 about 1 s."""
 HYPOTHESIS_RANK_POINTS: int = 300
 HYPOTHESES_REFINED: int = 3
@@ -204,9 +205,9 @@ def register_yaw(
     source points within ``max_corr_m`` of the target after alignment). ``around_yaw``: search only
     near this yaw (a previous estimate), not the full circle. With the two cameras' positions (or their
     ``mutual`` view, already built), every hypothesis is refined and scored on the surfaces both
-    cameras see (:class:`_MutualView`). A source of more than :data:`HYPOTHESIS_MAX_POINTS` points has
-    its hypotheses ranked on :data:`HYPOTHESIS_RANK_POINTS` of them, and only the best
-    :data:`HYPOTHESES_REFINED` fitted on all, from their own starts."""
+    cameras see (:class:`_MutualView`). Searching the full circle, a source of more than
+    :data:`HYPOTHESIS_MAX_POINTS` points has its hypotheses ranked on :data:`HYPOTHESIS_RANK_POINTS` of
+    them, and only the best :data:`HYPOTHESES_REFINED` fitted on all, from their own starts."""
     cs, ct = source_m.mean(axis=0), target_m.mean(axis=0)
     tree = cKDTree(target_m)
     if mutual is None:
@@ -220,7 +221,7 @@ def register_yaw(
         return score, T
 
     starts = [centroid_aligned(th, cs, ct) for th in yaw_inits(n_yaw, around_yaw)]
-    if len(source_m) > HYPOTHESIS_MAX_POINTS and len(starts) > HYPOTHESES_REFINED:
+    if around_yaw is None and len(source_m) > HYPOTHESIS_MAX_POINTS:
         keep = np.linspace(0, len(source_m) - 1, HYPOTHESIS_RANK_POINTS).round().astype(int)
         view = None if mutual is None else mutual.of_source_points(keep)
         coarse = [(*fit(source_m[keep], view, T0), i) for i, T0 in enumerate(starts)]

@@ -42,7 +42,8 @@ def test_register_yaw_recovers_a_rigid_motion():
 def test_a_large_cloud_ranks_its_yaw_hypotheses_on_a_subsample_and_refits_only_the_best(monkeypatch):
     """A source of more than ``HYPOTHESIS_MAX_POINTS`` points: all 12 hypotheses are fitted on a subsample of
     ``HYPOTHESIS_RANK_POINTS``, only ``HYPOTHESES_REFINED`` on the whole cloud (from their own starts), and
-    the pose is the full search's; a smaller cloud has every hypothesis fitted on all its points."""
+    the pose is the full search's; a smaller cloud, or a search near a previous estimate, has every
+    hypothesis fitted on all its points."""
     from okami_expert import registration
 
     rng = np.random.default_rng(1)
@@ -72,6 +73,9 @@ def test_a_large_cloud_ranks_its_yaw_hypotheses_on_a_subsample_and_refits_only_t
     sizes.clear()
     register_yaw(src[:900], tgt[:900])
     assert sizes == [900] * 12
+    sizes.clear()  # near a previous estimate: its 5 close hypotheses, each on every point
+    register_yaw(src, tgt, around_yaw=float(np.deg2rad(-135.0)))
+    assert sizes == [len(src)] * 5
 
 
 def test_the_ranking_puts_first_the_candidate_the_least_turn_rule_picks():
