@@ -15,6 +15,7 @@ would swing a warped pour pose round the bowl. Such an object is registered by i
 
 from __future__ import annotations
 
+import contextlib
 import copy
 
 import cv2
@@ -22,6 +23,7 @@ import numpy as np
 import open3d as o3d
 from scipy.optimize import least_squares
 from scipy.spatial import cKDTree
+from threadpoolctl import ThreadpoolController
 
 from okami_envs.geometry import yaw_matrix
 
@@ -38,6 +40,20 @@ YAW_PENALTY: float = 0.3
 def _turn_from(T: np.ndarray, prefer_yaw: float) -> float:
     """|yaw of ``T`` − ``prefer_yaw``| (rad, ≤ π)."""
     return abs(float(np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - prefer_yaw)))))
+
+
+_openmp: ThreadpoolController | None = None
+
+
+def single_threaded() -> contextlib.AbstractContextManager[object]:
+    """While inside, OpenMP runs on one thread: open3d's ICP then sums its correspondences in one order on
+    every machine, so a registration does not depend on the core count; and two rollout workers on two
+    cores do not each start a team of threads that wait on the other's (that doubled a cabinet's
+    registration beside a second worker; alone, one thread is as fast as two)."""
+    global _openmp
+    if _openmp is None:
+        _openmp = ThreadpoolController()  # open3d, imported above, has loaded its OpenMP runtime by now
+    return _openmp.limit(limits=1, user_api="openmp")
 
 
 def pick_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
@@ -112,9 +128,10 @@ def _icp_projected(
     src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source_m))
     tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(target_m))
     crit = o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=iters)
-    res = o3d.pipelines.registration.registration_icp(
-        src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit
-    )
+    with single_threaded():
+        res = o3d.pipelines.registration.registration_icp(
+            src, tgt, max_corr_m, T0, o3d.pipelines.registration.TransformationEstimationPointToPoint(), crit
+        )
     T = np.asarray(res.transformation)
     return _fit_translation(source_m, target_m, yaw_matrix(np.arctan2(T[1, 0], T[0, 0])), T[:3, 3], max_corr_m, tree)
 
@@ -243,7 +260,8 @@ def fitness(source_m: np.ndarray, T: np.ndarray, target_tree: cKDTree, max_corr_
 def _normals(cloud_m: np.ndarray, radius_m: float, max_nn: int) -> np.ndarray:
     """(N, 3) unit surface normals of a cloud (open3d, unoriented) from neighbourhoods of ``radius_m``."""
     pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.asarray(cloud_m, dtype=np.float64)))
-    pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius_m, max_nn=max_nn))
+    with single_threaded():
+        pcd.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=radius_m, max_nn=max_nn))
     return np.asarray(pcd.normals)
 
 

@@ -78,6 +78,21 @@ def test_a_large_cloud_ranks_its_yaw_hypotheses_on_a_subsample_and_refits_only_t
     assert sizes == [len(src)] * 5
 
 
+def test_open3d_runs_on_one_thread_inside_single_threaded_and_as_before_after():
+    """``single_threaded`` sets every loaded OpenMP runtime (open3d's among them) to one thread while
+    inside, and gives back the thread counts it found."""
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    from okami_expert.registration import single_threaded
+
+    with threadpool_limits(limits=2, user_api="openmp"):
+        before = [i["num_threads"] for i in threadpool_info() if i["user_api"] == "openmp"]
+        assert before and set(before) == {2}
+        with single_threaded():
+            assert {i["num_threads"] for i in threadpool_info() if i["user_api"] == "openmp"} == {1}
+        assert [i["num_threads"] for i in threadpool_info() if i["user_api"] == "openmp"] == before
+
+
 def test_the_ranking_puts_first_the_candidate_the_least_turn_rule_picks():
     """``ranked_by_least_turn`` orders candidates by ``pick_least_turn``'s rule: its first is that pick,
     on random candidate sets with near-ties."""
