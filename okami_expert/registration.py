@@ -66,17 +66,17 @@ def pick_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) ->
     return T, score
 
 
-def ranked_by_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> list[tuple[float, np.ndarray]]:
-    """The (score, (4, 4)) candidates best first, by :func:`pick_least_turn`'s rule: the score less
-    :data:`YAW_PENALTY` per half-turn from ``prefer_yaw`` (rad), those within :data:`SCORE_TIE` of the
+def least_turn_order(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> list[int]:
+    """Indices of the (score, (4, 4)) candidates, best first by :func:`pick_least_turn`'s rule: the score
+    less :data:`YAW_PENALTY` per half-turn from ``prefer_yaw`` (rad), those within :data:`SCORE_TIE` of the
     best ahead of the rest and nearest that yaw first; ``pick_least_turn`` picks the first."""
     adj = [c[0] - YAW_PENALTY * _turn_from(c[1], prefer_yaw) / np.pi for c in cands]
     best = max(adj)
-    tied = [i for i in range(len(cands)) if adj[i] >= best - SCORE_TIE]
-    rest = [i for i in range(len(cands)) if adj[i] < best - SCORE_TIE]
-    tied.sort(key=lambda i: _turn_from(cands[i][1], prefer_yaw))
-    rest.sort(key=lambda i: -adj[i])
-    return [cands[i] for i in tied + rest]
+    tied = sorted(
+        (i for i in range(len(cands)) if adj[i] >= best - SCORE_TIE), key=lambda i: _turn_from(cands[i][1], prefer_yaw)
+    )
+    rest = sorted((i for i in range(len(cands)) if adj[i] < best - SCORE_TIE), key=lambda i: -adj[i])
+    return tied + rest
 
 
 def yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:
@@ -241,11 +241,9 @@ def register_yaw(
     if around_yaw is None and len(source_m) > HYPOTHESIS_MAX_POINTS:
         keep = np.linspace(0, len(source_m) - 1, HYPOTHESIS_RANK_POINTS).round().astype(int)
         view = None if mutual is None else mutual.of_source_points(keep)
-        coarse = [(*fit(source_m[keep], view, T0), i) for i, T0 in enumerate(starts)]
-        ranked = ranked_by_least_turn([(score, T) for score, T, _ in coarse], prefer)
-        order = {id(T): i for _, T, i in coarse}
-        best_first = sorted(order[id(T)] for _, T in ranked[:HYPOTHESES_REFINED])
-        starts = [starts[i] for i in best_first]  # refitted from their own starts, as every one is below
+        coarse = [fit(source_m[keep], view, T0) for T0 in starts]
+        # the best, in the full search's order and from their own starts: its pick, if kept, is picked again
+        starts = [starts[i] for i in sorted(least_turn_order(coarse, prefer)[:HYPOTHESES_REFINED])]
     cands = [fit(source_m, mutual, T0) for T0 in starts]
     best, _ = pick_least_turn(cands, prefer)
     return best, fitness(source_m, best, tree, max_corr_m)

@@ -17,9 +17,9 @@ from okami_expert.registration import (
     footprint_centre,
     footprint_register,
     least_turn_across,
+    least_turn_order,
     long_axis,
     pick_least_turn,
-    ranked_by_least_turn,
     register,
     register_yaw,
     vertical_axis,
@@ -94,8 +94,8 @@ def test_open3d_runs_on_one_thread_inside_single_threaded_and_as_before_after():
 
 
 def test_the_ranking_puts_first_the_candidate_the_least_turn_rule_picks():
-    """``ranked_by_least_turn`` orders candidates by ``pick_least_turn``'s rule: its first is that pick,
-    on random candidate sets with near-ties."""
+    """``least_turn_order`` orders candidates by ``pick_least_turn``'s rule: its first is that pick, and
+    it lists each candidate once, on random candidate sets with near-ties."""
     rng = np.random.default_rng(2)
     for _ in range(200):
         n = int(rng.integers(1, 12))
@@ -103,9 +103,9 @@ def test_the_ranking_puts_first_the_candidate_the_least_turn_rule_picks():
         cands = [(sc, _yaw_T(float(rng.uniform(-np.pi, np.pi)))) for sc, _ in cands]
         prefer = float(rng.uniform(-np.pi, np.pi))
         T, score = pick_least_turn(cands, prefer)
-        ranked = ranked_by_least_turn(cands, prefer)
-        assert ranked[0][1] is T and ranked[0][0] == score
-        assert sorted(id(c[1]) for c in ranked) == sorted(id(c[1]) for c in cands)
+        order = least_turn_order(cands, prefer)
+        assert cands[order[0]][1] is T and cands[order[0]][0] == score
+        assert sorted(order) == list(range(n))
 
 
 def _yaw_T(yaw_rad: float) -> np.ndarray:
