@@ -56,20 +56,10 @@ def single_threaded() -> contextlib.AbstractContextManager[object]:
     return _openmp.limit(limits=1, user_api="openmp")
 
 
-def pick_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
-    """The (score, (4, 4)) candidate with the best score less :data:`YAW_PENALTY` per half-turn from
-    ``prefer_yaw`` (rad); of those within :data:`SCORE_TIE` of it, the nearest that yaw."""
-    adj = [(c[0] - YAW_PENALTY * _turn_from(c[1], prefer_yaw) / np.pi, c) for c in cands]
-    best = max(a for a, _ in adj)
-    ties = [c for a, c in adj if a >= best - SCORE_TIE]
-    score, T = min(ties, key=lambda c: _turn_from(c[1], prefer_yaw))
-    return T, score
-
-
 def least_turn_order(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> list[int]:
-    """Indices of the (score, (4, 4)) candidates, best first by :func:`pick_least_turn`'s rule: the score
-    less :data:`YAW_PENALTY` per half-turn from ``prefer_yaw`` (rad), those within :data:`SCORE_TIE` of the
-    best ahead of the rest and nearest that yaw first; ``pick_least_turn`` picks the first."""
+    """Indices of the (score, (4, 4)) candidates, best first: by the score less :data:`YAW_PENALTY` per
+    half-turn from ``prefer_yaw`` (rad), those within :data:`SCORE_TIE` of the best ahead of the rest and
+    nearest that yaw first (ties in the candidates' order)."""
     adj = [c[0] - YAW_PENALTY * _turn_from(c[1], prefer_yaw) / np.pi for c in cands]
     best = max(adj)
     tied = sorted(
@@ -77,6 +67,14 @@ def least_turn_order(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -
     )
     rest = sorted((i for i in range(len(cands)) if adj[i] < best - SCORE_TIE), key=lambda i: -adj[i])
     return tied + rest
+
+
+def pick_least_turn(cands: list[tuple[float, np.ndarray]], prefer_yaw: float) -> tuple[np.ndarray, float]:
+    """The (score, (4, 4)) candidate with the best score less :data:`YAW_PENALTY` per half-turn from
+    ``prefer_yaw`` (rad); of those within :data:`SCORE_TIE` of it, the nearest that yaw: the first of
+    :func:`least_turn_order`."""
+    score, T = cands[least_turn_order(cands, prefer_yaw)[0]]
+    return T, score
 
 
 def yaw_inits(n_yaw: int, around: float | None, window_rad: float = np.deg2rad(20.0)) -> np.ndarray:

@@ -94,18 +94,30 @@ def test_open3d_runs_on_one_thread_inside_single_threaded_and_as_before_after():
 
 
 def test_the_ranking_puts_first_the_candidate_the_least_turn_rule_picks():
-    """``least_turn_order`` orders candidates by ``pick_least_turn``'s rule: its first is that pick, and
-    it lists each candidate once, on random candidate sets with near-ties."""
+    """``least_turn_order`` lists each candidate once, best first by the rule written out here (the score
+    less ``YAW_PENALTY`` per half-turn from the preferred yaw; within ``SCORE_TIE`` of the best, the least
+    turn first; then the rest by that score), and ``pick_least_turn`` picks its first, on random candidate
+    sets with near-ties."""
+    from okami_expert.registration import SCORE_TIE, YAW_PENALTY
+
     rng = np.random.default_rng(2)
     for _ in range(200):
         n = int(rng.integers(1, 12))
-        cands = [(float(rng.choice([0.9, 0.91, 0.5]) + rng.normal(0, 0.01)), np.eye(4)) for _ in range(n)]
-        cands = [(sc, _yaw_T(float(rng.uniform(-np.pi, np.pi)))) for sc, _ in cands]
+        cands = [
+            (float(rng.choice([0.9, 0.91, 0.5]) + rng.normal(0, 0.01)), _yaw_T(float(rng.uniform(-np.pi, np.pi))))
+            for _ in range(n)
+        ]
         prefer = float(rng.uniform(-np.pi, np.pi))
-        T, score = pick_least_turn(cands, prefer)
+        turn = [abs(np.angle(np.exp(1j * (np.arctan2(T[1, 0], T[0, 0]) - prefer)))) for _, T in cands]
+        adj = [sc - YAW_PENALTY * tn / np.pi for (sc, _), tn in zip(cands, turn, strict=True)]
+        tied = [i for i in range(n) if adj[i] >= max(adj) - SCORE_TIE]
         order = least_turn_order(cands, prefer)
-        assert cands[order[0]][1] is T and cands[order[0]][0] == score
         assert sorted(order) == list(range(n))
+        assert order[: len(tied)] == sorted(tied, key=lambda i: turn[i])
+        rest = order[len(tied) :]
+        assert all(adj[a] >= adj[b] for a, b in zip(rest, rest[1:], strict=False))
+        T, score = pick_least_turn(cands, prefer)
+        assert cands[order[0]][1] is T and cands[order[0]][0] == score
 
 
 def _yaw_T(yaw_rad: float) -> np.ndarray:
