@@ -11,7 +11,8 @@ Options (``--option``, values ``--values``, the first the one the others are com
 ``release_only_opens`` (0 / 1: that hand's joints never close again on the way) and ``release_opens_first``
 (0 / 1: that hand's palm waits for its fingers to open before it moves on) and ``warp_by`` (``time`` /
 ``path``) and ``across_skew_deg`` (degrees off square a hand wrapping an elongated object's middle may
-close), and one env option, ``collision_hull_vertices`` (``none``: the hands' collision hulls as shipped,
+close) and ``level_grip`` (0 / 1: a hand wrapping an object whole closes every finger in its grip as far as
+the most closed one), and one env option, ``collision_hull_vertices`` (``none``: the hands' collision hulls as shipped,
 or an int: at most that many vertices each). Cells: every task
 in ``--tasks`` × value × (OKAMI with vision from each of ``--demonstrators``,
 and OKAMI with ground-truth localisation from each of ``--ground-truth-demonstrators``). Each plans from the
@@ -61,6 +62,7 @@ OPTIONS: dict[str, Any] = {
     "release_opens_first": _bool,
     "warp_by": str,
     "across_skew_deg": float,
+    "level_grip": _bool,
     "collision_hull_vertices": hull_vertices,
 }
 """The options this compares, with how their values are read."""

@@ -45,6 +45,7 @@ EXPERT_OPTIONS: tuple[str, ...] = (
     "release_opens_first",
     "warp_by",
     "across_skew_deg",
+    "level_grip",
 )
 """The :class:`~okami_expert.expert.OkamiExpert` options this CLI passes on when given (else the expert's defaults)."""
 
@@ -288,6 +289,13 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="how far off square across an elongated object's long axis a hand wrapping its middle may close, "
         "degrees in [0, 90) (default: okami_expert.expert.ACROSS_SKEW_DEG; 0: square across it)",
+    )
+    p.add_argument(
+        "--level-grip",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="a hand wrapping an object whole closes every finger in its grip (closed at least "
+        "okami_expert.hand_retarget.GRIP_LEVEL_AT) as far as its most closed finger (default: the expert's, on)",
     )
     p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")

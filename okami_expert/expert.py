@@ -56,6 +56,7 @@ from okami_expert.hand_retarget import (
     THUMB_BEND_RULES,
     hand_frame,
     inspire_closures,
+    level_grip,
     only_opening,
     open_hand_closures,
     opposed_thumb,
@@ -338,7 +339,9 @@ class OkamiExpert:
     rate: a palm lifting while they still close takes the object along); ``warp_by``: one of
     :data:`WARP_BY`, what the warp from the hand's start to the object's end advances with;
     ``across_skew_deg``: how far off square across an elongated object's long axis a hand wrapping its
-    middle may close, degrees (:data:`ACROSS_SKEW_DEG`; 0: square across it)
+    middle may close, degrees (:data:`ACROSS_SKEW_DEG`; 0: square across it); ``level_grip``: a hand wrapping
+    an object whole closes every finger in its grip as far as the most closed one
+    (:func:`~okami_expert.hand_retarget.level_grip`)
     (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
@@ -357,6 +360,7 @@ class OkamiExpert:
         release_opens_first: bool = False,
         warp_by: str = "time",
         across_skew_deg: float = ACROSS_SKEW_DEG,
+        level_grip: bool = True,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -377,6 +381,7 @@ class OkamiExpert:
             raise ValueError(f"warp_by must be one of {WARP_BY}, got {warp_by!r}")
         self.warp_by = warp_by
         self.across_skew_deg = check_across_skew_deg(across_skew_deg)
+        self.level_grip = level_grip
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -857,6 +862,8 @@ class OkamiExpert:
         )
         target_cloud = step.arrays["target_cloud_start"]
         if len(target_cloud) and fits_in_hand(target_cloud):  # a hand that wraps it whole opposes its thumb
+            if self.level_grip:  # one grip: its fingers close as far as the most closed one
+                closures = level_grip(closures.reshape(-1, 2, 6)).reshape(closures.shape)
             closures = np.concatenate(
                 [opposed_thumb(closures[:, gr1.HAND_CLOSURE_SLICES[s]], self.thumb_bend) for s in SIDES], axis=1
             )

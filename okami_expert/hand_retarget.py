@@ -144,6 +144,25 @@ def opposed_thumb(closures: np.ndarray, bend: str = "held") -> np.ndarray:
     return c
 
 
+GRIP_LEVEL_AT: float = 0.5
+"""A finger of a hand wrapping an object whole that is closed this far (0–1) is part of the grip
+(:func:`level_grip`)."""
+
+
+def level_grip(closures: np.ndarray, at: float = GRIP_LEVEL_AT) -> np.ndarray:
+    """(…, 6) Inspire closures of a hand wrapping an object whole, each of the four fingers closed at least
+    ``at`` raised to the most closed finger of that frame: one grip. A person's fingers stop where the object
+    stops them, and a reconstruction reads one of them further open than the others (demonstrator 3's index
+    at 0.74 with the other three at 1.0 around a toy); the Inspire's position-controlled fingers squeeze by
+    how far short of their command the object holds them, so that index pinched the toy against the thumb
+    too lightly to carry it. Fingers less closed than ``at`` (not in the grip) and the thumb are kept."""
+    c = np.array(closures, dtype=np.float64, copy=True)
+    fingers = c[..., :4]
+    top = fingers.max(axis=-1, keepdims=True)
+    c[..., :4] = np.where(fingers >= at, top, fingers)
+    return c
+
+
 def only_opening(closures: np.ndarray, start: np.ndarray) -> np.ndarray:
     """(n, k) closures of a hand letting go, from the hand's command ``start`` (k,): each joint's running
     minimum, so none closes again on the way. A person's thumb bend rises as their hand opens (a track's

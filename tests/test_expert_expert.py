@@ -412,6 +412,39 @@ def test_a_hand_wrapping_a_bar_keeps_the_persons_angle_within_the_skew_of_square
             OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", across_skew_deg=bad)
 
 
+def test_a_hand_wrapping_the_toy_closes_its_grips_fingers_together(plans, toy_env, monkeypatch):
+    """The toy's reach with its index read at 0.74 of the person's (as demonstrator 3's track reads it), with
+    ``level_grip`` off and on: off, the index stays short; on, the closed hand's four fingers close as far as
+    the most closed one, no finger is ever less closed, and the frames before any finger is in a grip (closed
+    at least ``GRIP_LEVEL_AT``) are the same."""
+    import okami_expert.expert as expert_module
+    from okami_envs import robot as gr1
+    from okami_expert.hand_retarget import GRIP_LEVEL_AT, inspire_closures
+
+    def index_short(kp, side, open_closures=None):
+        c = inspire_closures(kp, side, open_closures)
+        c[..., 3] *= 0.74
+        return c
+
+    monkeypatch.setattr(expert_module, "inspire_closures", index_short)
+
+    def reach_closures(level):
+        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False, level_grip=level)
+        toy_env.reset(seed=5000)
+        expert.reset(5000)
+        expert.q_cmd = expert._measured_q()
+        run = expert._begin(0)
+        return run.closures[:, gr1.HAND_CLOSURE_SLICES[run.sides[0]]]
+
+    off, on = reach_closures(False), reach_closures(True)
+    assert off[-1, 3] < 0.8 and off[-1, :3].min() > 0.9, "the grip's index is short of its other fingers"
+    np.testing.assert_allclose(on[-1, :4], off[-1, :4].max(), atol=1e-9)  # closed: one grip
+    assert np.all(on[:, :4] >= off[:, :4] - 1e-9)  # a finger only ever closes further
+    still_open = off[:, :4].max(axis=1) < GRIP_LEVEL_AT  # the hand on its way, no finger in a grip yet
+    assert still_open.sum() > 10
+    np.testing.assert_allclose(on[still_open], off[still_open], atol=1e-9)
+
+
 def test_the_warp_advances_by_time_or_by_path_and_nothing_else(drawer_env, drawer_plan):
     assert OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth", warp_by="path").warp_by == "path"
     with pytest.raises(ValueError, match="warp_by must be one of"):

@@ -129,3 +129,26 @@ def test_a_hand_letting_go_only_opens():
     out = only_opening(demo, np.array([0.95, 0.4]))
     np.testing.assert_allclose(out, [[0.9, 0.4], [0.6, 0.3], [0.4, 0.3], [0.1, 0.2]])
     assert np.all(np.diff(out, axis=0) <= 0)
+
+
+def test_a_grip_closes_its_fingers_together():
+    """Demonstrator 3's toy grip (index read 0.74, the other fingers 1.0): the index closes to 1.0. A finger
+    short of ``GRIP_LEVEL_AT`` (a pinch's curled-away pinky) and the thumb are kept; an open hand is
+    untouched; frames are levelled each on its own; the input is not modified; any leading shape works."""
+    from okami_expert.hand_retarget import GRIP_LEVEL_AT, level_grip
+
+    c = np.array(
+        [
+            [1.0, 1.0, 1.0, 0.74, 0.5, 1.0],  # one grip, its index read open
+            [0.2, 0.8, 0.9, 0.6, 0.3, 0.7],  # the pinky not in the grip
+            [0.1, 0.0, 0.2, 0.1, 0.4, 0.2],  # open
+            [GRIP_LEVEL_AT, 0.7, GRIP_LEVEL_AT - 0.01, 0.7, 0.0, 0.0],  # at the level, and just short of it
+        ]
+    )
+    out = level_grip(c)
+    np.testing.assert_allclose(out[0], [1.0, 1.0, 1.0, 1.0, 0.5, 1.0])
+    np.testing.assert_allclose(out[1], [0.2, 0.9, 0.9, 0.9, 0.3, 0.7])
+    np.testing.assert_allclose(out[2], c[2])
+    np.testing.assert_allclose(out[3], [0.7, 0.7, GRIP_LEVEL_AT - 0.01, 0.7, 0.0, 0.0])
+    assert c[0, 3] == 0.74
+    np.testing.assert_allclose(level_grip(c.reshape(2, 2, 6)).reshape(4, 6), out)
