@@ -7,9 +7,9 @@ UV := $(PY) -m uv
 
 .PHONY: setup demo test test-all lint bench clean
 
-setup:  ## create .venv from uv.lock (bootstraps uv with pip if missing)
+setup:  ## create .venv from uv.lock (bootstraps uv with pip if missing), its packages compiled to bytecode once
 	@$(UV) --version >/dev/null 2>&1 || $(PY) -m pip install --quiet uv
-	$(UV) sync --frozen
+	$(UV) sync --frozen --compile-bytecode
 
 demo: setup  ## the main job on the bundled default: 20 OKAMI rollouts of the bundled drawer demo → a LeRobot dataset
 	.venv/bin/okami-generate --task drawer --out datasets/okami_drawer --resume
