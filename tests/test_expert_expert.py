@@ -216,6 +216,16 @@ def test_okami_puts_the_toy_in_the_basket_with_ground_truth(plans):
     assert e.outcome is Outcome.SUCCESS, (e.final_info["toy_in_basket_share"], e.reason)
 
 
+def _toy_expert_at_first_step(plans, toy_env, **options) -> OkamiExpert:
+    """An OKAMI expert (ground truth, the demo's arm only, ``options``) on the toy's layout 5000, ready to
+    begin its first plan step (``_begin(0)``)."""
+    expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False, **options)
+    toy_env.reset(seed=5000)
+    expert.reset(5000)
+    expert.q_cmd = expert._measured_q()
+    return expert
+
+
 def test_a_wrapping_reach_out_of_reach_turned_the_least_way_goes_the_other_way_across(plans, toy_env):
     """The toy's reach closes across its middle (square across it: ``across_skew_deg=0``). Where the arm
     cannot reach the end turned the least way (its miss stubbed), the step begins turned half a turn
@@ -224,10 +234,7 @@ def test_a_wrapping_reach_out_of_reach_turned_the_least_way_goes_the_other_way_a
     from okami_expert.expert import UNREACHABLE_M, _Unreachable
 
     def begin(misses):
-        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False, across_skew_deg=0.0)
-        toy_env.reset(seed=5000)
-        expert.reset(5000)
-        expert.q_cmd = expert._measured_q()
+        expert = _toy_expert_at_first_step(plans, toy_env, across_skew_deg=0.0)
         if misses is not None:
             it = iter(misses)
             expert._end_miss = lambda ends, sides, q_starts: next(it)
@@ -394,11 +401,7 @@ def test_a_hand_wrapping_a_bar_keeps_the_persons_angle_within_the_skew_of_square
     negative one is refused."""
 
     def fingers_deg(skew_deg):
-        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False, across_skew_deg=skew_deg)
-        toy_env.reset(seed=5000)
-        expert.reset(5000)
-        expert.q_cmd = expert._measured_q()
-        run = expert._begin(0)
+        run = _toy_expert_at_first_step(plans, toy_env, across_skew_deg=skew_deg)._begin(0)
         (side,) = run.sides
         f = run.palm[side][-1][:3, 0]
         return float(np.degrees(np.arctan2(f[1], f[0])))
@@ -429,11 +432,7 @@ def test_a_hand_wrapping_the_toy_closes_its_grips_fingers_together(plans, toy_en
     monkeypatch.setattr(expert_module, "inspire_closures", index_short)
 
     def reach_closures(level):
-        expert = OkamiExpert(plans("toy"), toy_env, localisation="ground-truth", mirror=False, level_grip=level)
-        toy_env.reset(seed=5000)
-        expert.reset(5000)
-        expert.q_cmd = expert._measured_q()
-        run = expert._begin(0)
+        run = _toy_expert_at_first_step(plans, toy_env, level_grip=level)._begin(0)
         return run.closures[:, gr1.HAND_CLOSURE_SLICES[run.sides[0]]]
 
     off, on = reach_closures(False), reach_closures(True)
