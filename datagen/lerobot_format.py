@@ -1,5 +1,6 @@
 """The LeRobotDataset v3 of a run, written with lerobot's own API into the run's ``--out`` folder (the
-dataset's ``root``): images video-encoded, fps = the control rate, feature names = the 26 action names.
+dataset's ``root``): images video-encoded as they are added (lerobot's streaming encoder), fps = the control
+rate, feature names = the 26 action names.
 
 lerobot creates a dataset only in a folder that does not exist yet, and a dataset is readable only once
 ``finalize()`` has written its parquet footers; so it is built in ``<out>/okami/.lerobot_partial`` and
@@ -28,6 +29,10 @@ ACTION_KEY: str = "action"
 ROBOT_TYPE: str = "gr1_inspire"
 PARTS: tuple[str, ...] = ("meta", "data", "videos")
 """What lerobot writes under a dataset's root."""
+STREAM_QUEUE_FRAMES: int = 0
+"""lerobot's streaming encoder's frame queue per camera: 0, unbounded. Frames are encoded as they are added
+(no PNG per frame, statistics over every frame), but a full queue *drops* the frame (back-pressure for a live
+camera); stored episodes are fed faster than the encoder runs, and none may be lost."""
 
 
 def repo_id(task: str) -> str:
@@ -89,6 +94,8 @@ class LeRobotWriter:
             robot_type=ROBOT_TYPE,
             use_videos=True,
             video_backend="pyav",
+            streaming_encoding=True,
+            encoder_queue_maxsize=STREAM_QUEUE_FRAMES,
         )
         self.rows: list[dict[str, Any]] = []
 

@@ -73,3 +73,83 @@ def test_depth_is_a_depth_map_feature():
     depth = [k for k, v in f.items() if v.get("info", {}).get("is_depth_map")]
     assert len(depth) == 1 and f[depth[0]]["shape"] == (96, 96, 1)
     assert f[IMAGE_KEY]["shape"] == (96, 96, 3) and f[ACTION_KEY]["names"] == list(ACTION_NAMES)
+
+
+def test_every_frame_is_encoded_and_the_statistics_cover_them_all(tmp_path):
+    """Episodes fed faster than the encoder runs keep every frame (lerobot's streaming encoder drops a frame
+    when its queue is full), and the image statistics are those of every frame."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+    from lerobot.datasets.video_utils import decode_video_frames
+
+    from datagen.episode import EpisodeData
+    from datagen.lerobot_format import DEPTH_KEY, LeRobotWriter
+
+    rng = np.random.default_rng(0)
+    lengths = (150, 90)
+    episodes = []
+    for n in lengths:
+        rgb = rng.integers(0, 256, (n, 64, 64, 3), dtype=np.uint8)  # noise: the slowest thing to encode
+        rgb[:, :16, :16] = (np.arange(n) % 8 * 32 + 16).astype(np.uint8)[:, None, None, None]  # a frame counter
+        depth = np.broadcast_to(np.linspace(0.4, 1.6, n, dtype=np.float32)[:, None, None], (n, 64, 64)).copy()
+        z = np.zeros((n, 26), np.float32)
+        episodes.append(EpisodeData(rgb, depth, z, z, np.zeros((n, 3)), z[:, 0], z[:, 0].astype(np.uint8), {"seed": n}))
+    writer = LeRobotWriter(tmp_path / "run", "drawer", "close the drawer", 20, 64, depth=True)
+    for data in episodes:
+        writer.add(data)
+    out = writer.close()
+
+    ds = LeRobotDataset(repo_id("drawer"), root=out, video_backend="pyav")
+    assert ds.num_frames == sum(lengths)
+    for ep_idx, data in enumerate(episodes):
+        ep = ds.meta.episodes[ep_idx]
+        for key in (IMAGE_KEY, DEPTH_KEY):
+            shift_s = float(ep[f"videos/{key}/from_timestamp"])
+            frames = decode_video_frames(
+                ds.root / ds.meta.get_video_file_path(ep_idx, key),
+                [shift_s + t / 20 for t in range(len(data))],
+                ds.tolerance_s,
+                "pyav",
+                return_uint8=key == IMAGE_KEY,
+            )
+            assert len(frames) == len(data), f"episode {ep_idx}: every frame of {key} decodes at its time"
+            if key == IMAGE_KEY:  # frame t of the video is frame t: its counter patch reads t
+                counter = frames[:, :, 4:12, 4:12].float().mean(dim=(1, 2, 3)).numpy()
+                np.testing.assert_allclose(counter, data.rgb[:, 8, 8, 0], atol=12)
+    stats = json.loads((out / "meta" / "stats.json").read_text())
+    every = np.concatenate([d.rgb for d in episodes]).astype(np.float64).mean(axis=(0, 1, 2)) / 255
+    np.testing.assert_allclose(np.ravel(stats[IMAGE_KEY]["mean"]), every, atol=2e-5)
+    depth_every = np.concatenate([d.depth for d in episodes]).astype(np.float64).mean()
+    np.testing.assert_allclose(np.ravel(stats[DEPTH_KEY]["mean"]), depth_every, atol=2e-5)
+
+
+def test_an_encoder_slower_than_the_episode_drops_no_frame(tmp_path, monkeypatch):
+    """Each frame takes the encoder longer than lerobot's live-camera back-pressure waits (0.1 s): a bounded
+    queue would drop frames from the episode's 40; the writer's keeps them all."""
+    import time
+
+    from lerobot.datasets import video_utils
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from datagen.episode import EpisodeData
+    from datagen.lerobot_format import LeRobotWriter
+
+    slow = video_utils.Image.fromarray
+
+    def fromarray(*args, **kwargs):
+        time.sleep(0.12)
+        return slow(*args, **kwargs)
+
+    monkeypatch.setattr(video_utils.Image, "fromarray", fromarray)
+    n = 40
+    z = np.zeros((n, 26), np.float32)
+    data = EpisodeData(
+        np.zeros((n, 32, 32, 3), np.uint8), None, z, z, np.zeros((n, 3)), z[:, 0], z[:, 0].astype(np.uint8), {"seed": 0}
+    )
+    writer = LeRobotWriter(tmp_path / "run", "drawer", "close the drawer", 20, 32, depth=False)
+    writer.add(data)
+    out = writer.close()
+    monkeypatch.undo()
+    ds = LeRobotDataset(repo_id("drawer"), root=out, video_backend="pyav")
+    assert ds.num_frames == n
+    last = ds[n - 1]  # decodes only if the video holds a frame at the last timestamp
+    assert int(last["frame_index"]) == n - 1 and tuple(last[IMAGE_KEY].shape) == (3, 32, 32)
