@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from datagen.lerobot_format import ACTION_KEY, IMAGE_KEY, ROBOT_TYPE, STATE_KEY
+from datagen.lerobot_format import ACTION_KEY, IMAGE_KEY, ROBOT_TYPE, STATE_KEY, STREAM_QUEUE_FRAMES
 
 if TYPE_CHECKING:
     import torch
@@ -116,6 +116,8 @@ def decoded_copy(src: Path, dst: Path, side_px: int, show_progress: bool = True)
         use_videos=True,
         video_backend="pyav",
         rgb_encoder=RGBEncoderConfig(vcodec="h264", g=1, crf=18),
+        streaming_encoding=True,  # encoded as added, no PNG per frame (datagen.lerobot_format's writer)
+        encoder_queue_maxsize=STREAM_QUEUE_FRAMES,
     )
     from lerobot.datasets.video_utils import decode_video_frames
 
