@@ -72,9 +72,13 @@ def _partial(out: Path) -> Path:
 
 
 class LeRobotWriter:
-    """Episodes in, in the order given (the run feeds them in seed order); :meth:`close` finalises."""
+    """Episodes in, in the order given (the run feeds them in seed order); :meth:`close` finalises.
+    ``streaming``: lerobot's streaming encoder (the default); False writes lerobot's default way (a PNG per
+    frame, reloaded for the statistics, then encoded), kept for ``benchmarks/lerobot_write.py``."""
 
-    def __init__(self, out: Path, task: str, instruction: str, fps: int, image_size: int, depth: bool) -> None:
+    def __init__(
+        self, out: Path, task: str, instruction: str, fps: int, image_size: int, depth: bool, streaming: bool = True
+    ) -> None:
         from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
         logging.getLogger("lerobot").setLevel(logging.WARNING)
@@ -94,7 +98,7 @@ class LeRobotWriter:
             robot_type=ROBOT_TYPE,
             use_videos=True,
             video_backend="pyav",
-            streaming_encoding=True,
+            streaming_encoding=streaming,
             encoder_queue_maxsize=STREAM_QUEUE_FRAMES,
         )
         self.rows: list[dict[str, Any]] = []
