@@ -32,7 +32,8 @@ PARTS: tuple[str, ...] = ("meta", "data", "videos")
 STREAM_QUEUE_FRAMES: int = 0
 """lerobot's streaming encoder's frame queue per camera: 0, unbounded. Frames are encoded as they are added
 (no PNG per frame, statistics over every frame), but a full queue *drops* the frame (back-pressure for a live
-camera); stored episodes are fed faster than the encoder runs, and none may be lost."""
+camera); stored episodes are fed faster than the encoder runs, and none may be lost. So a whole episode's
+frames may wait at once: 400 frames of 224² RGB + float32 depth are 140 MB."""
 
 
 def repo_id(task: str) -> str:
