@@ -57,8 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     paths = sorted(store.episodes_dir(args.run).glob("*.h5"))
     if not paths:
         raise SystemExit(f"{store.episodes_dir(args.run)}: no stored episodes (*.h5) to write")
-    cfg = json.loads((store.okami_dir(args.run) / "config.json").read_text())
-    cfg = cfg["data_settings"]
+    cfg = json.loads((store.okami_dir(args.run) / "config.json").read_text())["data_settings"]
     episodes = [store.read_data(p) for p in paths]
     frames = sum(len(e) for e in episodes)
     times: dict[str, list[float]] = {"png": [], "streaming": []}

@@ -75,13 +75,21 @@ def test_depth_is_a_depth_map_feature():
     assert f[IMAGE_KEY]["shape"] == (96, 96, 3) and f[ACTION_KEY]["names"] == list(ACTION_NAMES)
 
 
+def _episode(rgb: np.ndarray, depth: np.ndarray | None):
+    """An episode of these frames, its states, actions and the rest zero."""
+    from datagen.episode import EpisodeData
+
+    n = len(rgb)
+    z = np.zeros((n, 26), np.float32)
+    return EpisodeData(rgb, depth, z, z, np.zeros((n, 3)), z[:, 0], z[:, 0].astype(np.uint8), {"seed": n})
+
+
 def test_every_frame_is_encoded_and_the_statistics_cover_them_all(tmp_path):
     """Episodes fed faster than the encoder runs keep every frame (lerobot's streaming encoder drops a frame
     when its queue is full), and the image statistics are those of every frame."""
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
     from lerobot.datasets.video_utils import decode_video_frames
 
-    from datagen.episode import EpisodeData
     from datagen.lerobot_format import DEPTH_KEY, LeRobotWriter
 
     rng = np.random.default_rng(0)
@@ -91,8 +99,7 @@ def test_every_frame_is_encoded_and_the_statistics_cover_them_all(tmp_path):
         rgb = rng.integers(0, 256, (n, 64, 64, 3), dtype=np.uint8)  # noise: the slowest thing to encode
         rgb[:, :16, :16] = (np.arange(n) % 8 * 32 + 16).astype(np.uint8)[:, None, None, None]  # a frame counter
         depth = np.broadcast_to(np.linspace(0.4, 1.6, n, dtype=np.float32)[:, None, None], (n, 64, 64)).copy()
-        z = np.zeros((n, 26), np.float32)
-        episodes.append(EpisodeData(rgb, depth, z, z, np.zeros((n, 3)), z[:, 0], z[:, 0].astype(np.uint8), {"seed": n}))
+        episodes.append(_episode(rgb, depth))
     writer = LeRobotWriter(tmp_path / "run", "drawer", "close the drawer", 20, 64, depth=True)
     for data in episodes:
         writer.add(data)
@@ -130,7 +137,6 @@ def test_an_encoder_slower_than_the_episode_drops_no_frame(tmp_path, monkeypatch
     from lerobot.datasets import video_utils
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    from datagen.episode import EpisodeData
     from datagen.lerobot_format import LeRobotWriter
 
     slow = video_utils.Image.fromarray
@@ -141,10 +147,7 @@ def test_an_encoder_slower_than_the_episode_drops_no_frame(tmp_path, monkeypatch
 
     monkeypatch.setattr(video_utils.Image, "fromarray", fromarray)
     n = 40
-    z = np.zeros((n, 26), np.float32)
-    data = EpisodeData(
-        np.zeros((n, 32, 32, 3), np.uint8), None, z, z, np.zeros((n, 3)), z[:, 0], z[:, 0].astype(np.uint8), {"seed": 0}
-    )
+    data = _episode(np.zeros((n, 32, 32, 3), np.uint8), None)
     writer = LeRobotWriter(tmp_path / "run", "drawer", "close the drawer", 20, 32, depth=False)
     writer.add(data)
     out = writer.close()
