@@ -282,10 +282,19 @@ def visuomotor_rows(folder: Path) -> list[dict[str, Any]]:
                 "train_min": round(r.get("train_wall_s", 0.0) / 60, 1),
                 "device": r.get("device"),
                 "backbone": r.get("backbone_init"),
+                "layouts": _seed_span(r["eval_seeds"]),
                 "score": {"k": round(r["success_rate"] * n), "n": n, "ci95": r["ci95"], "older_code": False},
             }
         )
     return sorted(rows, key=lambda x: (x["task"], x["rollouts"] or 0))
+
+
+def _seed_span(seeds: list[int]) -> str:
+    """Evaluation layouts as a range ("111–160"), or as a count where they are not consecutive."""
+    s = sorted(int(x) for x in seeds)
+    if s and s == list(range(s[0], s[0] + len(s))):
+        return f"{s[0]}–{s[-1]}"
+    return f"{len(s)} seeds from {s[0]}" if s else "—"
 
 
 def tables_md(doc: dict[str, Any], codes: dict[str, str]) -> str:
@@ -318,12 +327,12 @@ def tables_md(doc: dict[str, Any], codes: dict[str, str]) -> str:
             if not rows:
                 out += ["No `benchmarks/visuomotor.py --json` results yet.", ""]
                 continue
-            out += ["| task | training rollouts | preset | steps | training | device | backbone | success |"]
-            out += ["| --- " * 8 + "|"]
+            out += ["| task | training rollouts | preset | steps | training | device | backbone | layouts | success |"]
+            out += ["| --- " * 9 + "|"]
             for r in rows:
                 out.append(
                     f"| {r['task']} | {r['rollouts']} | {r['config']} | {r['steps']} | {r['train_min']} min | "
-                    f"{r['device']} | {r['backbone']} | {fmt(r['score'])} |"
+                    f"{r['device']} | {r['backbone']} | {r.get('layouts', '—')} | {fmt(r['score'])} |"
                 )
         out.append("")
     return "\n".join(out)

@@ -6,7 +6,8 @@
 Per task: ``okami-generate`` (``--rollouts`` attempts from the bundled demo, successes kept; reused when
 ``--dataset`` names an existing one), ``okami-train`` for ``--steps`` or until ``--minutes`` of wall time
 (whichever is first; LeRobot's loop, checkpoints every ``--save-freq``), then ``okami-eval`` on
-``--eval-episodes`` layouts after the dataset's seeds. Prints and writes the success rate with its 95%
+``--eval-episodes`` layouts after the dataset's seeds (or from ``--eval-seed``: rows trained on datasets of
+different sizes evaluated on the same layouts). Prints and writes the success rate with its 95%
 interval, the device, the steps trained, the wall times and whether the backbone was pretrained.
 """
 
@@ -53,6 +54,9 @@ def main() -> int:
     p.add_argument("--device", default="auto")
     p.add_argument("--backbone-weights", type=Path, default=None)
     p.add_argument("--eval-episodes", type=int, default=50)
+    p.add_argument(
+        "--eval-seed", type=int, default=None, help="first evaluation layout (default: after the dataset's seeds)"
+    )
     p.add_argument("--workers", type=int, default=None, help="okami-generate workers")
     p.add_argument("--num-workers", type=int, default=1, help="training DataLoader workers (video decoding)")
     p.add_argument("--work", type=Path, default=Path("out/visuomotor"))
@@ -87,6 +91,7 @@ def main() -> int:
     ev = work / f"eval_{args.config}.json"
     cmd = [str(BIN / "okami-eval"), "--policy", str(run), "--task", args.task, "--episodes", str(args.eval_episodes)]
     cmd += ["--device", args.device, "--json", str(ev)]
+    cmd += [] if args.eval_seed is None else ["--seed", str(args.eval_seed)]
     rc, res["eval_wall_s"] = _run(cmd)
     if rc:
         return rc

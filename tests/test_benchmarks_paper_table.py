@@ -133,3 +133,24 @@ def test_a_recheck_keeps_a_cell_only_when_its_first_episodes_come_out_the_same(p
     cut_short = {**same, "episodes": eps[:1]}
     interrupted = {**same, "interrupted": True}
     assert not any(pt.reproduces(old, r) for r in (one_step_more, other_demo, cut_short, interrupted))
+
+
+def test_visuomotor_rows_give_their_evaluation_layouts_and_sort_by_training_rollouts(pt, tmp_path):
+    def result(name: str, kept: int, seeds: list[int], rate: float) -> None:
+        r = {"task": "drawer", "config": "tiny", "dataset": {"kept": kept}, "train_steps": 100 * kept,
+             "train_wall_s": 60.0 * kept, "success_rate": rate, "ci95": [0.1, 0.9], "device": "cpu",
+             "backbone_init": "random", "eval_seeds": seeds}  # fmt: skip
+        (tmp_path / name).write_text(json.dumps(r))
+
+    result("a_100.json", 100, list(range(111, 161)), 0.8)
+    result("b_50.json", 50, list(range(111, 161)), 0.6)
+    result("c_20.json", 20, [20, 21, 30], 1 / 3)
+    (tmp_path / "notes.json").write_text(json.dumps({"task": "drawer"}))  # not a visuomotor.py result: skipped
+    rows = pt.visuomotor_rows(tmp_path)
+    assert [(r["rollouts"], r["layouts"], r["score"]["k"]) for r in rows] == [
+        (20, "3 seeds from 20", 1),
+        (50, "111–160", 30),
+        (100, "111–160", 40),
+    ]
+    md = pt.tables_md({"visuomotor": rows}, {"drawer": "abc"})
+    assert "| drawer | 50 | tiny | 5000 | 50.0 min | cpu | random | 111–160 | 30/50 = 60%" in md
