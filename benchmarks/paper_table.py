@@ -290,11 +290,12 @@ def visuomotor_rows(folder: Path) -> list[dict[str, Any]]:
 
 
 def _seed_span(seeds: list[int]) -> str:
-    """Evaluation layouts as a range ("111–160"), or as a count where they are not consecutive."""
+    """Evaluation layouts as a range ("111–160"), or as a count within one ("3 seeds in 20–30") where they are
+    not consecutive."""
     s = sorted(int(x) for x in seeds)
     if s and s == list(range(s[0], s[0] + len(s))):
         return f"{s[0]}–{s[-1]}"
-    return f"{len(s)} seeds from {s[0]}" if s else "—"
+    return f"{len(s)} seeds in {s[0]}–{s[-1]}" if s else "—"
 
 
 def tables_md(doc: dict[str, Any], codes: dict[str, str]) -> str:

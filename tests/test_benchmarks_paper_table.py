@@ -148,7 +148,7 @@ def test_visuomotor_rows_give_their_evaluation_layouts_and_sort_by_training_roll
     (tmp_path / "notes.json").write_text(json.dumps({"task": "drawer"}))  # not a visuomotor.py result: skipped
     rows = pt.visuomotor_rows(tmp_path)
     assert [(r["rollouts"], r["layouts"], r["score"]["k"]) for r in rows] == [
-        (20, "3 seeds from 20", 1),
+        (20, "3 seeds in 20–30", 1),
         (50, "111–160", 30),
         (100, "111–160", 40),
     ]
