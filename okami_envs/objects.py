@@ -86,14 +86,18 @@ class BottleSize:
 # Collision bits for the salt bottle. The hand must see a solid, thick-walled bottle (a thin box wall is
 # easily penetrated by a finger, which then ejects the grains), while the grains must see a hollow one.
 # So the bottle has a solid outer cylinder that collides with everything but grains, and thin inner
-# parts that collide with grains only:  collide(a, b) = (a.contype & b.conaffinity) or (b.contype & a.conaffinity).
+# parts for the grains:  collide(a, b) = (a.contype & b.conaffinity) or (b.contype & a.conaffinity).
 # Grains never touch the robot (a palm pressed into the shell would otherwise hold them inside); every
-# other surface (table, bowl, clutter) gets GRAIN_BIT in its conaffinity, see ``catch_grains``.
+# other surface (table, bowl, clutter) gets GRAIN_BIT in its conaffinity, see ``catch_grains``. Those
+# surfaces therefore meet the inner parts too, where they lie flush with the shell (the bottom disc rests
+# on the table beside the shell's base); the robot never does. Inner parts that meet grains alone
+# (contype 0) poured fewer grains into the bowl, so this stays as it is.
 GRAIN_BIT = 2
 SOLID_SHELL = {"contype": 4, "conaffinity": 1}
 GRAIN_ONLY = {"contype": GRAIN_BIT, "conaffinity": GRAIN_BIT, "condim": 1}
-"""A bottle's inside, which only grains touch: frictionless (a grain's own ``condim`` is 1 too, and a pair
-takes the larger of its geoms' ``condim``), see :func:`add_grains`."""
+"""A bottle's inside: the grains slide on it without friction (a grain's own ``condim`` is 1 too, and a
+pair takes the larger of its geoms' ``condim``), see :func:`add_grains`; the table, bowl and clutter meet
+it too (above), the robot does not."""
 GRAIN = {"contype": GRAIN_BIT, "conaffinity": GRAIN_BIT}
 
 
@@ -112,8 +116,9 @@ def add_salt_bottle(
     """A hollow bottle: bottom disc, tube wall, and a lid with a round opening (an annulus of boxes),
     so that loose grains inside pour out when it is tilted. A site ``{name}_lid`` marks the lid centre.
 
-    Contacts: to hands, table and bowl the bottle is a solid cylinder (``{name}_shell``, not drawn);
-    to grains it is the hollow tube (see ``SOLID_SHELL`` / ``GRAIN_ONLY``)."""
+    Contacts: to the hands the bottle is a solid cylinder (``{name}_shell``, not drawn); to the table,
+    bowl and clutter that cylinder and the inner parts flush with it; to grains the hollow tube (see
+    ``SOLID_SHELL`` / ``GRAIN_ONLY``)."""
     body = spec.worldbody.add_body(name=name)
     body.add_freejoint(name=f"{name}_joint")
     body.add_geom(

@@ -41,3 +41,32 @@ def test_place_grain_refuses_a_body_that_is_not_a_grain():
     data = mujoco.MjData(model)
     with pytest.raises(ValueError, match=r"'box' is not a grain of add_grains: it has 1 joint\(s\)"):
         objects.place_grain(model, data, model.body("box").id, np.zeros(3))
+
+
+def test_a_bottles_shell_meets_hand_and_table_and_its_inside_meets_grains_and_table_never_the_hand():
+    """A salt bottle pressed 0.5 mm into a table, a grain on its bottom and a robot box (a stand-in for a
+    finger) pressed 0.5 mm into its side, where the tube's boxes are flush with the shell: the finger meets
+    the shell alone; the grain meets the inner parts, never the shell or the finger; the table meets the
+    shell and, flush with it, the bottom disc (``objects.py``'s collision-bit comment)."""
+    spec = mujoco.MjSpec()
+    spec.worldbody.add_geom(name="table", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.3, 0.3, 0.02], pos=[0, 0, -0.02])
+    size = objects.BottleSize()
+    bottle = objects.add_salt_bottle(spec, "bottle", size, (1, 1, 1, 1), (0, 0, 0, 1))
+    bottle.pos = [0, 0, -0.0005]
+    finger = spec.worldbody.add_body(name="finger", pos=[size.radius_m + 0.005 - 0.0005, 0, 0.06])
+    finger.add_geom(name="finger", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.005, 0.005, 0.005])
+    objects.add_grains(spec, "grain", 1, (1, 1, 1, 1))
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    objects.catch_grains(model, np.array([model.body("finger").id]))
+    z_m = size.wall_m - 0.0005 + objects.GRAIN_RADIUS_M - 1e-4  # 0.1 mm into the bottom disc
+    objects.place_grain(model, data, model.body("grain0").id, np.array([0.0, 0.0, z_m]))
+    mujoco.mj_forward(model, data)
+    pairs = {frozenset((model.geom(c.geom1).name, model.geom(c.geom2).name)) for c in data.contact[: data.ncon]}
+
+    def met_by(geom: str) -> set[str]:
+        return {n for p in pairs if geom in p for n in p - {geom}}
+
+    assert met_by("finger") == {"bottle_shell"}
+    assert met_by("grain0_geom") == {"bottle_bottom"}
+    assert met_by("table") == {"bottle_shell", "bottle_bottom"}
