@@ -1,4 +1,4 @@
-"""okami_envs.objects: the open box's inner volume and a grain's placement."""
+"""okami_envs.objects: the open box's inner volume, a grain's placement and what the salt bottle's parts touch."""
 
 from __future__ import annotations
 
