@@ -8,7 +8,8 @@ Per task: ``okami-generate`` (``--rollouts`` attempts from the bundled demo, suc
 (whichever is first; LeRobot's loop, checkpoints every ``--save-freq``), then ``okami-eval`` on
 ``--eval-episodes`` layouts after the dataset's seeds (or from ``--eval-seed``: rows trained on datasets of
 different sizes evaluated on the same layouts). Prints and writes the success rate with its 95%
-interval, the device, the steps trained, the wall times and whether the backbone was pretrained.
+interval, how the episodes ended, the device, the steps trained, the wall times and whether the backbone was
+pretrained.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -98,6 +100,7 @@ def main() -> int:
     e = json.loads(ev.read_text())
     res.update({k: e[k] for k in ("success_rate", "ci95", "device", "backbone_init")})
     res["eval_seeds"] = [r["seed"] for r in e["episodes"]]
+    res["eval_outcomes"] = dict(Counter(r["outcome"] for r in e["episodes"]))  # how the episodes ended
     k = sum(r["success"] for r in e["episodes"])
     print(
         f"{args.task}: ACT + DINOv2 ({args.config}, {res['backbone_init']}) trained {res['train_steps']} steps in "
