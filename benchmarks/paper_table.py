@@ -293,9 +293,10 @@ def _seed_span(seeds: list[int]) -> str:
     """Evaluation layouts as a range ("111–160"), or as a count within one ("3 seeds in 20–30") where they are
     not consecutive."""
     s = sorted(int(x) for x in seeds)
-    if s and s == list(range(s[0], s[0] + len(s))):
-        return f"{s[0]}–{s[-1]}"
-    return f"{len(s)} seeds in {s[0]}–{s[-1]}" if s else "—"
+    if not s:
+        return "—"
+    span = f"{s[0]}–{s[-1]}"
+    return span if s == list(range(s[0], s[-1] + 1)) else f"{len(s)} seeds in {span}"
 
 
 def tables_md(doc: dict[str, Any], codes: dict[str, str]) -> str:
@@ -333,7 +334,7 @@ def tables_md(doc: dict[str, Any], codes: dict[str, str]) -> str:
             for r in rows:
                 out.append(
                     f"| {r['task']} | {r['rollouts']} | {r['config']} | {r['steps']} | {r['train_min']} min | "
-                    f"{r['device']} | {r['backbone']} | {r.get('layouts', '—')} | {fmt(r['score'])} |"
+                    f"{r['device']} | {r['backbone']} | {r['layouts']} | {fmt(r['score'])} |"
                 )
         out.append("")
     return "\n".join(out)
