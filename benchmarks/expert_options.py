@@ -12,7 +12,8 @@ Options (``--option``, values ``--values``, the first the one the others are com
 (0 / 1: that hand's palm waits for its fingers to open before it moves on) and ``warp_by`` (``time`` /
 ``path``) and ``across_skew_deg`` (degrees off square a hand wrapping an elongated object's middle may
 close) and ``level_grip`` (0 / 1: a hand wrapping an object whole closes every finger in its grip as far as
-the most closed one), and one env option, ``collision_hull_vertices`` (``none``: the hands' collision hulls as shipped,
+the most closed one) and ``hinge_follows`` (``demo`` / ``part``: what a hand holding a hinged part follows
+while it swings it), and one env option, ``collision_hull_vertices`` (``none``: the hands' collision hulls as shipped,
 or an int: at most that many vertices each). Cells: every task
 in ``--tasks`` × value × (OKAMI with vision from each of ``--demonstrators``,
 and OKAMI with ground-truth localisation from each of ``--ground-truth-demonstrators``). Each plans from the
@@ -63,6 +64,7 @@ OPTIONS: dict[str, Any] = {
     "warp_by": str,
     "across_skew_deg": float,
     "level_grip": _bool,
+    "hinge_follows": str,
     "collision_hull_vertices": hull_vertices,
 }
 """The options this compares, with how their values are read."""

@@ -36,7 +36,7 @@ from okami_envs.cli import (
 )
 from okami_expert.hand_retarget import THUMB_BEND_RULES
 from okami_expert.methods import METHODS
-from okami_expert.warping import WARP_BY
+from okami_expert.warping import HINGE_FOLLOWS, WARP_BY
 
 EXPERT_OPTIONS: tuple[str, ...] = (
     "thumb_bend",
@@ -46,6 +46,7 @@ EXPERT_OPTIONS: tuple[str, ...] = (
     "warp_by",
     "across_skew_deg",
     "level_grip",
+    "hinge_follows",
 )
 """The :class:`~okami_expert.expert.OkamiExpert` options this CLI passes on when given (else the expert's defaults)."""
 
@@ -296,6 +297,14 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="a hand wrapping an object whole closes every finger in its grip (closed at least "
         "okami_expert.hand_retarget.GRIP_LEVEL_AT) as far as its most closed finger (default: the expert's, on)",
+    )
+    p.add_argument(
+        "--hinge-follows",
+        choices=HINGE_FOLLOWS,
+        default=None,
+        help="what a hand holding a hinged part and drawing it after it (a flap lifted by its handle) follows "
+        "while it swings it: the demo palm's path turned about the hinge (demo) or the part, from where the hand "
+        "holds it (part, the default)",
     )
     p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")

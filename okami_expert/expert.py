@@ -69,7 +69,7 @@ from okami_expert.registration import crest_centre, least_turn_across, long_axis
 from okami_expert.retarget import human_arm_targets
 from okami_expert.scene_segmentation import ObjectSegmenter
 from okami_expert.sim_env import SimEnv
-from okami_expert.warping import WARP_BY, path_warp_weights, warp_trajectory, warp_weights
+from okami_expert.warping import HINGE_FOLLOWS, WARP_BY, path_warp_weights, warp_trajectory, warp_weights
 
 UNREACHABLE_M: float = 0.07
 """A warped end pose the IK misses by more than this is unreachable."""
@@ -170,6 +170,15 @@ def closing_sample(palm: dict[str, np.ndarray], closures: np.ndarray, sides: tup
         if float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) > MOVE_CLOSED_M:
             return k
     return n - 1
+
+
+def pulls(T_world_palm: np.ndarray) -> bool:
+    """Whether a (n, 4, 4) palm path (columns: fingers, palm normal, lateral) moves against the way its palm
+    faces, summed over its steps: a hand drawing something after it, which it must hold to move (Bagging's
+    demos: 12–15 cm of a 16–17 cm lift of the flap); a push moves with it (a lid pressed shut: +15 cm)."""
+    P = np.asarray(T_world_palm, dtype=np.float64)
+    step_m = np.diff(P[:, :3, 3], axis=0)
+    return bool(np.einsum("ij,ij->", step_m, P[:-1, :3, 1]) < 0.0)
 
 
 def _hand_poses(
@@ -341,7 +350,8 @@ class OkamiExpert:
     ``across_skew_deg``: how far off square across an elongated object's long axis a hand wrapping its
     middle may close, degrees (:data:`ACROSS_SKEW_DEG`; 0: square across it); ``level_grip``: a hand wrapping
     an object whole closes every finger in its grip as far as the most closed one
-    (:func:`~okami_expert.hand_retarget.level_grip`)
+    (:func:`~okami_expert.hand_retarget.level_grip`); ``hinge_follows``: one of :data:`HINGE_FOLLOWS`, what a
+    hand holding a hinged part follows while it swings it
     (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
@@ -361,6 +371,7 @@ class OkamiExpert:
         warp_by: str = "time",
         across_skew_deg: float = ACROSS_SKEW_DEG,
         level_grip: bool = True,
+        hinge_follows: str = "part",
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -382,6 +393,9 @@ class OkamiExpert:
         self.warp_by = warp_by
         self.across_skew_deg = check_across_skew_deg(across_skew_deg)
         self.level_grip = level_grip
+        if hinge_follows not in HINGE_FOLLOWS:
+            raise ValueError(f"hinge_follows must be one of {HINGE_FOLLOWS}, got {hinge_follows!r}")
+        self.hinge_follows = hinge_follows
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -651,6 +665,19 @@ class OkamiExpert:
         left = np.clip((1.0 - h.step_progress(i, len(X))) / max(1.0 - p0, 1e-6), 0.0, 1.0)
         return np.stack([T_delta @ h.rotation(turn * a) @ x for a, x in zip(left, X, strict=True)])
 
+    def _with_part(self, i: int, name: str, n: int, T_delta: np.ndarray) -> np.ndarray:
+        """(n, 4, 4) the motion (world) of object ``name``'s hinged part over plan step ``i``'s ``n`` frames,
+        from where it is at the step's start: the turn about the hinge (localised, ``T_Δ``) by which the
+        demo's part turned since then, with the part's turn from the demo (``_turns``) taken out as
+        :meth:`_on_object` takes it out, so that the part ends where the demo's did."""
+        h = self.hinges[name]
+        turn, _, p0 = self._turns.get(name, (0.0, 1.0, 0.0))
+        p = h.step_progress(i, n)
+        left = np.clip((1.0 - p) / max(1.0 - p0, 1e-6), 0.0, 1.0)
+        angle = h.sweep_rad * p + turn * left
+        T_inv = np.linalg.inv(T_delta)
+        return np.stack([T_delta @ h.rotation(a - angle[0]) @ T_inv for a in angle])
+
     def _delta(
         self,
         name: str,
@@ -772,11 +799,14 @@ class OkamiExpert:
         carried: bool,
         settle: float,
         q_now: np.ndarray,
+        holds_part: bool = False,
     ) -> dict[str, np.ndarray]:
         """Side → (n, 4, 4) step ``i``'s demo palm path (``palm``, in the world) warped from where each palm
         is at ``q_now`` to its end moved with the anchor (``T_Δ``; None: in-hand, the demo's motion relative
         to where the hand is), about the hinge for a hinged anchor; a carried object's path follows the
-        hand's grasp ``G``, fixed the first time (it sets :attr:`grasp_G`)."""
+        hand's grasp ``G``, fixed the first time (it sets :attr:`grasp_G`). ``holds_part``: the hand holds
+        the anchor's hinged part and draws it after it (:func:`pulls`), and with ``hinge_follows="part"`` its
+        palm goes round the hinge with the part from where it is (:meth:`_with_part`)."""
         hinged = T_delta is not None and anchor in self.hinges
         self.kin.forward(q_now)
         warped = {}
@@ -797,6 +827,15 @@ class OkamiExpert:
                 if self.warp_by == "path"
                 else warp_weights(len(palm[s]), settle_fraction=settle)
             )
+            if hinged and holds_part and self.hinge_follows == "part":  # the grip the hand has on the part now
+                assert T_delta is not None
+                # the grip point rides the part round the hinge; the palm turns as the person's did (a bar
+                # turns in the fist: turned with the part, the wrist outran its joints and the step ran 2–5×
+                # its demo time)
+                warped[s] = self._with_part(i, anchor, len(palm[s]), T_delta) @ S
+                R_demo = palm[s][:, :3, :3]
+                warped[s][:, :3, :3] = R_demo @ R_demo[0].T @ S[:3, :3]
+                continue
             if hinged:  # the whole path moves with the object and its part (it is swung about the hinge)
                 assert T_delta is not None
                 on = self._on_object(i, anchor, palm[s], T_delta)
@@ -850,6 +889,11 @@ class OkamiExpert:
         # the demo palm path in the world (the robot stands where the person stood), in the robot palm's convention
         q_ret = np.tile(q_now, (n, 1))
         palm = {s: self._demo_palm(KP[:, skeleton.HANDS.index(s)], s, step.arrays["target_cloud_start"]) for s in sides}
+        # a hand drawing its own target's hinged part after it holds it (a flap lifted by its handle); one
+        # pushing a part (a lid pressed shut) need not, and follows the demo's path
+        holds_part = (
+            held and warp == "target" and step.target_object in self.hinges and all(pulls(palm[s]) for s in sides)
+        )
         if self.strategy.retargets_body:
             targets = human_arm_targets(J, KP, self.ik, self.torso_R0, self.open_closures)
             q = q_now
@@ -881,7 +925,7 @@ class OkamiExpert:
         T_least = T_try = self._middle_grasp(step, anchor, cloud, palm, sides, KP, T_delta)
         misses: list[float] = []
         while True:
-            warped = self._warp(i, step, anchor, palm, sides, KP, T_try, carried, settle, q_now)
+            warped = self._warp(i, step, anchor, palm, sides, KP, T_try, carried, settle, q_now, holds_part)
             # reachability of the step's end, from the retargeted posture, from where the arm is and from
             # the ready posture (the start the plan's choice checked it from: a step it found reachable is
             # not refused for an IK local minimum from the other two)

@@ -27,6 +27,13 @@ from okami_envs.geometry import min_jerk
 WARP_BY: tuple[str, ...] = ("time", "path")
 """What a step's warp advances with: its share of the step's time (the paper's, :func:`warp_weights`), or of
 the demo palm path's horizontal length (:func:`path_warp_weights`)."""
+HINGE_FOLLOWS: tuple[str, ...] = ("demo", "part")
+"""What a hand holding a hinged part and drawing it after it (a flap lifted by its handle; a hand pushing a
+part, a lid pressed shut, follows the demo's path either way) follows while it swings it: ``demo``, the demo
+palm's path turned about the hinge by the part's turn from the demo and warped in from where the palm is
+(the warp of any other step); ``part``, the part itself: the palm keeps the place it holds the part at,
+from the step's start, and goes round the hinge with it as the demo's part turned
+(:meth:`okami_expert.expert.OkamiExpert._with_part`), its orientation turning as the person's palm did."""
 
 
 def object_delta(T_world_object_test: np.ndarray, T_world_object_demo: np.ndarray) -> np.ndarray:

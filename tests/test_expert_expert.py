@@ -361,6 +361,93 @@ def test_a_two_hand_step_moves_both_arms_at_once_each_with_its_own_object(plans,
     assert len(held) > 20 and min(held) > 0.4, "the left hand keeps holding while the right works"
 
 
+def test_a_part_turns_about_the_localised_hinge_by_the_demos_turn_less_the_found_one(plans, bagging_env):
+    """``_with_part``: the motion of Bagging's flap over its hold step, for a bag localised turned and moved
+    (``T_Δ``) with its flap found turned 0.1 rad from the demo's: it starts at the identity, each pose fixes
+    the localised hinge axis, a point's distance from that axis stays, and by the step's end it has turned
+    the demo's remaining turn less the 0.1 rad it started ahead."""
+    from okami_envs.geometry import rotation_about, yaw_matrix
+
+    plan = plans("bagging")
+    expert = OkamiExpert(plan, bagging_env, localisation="ground-truth", hinge_follows="part")
+    h = expert.hinges["bag"]
+    i = max(h.progress)  # the step that ends the swing
+    n = len(h.progress[i])
+    p0 = float(h.progress[i][0])
+    T_delta = np.eye(4)
+    T_delta[:3, :3], T_delta[:3, 3] = yaw_matrix(0.4), [0.05, -0.1, 0.0]
+    expert._turns["bag"] = (0.1, 0.9, p0)
+    M = expert._with_part(i, "bag", n, T_delta)
+    assert M.shape == (n, 4, 4)
+    np.testing.assert_allclose(M[0], np.eye(4), atol=1e-12)
+    pivot = T_delta[:3, :3] @ h.pivot_m + T_delta[:3, 3]
+    axis = T_delta[:3, :3] @ h.axis
+    for on_axis in (pivot, pivot + 0.3 * axis):
+        np.testing.assert_allclose(M[:, :3, :3] @ on_axis + M[:, :3, 3], np.tile(on_axis, (n, 1)), atol=1e-12)
+    x = pivot + np.array([0.0, 0.0, 0.15])
+    moved = M[:, :3, :3] @ x + M[:, :3, 3]
+    r = np.linalg.norm(np.cross(moved - pivot, axis), axis=1)
+    np.testing.assert_allclose(r, r[0], atol=1e-12)
+    turn = h.sweep_rad * (1.0 - p0) - 0.1
+    np.testing.assert_allclose(M[-1, :3, :3], rotation_about(axis, turn), atol=1e-12)
+
+
+def test_a_palm_pulls_when_it_moves_against_the_way_it_faces():
+    """``pulls``: a palm facing down that rises draws what it holds after it; one that descends pushes, and so
+    does one sliding sideways a little more down than up."""
+    from okami_expert.expert import pulls
+
+    def path(dz_m: np.ndarray, dx_m: float = 0.0) -> np.ndarray:
+        P = np.tile(np.eye(4), (len(dz_m), 1, 1))
+        P[:, :3, 1] = [0.0, 0.0, -1.0]  # the palm normal, facing down
+        P[:, 2, 3] = dz_m
+        P[:, 0, 3] = np.linspace(0.0, dx_m, len(dz_m))
+        return P
+
+    assert pulls(path(np.linspace(0.0, 0.15, 20)))
+    assert not pulls(path(np.linspace(0.15, 0.0, 20)))
+    assert not pulls(path(np.array([0.0, 0.01, 0.0, -0.002]), dx_m=0.3))
+
+
+def _hold_step_path_radii(plan, env, follows: str) -> tuple[np.ndarray, float]:
+    """Bagging, ground truth, layout 12: the distance (m) of the left palm's planned path, over the step that
+    swings the flap open, from the flap's hinge as localised, and the flap's widest angle then (degrees)."""
+    expert = OkamiExpert(plan, env, localisation="ground-truth", hinge_follows=follows)
+    h = expert.hinges["bag"]
+    hold = max(h.progress)
+    radii: list[np.ndarray] = []
+    angles: list[float] = []
+
+    def record(t, obs, a, info):
+        r = expert.run
+        if r is None or r.index != hold:
+            return
+        if not radii:
+            T = expert._deltas["bag"]
+            pivot, axis = T[:3, :3] @ h.pivot_m + T[:3, 3], T[:3, :3] @ h.axis
+            v = r.palm["left"][:, :3, 3] - pivot
+            radii.append(np.linalg.norm(v - np.outer(v @ axis, axis), axis=1))
+        angles.append(float(info["flap_angle_deg"]))
+
+    rollout(env, expert, 12, max_steps=200, on_step=record)
+    assert radii and len(angles) > 20, "the hold step ran"
+    return radii[0], max(angles)
+
+
+def test_a_hand_holding_the_flap_goes_round_its_hinge_with_it(plans, bagging_env):
+    """``hinge_follows="part"``: the left palm holding the flap's handle is sent round the localised hinge at
+    the distance it holds the handle at (to 1 mm), and the flap swings open past 55°; the demo palm's
+    path (``"demo"``, the person's hand, not the robot's, warped in from where the robot's is) strays
+    from that circle by more than 1 cm (1.7 cm here)."""
+    plan = plans("bagging")
+    radii, widest = _hold_step_path_radii(plan, bagging_env, "part")
+    assert np.ptp(radii) < 0.001 and widest > 55.0, (np.ptp(radii), widest)
+    radii_demo, _ = _hold_step_path_radii(plan, bagging_env, "demo")
+    assert np.ptp(radii_demo) > 0.01, np.ptp(radii_demo)
+    with pytest.raises(ValueError, match="hinge_follows must be one of"):
+        OkamiExpert(plan, bagging_env, localisation="ground-truth", hinge_follows="palm")
+
+
 def test_role_steps_and_runs_played_together():
     from okami_expert.expert import _StepRun, _together, role_step
     from okami_expert.plan import ArmRole, PlanStep
