@@ -351,7 +351,7 @@ class OkamiExpert:
     middle may close, degrees (:data:`ACROSS_SKEW_DEG`; 0: square across it); ``level_grip``: a hand wrapping
     an object whole closes every finger in its grip as far as the most closed one
     (:func:`~okami_expert.hand_retarget.level_grip`); ``hinge_follows``: one of :data:`HINGE_FOLLOWS`, what a
-    hand holding a hinged part follows while it swings it
+    hand holding a hinged part and drawing it after it (:func:`pulls`) follows while it swings it
     (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
