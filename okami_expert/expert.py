@@ -661,9 +661,17 @@ class OkamiExpert:
         where the demo did (a lid closed onto its base)."""
         if name not in self.hinges or name not in self._turns:
             return T_delta @ X
-        h, (turn, _, p0) = self.hinges[name], self._turns[name]
-        left = np.clip((1.0 - h.step_progress(i, len(X))) / max(1.0 - p0, 1e-6), 0.0, 1.0)
-        return np.stack([T_delta @ h.rotation(turn * a) @ x for a, x in zip(left, X, strict=True)])
+        h = self.hinges[name]
+        return np.stack(
+            [T_delta @ h.rotation(a) @ x for a, x in zip(self._found_turn(i, name, len(X)), X, strict=True)]
+        )
+
+    def _found_turn(self, i: int, name: str, n: int) -> np.ndarray:
+        """(n,) rad: the turn of object ``name``'s hinged part from the demo's (``_turns``, found when the demo
+        had done a share ``p0`` of its own turn; 0 when none was found) still in it at each of plan step
+        ``i``'s ``n`` frames: all of it until then, none once the demo's turn is done."""
+        turn, _, p0 = self._turns.get(name, (0.0, 1.0, 0.0))
+        return turn * np.clip((1.0 - self.hinges[name].step_progress(i, n)) / max(1.0 - p0, 1e-6), 0.0, 1.0)
 
     def _with_part(self, i: int, name: str, n: int, T_delta: np.ndarray) -> np.ndarray:
         """(n, 4, 4) the motion (world) of object ``name``'s hinged part over plan step ``i``'s ``n`` frames,
@@ -671,10 +679,7 @@ class OkamiExpert:
         demo's part turned since then, with the part's turn from the demo (``_turns``) taken out as
         :meth:`_on_object` takes it out, so that the part ends where the demo's did."""
         h = self.hinges[name]
-        turn, _, p0 = self._turns.get(name, (0.0, 1.0, 0.0))
-        p = h.step_progress(i, n)
-        left = np.clip((1.0 - p) / max(1.0 - p0, 1e-6), 0.0, 1.0)
-        angle = h.sweep_rad * p + turn * left
+        angle = h.sweep_rad * h.step_progress(i, n) + self._found_turn(i, name, n)
         T_inv = np.linalg.inv(T_delta)
         return np.stack([T_delta @ h.rotation(a - angle[0]) @ T_inv for a in angle])
 
@@ -822,11 +827,6 @@ class OkamiExpert:
                 palm[s] = H @ self.grasp_G[s]
             if self.strategy.keeps_robot_palm_orientation:
                 palm[s][:, :3, :3] = S[:3, :3]
-            alpha = (
-                path_warp_weights(palm[s][:, :3, 3], settle_fraction=settle)
-                if self.warp_by == "path"
-                else warp_weights(len(palm[s]), settle_fraction=settle)
-            )
             if hinged and holds_part and self.hinge_follows == "part":  # the grip the hand has on the part now
                 assert T_delta is not None
                 # the grip point rides the part round the hinge; the palm turns as the person's did (a bar
@@ -836,6 +836,11 @@ class OkamiExpert:
                 R_demo = palm[s][:, :3, :3]
                 warped[s][:, :3, :3] = R_demo @ R_demo[0].T @ S[:3, :3]
                 continue
+            alpha = (
+                path_warp_weights(palm[s][:, :3, 3], settle_fraction=settle)
+                if self.warp_by == "path"
+                else warp_weights(len(palm[s]), settle_fraction=settle)
+            )
             if hinged:  # the whole path moves with the object and its part (it is swung about the hinge)
                 assert T_delta is not None
                 on = self._on_object(i, anchor, palm[s], T_delta)
