@@ -47,6 +47,7 @@ EXPERT_OPTIONS: tuple[str, ...] = (
     "across_skew_deg",
     "level_grip",
     "hinge_follows",
+    "close_in_step",
 )
 """The :class:`~okami_expert.expert.OkamiExpert` options this CLI passes on when given (else the expert's defaults)."""
 
@@ -305,6 +306,14 @@ def main(argv: list[str] | None = None) -> int:
         help="what a hand holding a hinged part and drawing it after it (a flap lifted by its handle) follows "
         "while it swings it: the demo palm's path turned about the hinge (demo) or the part, from where the hand "
         "holds it (part, the default)",
+    )
+    p.add_argument(
+        "--close-in-step",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="a hand closing on an object it wraps whole moves all its joints the same share of their way to "
+        "the grip each control step, so they arrive together (default: the expert's, on); off, each joint "
+        "closes at the gentle rate until it is there",
     )
     p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")

@@ -55,6 +55,7 @@ from okami_expert.grasp import (
 from okami_expert.hand_retarget import (
     THUMB_BEND_RULES,
     hand_frame,
+    in_step_closing,
     inspire_closures,
     level_grip,
     only_opening,
@@ -146,6 +147,8 @@ class _StepRun:
     """While waiting at the step's end: the palm's distance to the closing pose, step by step."""
     open_per_step: float = 1.0
     """The most the closures fall per control step."""
+    wraps: tuple[str, ...] = ()
+    """The hands that close on an object they wrap whole (a bag lying on the table, a bottle)."""
     opens_first: tuple[str, ...] = ()
     """The hands letting go whose palms hold still while their fingers lag the demo's opening
     (:data:`RELEASE_LAG`), sharing the ``MAX_WAIT_STEPS`` wait with the step's end."""
@@ -351,8 +354,10 @@ class OkamiExpert:
     middle may close, degrees (:data:`ACROSS_SKEW_DEG`; 0: square across it); ``level_grip``: a hand wrapping
     an object whole closes every finger in its grip as far as the most closed one
     (:func:`~okami_expert.hand_retarget.level_grip`); ``hinge_follows``: one of :data:`HINGE_FOLLOWS`, what a
-    hand holding a hinged part and drawing it after it (:func:`pulls`) follows while it swings it
-    (``benchmarks/expert_options.py`` compares settings of each)."""
+    hand holding a hinged part and drawing it after it (:func:`pulls`) follows while it swings it;
+    ``close_in_step``: a hand closing on an object it wraps whole moves every joint the same share of its
+    way to the grip each control step (:func:`~okami_expert.hand_retarget.in_step_closing`), not each joint
+    at the gentle rate until it is there (``benchmarks/expert_options.py`` compares settings of each)."""
 
     def __init__(
         self,
@@ -372,6 +377,7 @@ class OkamiExpert:
         across_skew_deg: float = ACROSS_SKEW_DEG,
         level_grip: bool = True,
         hinge_follows: str = "part",
+        close_in_step: bool = True,
     ) -> None:
         if localisation not in LOCALISATIONS:
             raise ValueError(f"localisation must be one of {LOCALISATIONS}, got {localisation!r}")
@@ -396,6 +402,7 @@ class OkamiExpert:
         if hinge_follows not in HINGE_FOLLOWS:
             raise ValueError(f"hinge_follows must be one of {HINGE_FOLLOWS}, got {hinge_follows!r}")
         self.hinge_follows = hinge_follows
+        self.close_in_step = close_in_step
         self.segmenter = segmenter
         self.strategy: RetargetingMethod = method
         self.method: str = method.name
@@ -636,9 +643,12 @@ class OkamiExpert:
         stalled = len(r.nearest_m) > STALLED_STEPS and r.nearest_m[-STALLED_STEPS - 1] - to_close < STALLED_M
         if r.k <= r.close_k and to_close > CLOSE_WHEN_WITHIN_M and not stalled:
             want = np.minimum(want, np.maximum(self.hand_cmd, r.closures[0]))
-        self.hand_cmd = self.hand_cmd + np.clip(
-            want - self.hand_cmd, -r.open_per_step, MAX_CLOSE_PER_STEP
-        )  # wrap gently
+        step_cmd = np.clip(want - self.hand_cmd, -r.open_per_step, MAX_CLOSE_PER_STEP)  # wrap gently
+        if self.close_in_step:  # a hand closing on what it wraps: all its joints arrive on the grip together
+            for s in r.wraps:
+                j = gr1.HAND_CLOSURE_SLICES[s]
+                step_cmd[j] = in_step_closing(step_cmd[j], self.hand_cmd[j], want[j], MAX_CLOSE_PER_STEP)
+        self.hand_cmd = self.hand_cmd + step_cmd
         behind = bool(np.any(np.abs(r.closures[-1] - self.hand_cmd) > 0.02))
         opening = not last and any(
             bool(np.any(self.hand_cmd[j] - r.closures[r.k][j] > RELEASE_LAG))
@@ -910,7 +920,8 @@ class OkamiExpert:
             axis=1,
         )
         target_cloud = step.arrays["target_cloud_start"]
-        if len(target_cloud) and fits_in_hand(target_cloud):  # a hand that wraps it whole opposes its thumb
+        wraps = bool(len(target_cloud) and fits_in_hand(target_cloud))
+        if wraps:  # a hand that wraps it whole opposes its thumb
             if self.level_grip:  # one grip: its fingers close as far as the most closed one
                 closures = level_grip(closures.reshape(-1, 2, 6)).reshape(closures.shape)
             closures = np.concatenate(
@@ -969,6 +980,7 @@ class OkamiExpert:
             warp,
             open_per_step=self.release_open_per_step if letting_go else 1.0,
             opens_first=sides if letting_go and self.release_opens_first else (),
+            wraps=sides if wraps else (),
         )
 
 
@@ -1013,6 +1025,7 @@ def _together(runs: list[_StepRun]) -> _StepRun:
         "+".join(r.warp for r in runs),
         open_per_step=min(r.open_per_step for r in runs),
         opens_first=tuple(s for r in runs for s in r.opens_first),
+        wraps=tuple(s for r in runs for s in r.wraps),
     )
 
 

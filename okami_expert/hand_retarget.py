@@ -163,6 +163,23 @@ def level_grip(closures: np.ndarray, at: float = GRIP_LEVEL_AT) -> np.ndarray:
     return c
 
 
+def in_step_closing(step: np.ndarray, cmd: np.ndarray, want: np.ndarray, max_close: float) -> np.ndarray:
+    """(k,) one control step's change of a hand's closures (``step``, each joint rate-limited on its own to
+    ``max_close``), with the joints still closing towards ``want`` from the command ``cmd`` moved in step
+    instead: each the same share of its remaining way, the farthest at ``max_close``, so that the fingers
+    and the thumb reach the grip together. Limited joint by joint, a hand keeps the uneven half-closed shape
+    the person's hand came in with until the nearest joints arrive: a reach over a lying bag that came in
+    with the little finger at 0.26 and the thumb's rotation at 0 closed little finger first and thumb last,
+    and the bag stayed at the fingertips and slipped out as the carry began. Joints already there or
+    opening keep ``step``."""
+    step = np.asarray(step, dtype=np.float64)
+    gap = np.maximum(np.asarray(want, dtype=np.float64) - np.asarray(cmd, dtype=np.float64), 0.0)
+    far = float(gap.max(initial=0.0))
+    if far <= max_close:
+        return step
+    return np.where(gap > 0.0, max_close * gap / far, step)
+
+
 def only_opening(closures: np.ndarray, start: np.ndarray) -> np.ndarray:
     """(n, k) closures of a hand letting go, from the hand's command ``start`` (k,): each joint's running
     minimum, so none closes again on the way. A person's thumb bend rises as their hand opens (a track's

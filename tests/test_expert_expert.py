@@ -531,6 +531,41 @@ def test_a_hand_wrapping_the_toy_closes_its_grips_fingers_together(plans, toy_en
     np.testing.assert_allclose(on[still_open], off[still_open], atol=1e-9)
 
 
+def test_a_hand_closing_on_the_toy_brings_its_joints_onto_the_grip_together(plans, toy_env, monkeypatch):
+    """The toy's reach (a hand wrapping it whole) played through the physics, the person's hand read as
+    coming in half closed unevenly (demonstrator 2's over the chips: the little finger at 0.26, the thumb's
+    rotation at 0), ``close_in_step`` on and off: on, every joint of the hand closing at the step's end
+    reaches its grip on the same control step; off, each at the rate on its own, not together. The reach
+    is marked as the moving hand's wrap."""
+    import okami_expert.expert as expert_module
+    from okami_envs import robot as gr1
+    from okami_expert.hand_retarget import inspire_closures
+
+    def uneven(kp, side, open_closures=None):
+        return np.maximum(inspire_closures(kp, side, open_closures), [0.26, 0.0, 0.08, 0.06, 0.36, 0.0])
+
+    monkeypatch.setattr(expert_module, "inspire_closures", uneven)
+
+    def closing(in_step):
+        expert = _toy_expert_at_first_step(plans, toy_env, close_in_step=in_step)
+        obs, cmds = None, []
+        while expert.step_i == 0:
+            action = expert.act(obs)
+            run = expert.run
+            assert run is not None and run.wraps == run.sides
+            cmds.append(action[14:][gr1.HAND_CLOSURE_SLICES[run.sides[0]]].astype(np.float64))
+            obs, *_ = toy_env.step(action)
+        c = np.array(cmds)
+        moving = np.abs(c[-1] - c[-15]) > 0.05  # the joints still closing as the step ends
+        arrive = np.array([int(np.argmax(np.abs(c[:, j] - c[-1, j]) < 1e-6)) for j in range(6)])
+        return moving, arrive
+
+    moving, arrive = closing(True)
+    assert moving.sum() >= 3 and len(set(arrive[moving].tolist())) == 1, (moving, arrive)
+    moving, arrive = closing(False)
+    assert len(set(arrive[moving].tolist())) > 1, (moving, arrive)
+
+
 def test_the_warp_advances_by_time_or_by_path_and_nothing_else(drawer_env, drawer_plan):
     assert OkamiExpert(drawer_plan, drawer_env, localisation="ground-truth", warp_by="path").warp_by == "path"
     with pytest.raises(ValueError, match="warp_by must be one of"):

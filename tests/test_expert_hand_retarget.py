@@ -152,3 +152,34 @@ def test_a_grip_closes_its_fingers_together():
     np.testing.assert_allclose(out[3], [0.7, 0.7, GRIP_LEVEL_AT - 0.01, 0.7, 0.0, 0.0])
     assert c[0, 3] == 0.74
     np.testing.assert_allclose(level_grip(c.reshape(2, 2, 6)).reshape(4, 6), out)
+
+
+def test_a_closing_hand_moves_its_joints_in_step():
+    """A hand coming in half closed unevenly (the little finger at 0.26, the thumb's rotation at 0), closing
+    on a grip: in step, every joint arrives on the same control step and none moves faster than the
+    rate; joint by joint, the thumb's bend arrives first and the rotation last. A joint opening, or one
+    already there, keeps its own change; a gap all within one step is left as it is."""
+    from okami_expert.hand_retarget import in_step_closing
+
+    rate = 0.04
+    want = np.array([1.0, 1.0, 1.0, 1.0, 0.5, 1.0])
+
+    def arrivals(in_step):
+        cmd = np.array([0.26, 0.0, 0.08, 0.06, 0.36, 0.0])
+        at = np.full(6, -1)
+        for t in range(60):
+            step = np.clip(want - cmd, -1.0, rate)
+            if in_step:
+                step = in_step_closing(step, cmd, want, rate)
+            assert np.all(step <= rate + 1e-12)
+            cmd = cmd + step
+            at[(at < 0) & (np.abs(want - cmd) < 1e-9)] = t
+        return at
+
+    together, alone = arrivals(True), arrivals(False)
+    assert np.all(together == together[5]), together
+    assert alone[4] < alone[0] < alone[5] and len(set(alone.tolist())) > 2, alone
+    opening = in_step_closing(np.array([0.04, -0.2, 0.0]), np.array([0.2, 0.9, 0.5]), np.array([1.0, 0.3, 0.5]), 0.04)
+    np.testing.assert_allclose(opening, [0.04, -0.2, 0.0])
+    step = np.array([0.01, 0.03, 0.0])
+    np.testing.assert_allclose(in_step_closing(step, np.zeros(3), step, 0.04), step)
