@@ -14,8 +14,9 @@ Options (``--option``, values ``--values``, the first the one the others are com
 close) and ``level_grip`` (0 / 1: a hand wrapping an object whole closes every finger in its grip as far as
 the most closed one) and ``hinge_follows`` (``demo`` / ``part``: what a hand holding a hinged part follows
 while it swings it) and ``close_in_step`` (0 / 1: a hand closing on an object it wraps moves all its joints
-in step, arriving on the grip together), and one env option, ``collision_hull_vertices`` (``none``: the
-hands' collision hulls as shipped, or an int: at most that many vertices each). Cells: every task
+in step, arriving on the grip together), and two env options, ``collision_hull_vertices`` (``none``: the
+hands' collision hulls as shipped, or an int: at most that many vertices each) and ``multi_ccd`` (0 / 1:
+MuJoCo's multi-CCD contacts off or on). Cells: every task
 in ``--tasks`` × value × (OKAMI with vision from each of ``--demonstrators``,
 and OKAMI with ground-truth localisation from each of ``--ground-truth-demonstrators``). Each plans from the
 bundled demo of layout 0 recorded with ``--noise 1 --mask-noise 1`` (as ``benchmarks/paper_table.py``) and
@@ -68,10 +69,11 @@ OPTIONS: dict[str, Any] = {
     "hinge_follows": str,
     "close_in_step": _bool,
     "collision_hull_vertices": hull_vertices,
+    "multi_ccd": _bool,
 }
 """The options this compares, with how their values are read."""
 
-ENV_OPTIONS: tuple[str, ...] = ("collision_hull_vertices",)
+ENV_OPTIONS: tuple[str, ...] = ("collision_hull_vertices", "multi_ccd")
 """Of :data:`OPTIONS`, those that are keyword arguments of the env (``okami_envs.env.OkamiEnv``), not of
 the expert."""
 

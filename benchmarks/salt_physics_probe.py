@@ -4,6 +4,7 @@
     .venv/bin/python benchmarks/salt_physics_probe.py --variants as-is iterations=8 cone=0 impratio=1
     .venv/bin/python benchmarks/salt_physics_probe.py --variants grain_condim=3 as-is  # grains with friction
     .venv/bin/python benchmarks/salt_physics_probe.py --variants collision_hull_vertices=none as-is --seeds 5000 5001
+    .venv/bin/python benchmarks/salt_physics_probe.py --variants as-is enableflags=0  # multi-CCD contacts off
 
 Runs the OKAMI expert (ground-truth localisation) from the bundled noise-1 salt demo on each layout of
 ``--seeds`` (default 5000) once per variant, the variants of a layout one after the other. A variant is a
@@ -30,8 +31,19 @@ import numpy as np
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 
-PROBED_FIELDS: tuple[str, ...] = ("tolerance", "iterations", "ls_iterations", "noslip_iterations", "cone", "impratio")
-"""The ``model.opt`` fields a variant may set (each reset to its shipped value before the next variant)."""
+PROBED_FIELDS: tuple[str, ...] = (
+    "tolerance",
+    "iterations",
+    "ls_iterations",
+    "noslip_iterations",
+    "cone",
+    "impratio",
+    "enableflags",
+    "ccd_iterations",
+    "ccd_tolerance",
+)
+"""The ``model.opt`` fields a variant may set (each reset to its shipped value before the next variant);
+``enableflags`` is the bit mask of ``mujoco.mjtEnableBit`` (shipped: 16, multi-CCD)."""
 GRAIN_CONDIM: str = "grain_condim"
 """A variant that is not a ``model.opt`` field: ``condim`` of the grains and of the geoms only grains
 touch (the bottle's inside; shipped: 1)."""

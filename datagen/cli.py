@@ -21,6 +21,7 @@ from pathlib import Path
 from okami_envs.cli import (
     EXIT_INTERRUPTED,
     HULL_VERTICES_HELP,
+    MULTI_CCD_HELP,
     ArgumentParser,
     hull_vertices,
     non_negative_int,
@@ -70,6 +71,7 @@ def build_parser() -> ArgumentParser:
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed (episode i: seed + i)")
     p.add_argument("--distractors", type=non_negative_int, default=0, help="clutter objects per layout (0-8)")
     p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
+    p.add_argument("--multi-ccd", action=argparse.BooleanOptionalAction, default=argparse.SUPPRESS, help=MULTI_CCD_HELP)
     p.add_argument("--backend", choices=BACKENDS, default="local", help="local processes, or Ray actors")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -114,11 +116,7 @@ def main(argv: list[str] | None = None) -> int:
             localisation=args.localisation,
             backend=args.backend,
             distractors=args.distractors,
-            **(
-                {"collision_hull_vertices": args.collision_hull_vertices}
-                if hasattr(args, "collision_hull_vertices")
-                else {}
-            ),
+            **{k: getattr(args, k) for k in ("collision_hull_vertices", "multi_ccd") if hasattr(args, k)},
         )
         check_writable(out / "okami" / "summary.json", "--out")
         if args.backend == "ray":

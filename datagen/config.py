@@ -43,6 +43,8 @@ class GenerateConfig:
     collision_hull_vertices: int | None = COLLISION_HULL_VERTICES
     """The env's ``collision_hull_vertices`` (:mod:`okami_envs.collision_hulls`): None (the env's default),
     the hands' collision hulls as shipped; an int ≥ 4, at most that many vertices in each (faster contacts)."""
+    multi_ccd: bool = True
+    """The env's ``multi_ccd``: MuJoCo's multi-CCD contacts (several points a touching pair of convex geoms)."""
     extra: dict[str, Any] = field(default_factory=dict)
     """Provenance (the demo or plan it came from); recorded, not compared on resume."""
 
@@ -67,6 +69,8 @@ class GenerateConfig:
         if self.seed < 0:
             raise ValueError(f"--seed must be >= 0; got {self.seed}")
         check_hull_vertices(self.collision_hull_vertices, "--collision-hull-vertices")
+        if not isinstance(self.multi_ccd, bool):
+            raise ValueError(f"--multi-ccd must be True or False; got {self.multi_ccd!r}")
 
     @property
     def seeds(self) -> list[int]:
@@ -85,11 +89,16 @@ class GenerateConfig:
             "localisation": self.localisation,
             "distractors": self.distractors,
             "collision_hull_vertices": self.collision_hull_vertices,  # absent from runs before it: None
+            "multi_ccd": self.multi_ccd,  # absent from runs before it: on (check_out)
         }
 
     def env_kwargs(self) -> dict[str, Any]:
         """The env keyword arguments the run's settings give (besides the task and observation type)."""
-        return {"distractors": self.distractors, "collision_hull_vertices": self.collision_hull_vertices}
+        return {
+            "distractors": self.distractors,
+            "collision_hull_vertices": self.collision_hull_vertices,
+            "multi_ccd": self.multi_ccd,
+        }
 
     def to_json(self) -> dict[str, Any]:
         d = dataclasses.asdict(self)

@@ -84,6 +84,7 @@ def check_out(cfg: GenerateConfig, resume: bool) -> bool:
     legacy = old["data_settings"].pop("vision", None)
     if legacy is not None:  # runs from before the modes were named: "vision" then meant oracle masks
         old["data_settings"]["localisation"] = "oracle-masks" if legacy else "ground-truth"
+    old["data_settings"].setdefault("multi_ccd", True)  # runs from before the option had it on
     new = cfg.data_settings()
     for k in dict.fromkeys([*new, *old["data_settings"]]):  # a setting either side lacks reads None
         v = new.get(k)

@@ -59,6 +59,12 @@ HULL_VERTICES_HELP = (
 )
 
 
+MULTI_CCD_HELP = (
+    "MuJoCo's multi-CCD contacts: several points for each touching pair of convex geoms (on, the default); "
+    "--no-multi-ccd: one point a pair, cheaper physics (benchmarks/salt_physics_probe.py)"
+)
+
+
 def non_negative_int(text: str) -> int:
     """argparse type: an integer ≥ 0 (layout seeds)."""
     v = int(text)

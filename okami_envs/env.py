@@ -80,6 +80,9 @@ class OkamiEnv(gym.Env):
         collision_hull_vertices: None (default) collides the hands' meshes through their convex hulls as
             shipped (700–1200 vertices each); an int ≥ 4 keeps every colliding mesh's hull to at most that
             many vertices, a faster and slightly thinner contact (:mod:`okami_envs.collision_hulls`).
+        multi_ccd: True (default) turns on MuJoCo's multi-CCD, several contact points for each touching pair
+            of convex geoms (a flat cylinder's base on the table, a finger link on a bottle); False, one
+            point a pair: cheaper contacts, measured in ``benchmarks/salt_physics_probe.py``.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
@@ -101,6 +104,7 @@ class OkamiEnv(gym.Env):
         table: str = "default",
         visual_meshes: str = "light",
         collision_hull_vertices: int | None = COLLISION_HULL_VERTICES,
+        multi_ccd: bool = True,
     ) -> None:
         from okami_envs.tasks import TASKS
 
@@ -126,6 +130,8 @@ class OkamiEnv(gym.Env):
         _check_int("distractors", distractors, 0, MAX_DISTRACTORS)
         _check_int("distractor_seed", distractor_seed, 0, None)
         check_hull_vertices(collision_hull_vertices)
+        if not isinstance(multi_ccd, (bool, np.bool_)):
+            raise ValueError(f"multi_ccd must be True or False, got {multi_ccd!r}")
         self.task: Task = task(instance=instance)
         self.obs_type: str = obs_type
         self.render_mode: str | None = render_mode
@@ -140,6 +146,9 @@ class OkamiEnv(gym.Env):
             lighten_visual_meshes(spec)
         self.visual_meshes: str = visual_meshes
         self.collision_hull_vertices: int | None = collision_hull_vertices
+        self.multi_ccd: bool = bool(multi_ccd)
+        if not multi_ccd:
+            spec.option.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_MULTICCD)
         eye = np.array([0.15, -0.95, 1.55])
         spec.worldbody.add_camera(
             name=VIDEO_CAMERA, pos=eye, quat=look_at_quat(eye, np.array([-0.3, 0.0, 1.1])), fovy=50

@@ -28,6 +28,7 @@ from typing import Any
 from okami_envs.cli import (
     EXIT_INTERRUPTED,
     HULL_VERTICES_HELP,
+    MULTI_CCD_HELP,
     ArgumentParser,
     hull_vertices,
     non_negative_int,
@@ -316,6 +317,7 @@ def main(argv: list[str] | None = None) -> int:
         "closes at the gentle rate until it is there",
     )
     p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
+    p.add_argument("--multi-ccd", action=argparse.BooleanOptionalAction, default=argparse.SUPPRESS, help=MULTI_CCD_HELP)
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
     args = p.parse_args(argv)
@@ -363,9 +365,7 @@ def main(argv: list[str] | None = None) -> int:
         distractors=args.distractors,
         mirror=not args.no_mirror,
         expert_options={k: getattr(args, k) for k in EXPERT_OPTIONS if getattr(args, k) is not None},
-        env_options={"collision_hull_vertices": args.collision_hull_vertices}
-        if hasattr(args, "collision_hull_vertices")
-        else None,
+        env_options={k: getattr(args, k) for k in ("collision_hull_vertices", "multi_ccd") if hasattr(args, k)} or None,
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])

@@ -76,6 +76,9 @@ def test_the_hull_size_goes_to_the_env_and_none_means_as_shipped(tr):
     shipped, coarse = (tr.table_cell(c) for c in cells)
     assert coarse["env_options"] == {"collision_hull_vertices": 64} and coarse["expert_options"] == {}
     assert shipped["env_options"] == {"collision_hull_vertices": None}
+    (single,) = tr.planned_cells(["salt"], "multi_ccd", [tr.OPTIONS["multi_ccd"]("0")], [], [1], 2, 11)
+    assert tr.cell_name(single) == "salt_ground-truth_dem1_multi_ccd=0"
+    assert tr.table_cell(single)["env_options"] == {"multi_ccd": False}
     (thumb,) = tr.planned_cells(["toy"], "thumb_bend", ["held"], [], [1], 2, 11)
     assert (
         tr.table_cell(thumb)["expert_options"] == {"thumb_bend": "held"} and tr.table_cell(thumb)["env_options"] == {}

@@ -89,3 +89,25 @@ def test_resume_keeps_the_runs_collision_hulls(tmp_path, capsys):
     assert check_out(GenerateConfig(task="drawer", out=tmp_path), resume=True)
     with pytest.raises(ResumeMismatch, match="--collision-hull-vertices None, not 64"):
         check_out(GenerateConfig(task="drawer", out=tmp_path, collision_hull_vertices=64), resume=True)
+
+
+def test_multi_ccd_reaches_the_env_and_a_run_from_before_it_resumes_with_it_on(tmp_path):
+    """``--no-multi-ccd`` turns it off in the env the workers build; a run whose settings predate the option
+    had it on, so it resumes as it is and refuses to resume with it off."""
+    from datagen.cli import build_parser
+    from datagen.config import GenerateConfig
+    from datagen.generate import ResumeMismatch, check_out
+
+    args = build_parser().parse_args(["--task", "drawer", "--no-multi-ccd", "--out", str(tmp_path)])
+    assert args.multi_ccd is False and not hasattr(build_parser().parse_args(["--task", "drawer"]), "multi_ccd")
+    assert GenerateConfig(task="drawer", out=tmp_path, multi_ccd=False).env_kwargs()["multi_ccd"] is False
+    with pytest.raises(ValueError, match="--multi-ccd must be True or False"):
+        GenerateConfig(task="drawer", out=tmp_path, multi_ccd=0)  # type: ignore[arg-type]
+    okami = tmp_path / "okami"
+    okami.mkdir()
+    settings = {"task": "drawer", "seed": 0, "formats": ["lerobot"], "image_size": 224, "depth": False}
+    settings |= {"keep": "successes", "method": "okami", "localisation": "vision", "distractors": 0}
+    (okami / "config.json").write_text(json.dumps({"data_settings": {**settings, "collision_hull_vertices": None}}))
+    assert check_out(GenerateConfig(task="drawer", out=tmp_path), resume=True)
+    with pytest.raises(ResumeMismatch, match="--multi-ccd True, not False"):
+        check_out(GenerateConfig(task="drawer", out=tmp_path, multi_ccd=False), resume=True)

@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import gymnasium as gym
+import mujoco
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
@@ -249,6 +250,32 @@ def test_distractors_and_variations(tmp_path):
 def test_bad_sizes_and_counts_raise_naming_the_argument(kwargs, match):
     with pytest.raises(ValueError, match=match):
         okami_envs.make_env("drawer", **kwargs)
+
+
+def test_multi_ccd_is_on_by_default_and_off_gives_one_contact_a_pair():
+    """The salt bottle's flat base stands on the table on several contact points a touching pair of geoms with
+    multi-CCD (the default) and on one without; nothing but that flag differs, and a non-bool is refused."""
+    from collections import Counter
+
+    def bottle_table_contacts(env) -> tuple[int, list[int]]:
+        e = env.unwrapped
+        env.reset(seed=5000)
+        m, d = e.model, e.data
+        bottle, table = m.body("bottle").id, m.body("table").id
+        pairs = Counter(
+            (c.geom1, c.geom2)
+            for c in d.contact[: d.ncon]
+            if {m.geom_bodyid[c.geom1], m.geom_bodyid[c.geom2]} == {bottle, table}
+        )
+        return int(m.opt.enableflags), sorted(pairs.values())
+
+    flags_on, on = bottle_table_contacts(okami_envs.make_env("salt", obs_type="state"))
+    flags_off, off = bottle_table_contacts(okami_envs.make_env("salt", obs_type="state", multi_ccd=False))
+    bit = int(mujoco.mjtEnableBit.mjENBL_MULTICCD)
+    assert flags_on & bit and flags_off == flags_on & ~bit
+    assert len(on) == len(off) >= 1 and max(on) >= 3 and set(off) == {1}, (on, off)
+    with pytest.raises(ValueError, match="multi_ccd must be True or False, got 'no'"):
+        okami_envs.make_env("salt", obs_type="state", multi_ccd="no")
 
 
 def test_step_before_reset_raises():
