@@ -85,8 +85,9 @@ def table_scene_spec(
     # Semi-implicit Euler: the servos' ω·dt = 0.063 is far inside its stability range, and it costs
     # half of implicit-fast per step on the 170-DoF salt scene (0.46 vs 1.0 ms, measured).
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
-    # Flat cylinders (bottle and bowl bottoms) get a single contact point on a box without multi-CCD
-    # and rock and sink ~1 cm into the table.
+    # Multi-CCD: several contact points for each touching pair of convex geoms (a finger link on the
+    # bottle, a flat base on the table). Without it (OkamiEnv(multi_ccd=False)) salt's physics is cheaper
+    # but OKAMI pours fewer grains; see the README's speed section.
     spec.option.enableflags |= mujoco.mjtEnableBit.mjENBL_MULTICCD
     return spec
 
