@@ -44,7 +44,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from okami_envs.cli import hull_vertices  # noqa: E402  (after MUJOCO_GL: the package imports mujoco)
+from okami_envs.cli import ENV_OPTION_FLAGS, hull_vertices  # noqa: E402  (after MUJOCO_GL: the package imports mujoco)
 
 NOISE: float = 1.0
 """The demo's track and mask noise, as in the paper table."""
@@ -73,7 +73,7 @@ OPTIONS: dict[str, Any] = {
 }
 """The options this compares, with how their values are read."""
 
-ENV_OPTIONS: tuple[str, ...] = ("collision_hull_vertices", "multi_ccd")
+ENV_OPTIONS: tuple[str, ...] = ENV_OPTION_FLAGS
 """Of :data:`OPTIONS`, those that are keyword arguments of the env (``okami_envs.env.OkamiEnv``), not of
 the expert."""
 

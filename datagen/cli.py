@@ -20,10 +20,9 @@ from pathlib import Path
 
 from okami_envs.cli import (
     EXIT_INTERRUPTED,
-    HULL_VERTICES_HELP,
-    MULTI_CCD_HELP,
     ArgumentParser,
-    hull_vertices,
+    add_env_option_flags,
+    env_option_flags,
     non_negative_int,
     positive_int,
     usage_error,
@@ -70,8 +69,7 @@ def build_parser() -> ArgumentParser:
     src.add_argument("--plan", type=Path, default=None, help="a plan directory (okami-plan)")
     p.add_argument("--seed", type=non_negative_int, default=0, help="first layout seed (episode i: seed + i)")
     p.add_argument("--distractors", type=non_negative_int, default=0, help="clutter objects per layout (0-8)")
-    p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
-    p.add_argument("--multi-ccd", action=argparse.BooleanOptionalAction, default=argparse.SUPPRESS, help=MULTI_CCD_HELP)
+    add_env_option_flags(p)
     p.add_argument("--backend", choices=BACKENDS, default="local", help="local processes, or Ray actors")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -116,7 +114,7 @@ def main(argv: list[str] | None = None) -> int:
             localisation=args.localisation,
             backend=args.backend,
             distractors=args.distractors,
-            **{k: getattr(args, k) for k in ("collision_hull_vertices", "multi_ccd") if hasattr(args, k)},
+            **env_option_flags(args),
         )
         check_writable(out / "okami" / "summary.json", "--out")
         if args.backend == "ray":

@@ -64,6 +64,21 @@ MULTI_CCD_HELP = (
     "--no-multi-ccd: one point a pair, cheaper physics (benchmarks/salt_physics_probe.py)"
 )
 
+ENV_OPTION_FLAGS: tuple[str, ...] = ("collision_hull_vertices", "multi_ccd")
+"""The env's physics options (keyword arguments of ``okami_envs.env.OkamiEnv``) the tools take as flags."""
+
+
+def add_env_option_flags(p: argparse.ArgumentParser) -> None:
+    """``--collision-hull-vertices`` and ``--multi-ccd / --no-multi-ccd`` on ``p``; each is absent from the
+    parsed arguments unless given, so the env's own default applies (:func:`env_option_flags`)."""
+    p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
+    p.add_argument("--multi-ccd", action=argparse.BooleanOptionalAction, default=argparse.SUPPRESS, help=MULTI_CCD_HELP)
+
+
+def env_option_flags(args: argparse.Namespace) -> dict[str, Any]:
+    """The env options given among ``args`` (:func:`add_env_option_flags`), by keyword."""
+    return {k: getattr(args, k) for k in ENV_OPTION_FLAGS if hasattr(args, k)}
+
 
 def non_negative_int(text: str) -> int:
     """argparse type: an integer ≥ 0 (layout seeds)."""

@@ -27,10 +27,9 @@ from typing import Any
 
 from okami_envs.cli import (
     EXIT_INTERRUPTED,
-    HULL_VERTICES_HELP,
-    MULTI_CCD_HELP,
     ArgumentParser,
-    hull_vertices,
+    add_env_option_flags,
+    env_option_flags,
     non_negative_int,
     positive_int,
     usage_error,
@@ -316,8 +315,7 @@ def main(argv: list[str] | None = None) -> int:
         "the grip each control step, so they arrive together (default: the expert's, on); off, each joint "
         "closes at the gentle rate until it is there",
     )
-    p.add_argument("--collision-hull-vertices", type=hull_vertices, default=argparse.SUPPRESS, help=HULL_VERTICES_HELP)
-    p.add_argument("--multi-ccd", action=argparse.BooleanOptionalAction, default=argparse.SUPPRESS, help=MULTI_CCD_HELP)
+    add_env_option_flags(p)
     p.add_argument("--video", type=Path, default=None, help="mp4 of the first 3 episodes")
     p.add_argument("--json", type=Path, default=None)
     args = p.parse_args(argv)
@@ -365,7 +363,7 @@ def main(argv: list[str] | None = None) -> int:
         distractors=args.distractors,
         mirror=not args.no_mirror,
         expert_options={k: getattr(args, k) for k in EXPERT_OPTIONS if getattr(args, k) is not None},
-        env_options={k: getattr(args, k) for k in ("collision_hull_vertices", "multi_ccd") if hasattr(args, k)} or None,
+        env_options=env_option_flags(args) or None,
     )
     res["demo"] = str(args.demo or plan.demo.get("path"))
     n = len(res["episodes"])
